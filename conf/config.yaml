@@ -1,0 +1,43 @@
+# Primary config. Groups mirror the code: conf/robot <-> locomo/robots, conf/env <-> locomo/sim, ...
+# An experiment (conf/experiment/*.yaml) picks the pipeline and overrides groups:
+#   python -m locomo +experiment=paper1
+defaults:
+  - locomo_schema
+  - robot: hoap1
+  - env: chair
+  - train_env: chair
+  - motion: standup
+  - learner: c45
+  - search: dfs
+  - _self_
+
+experiment: none
+pipeline: []
+seed: 0
+# Parallel simulation processes; null = all cores available to this job.
+workers: null
+
+lake:
+  root: ${oc.env:LOCOMO_LAKE,data/lake}
+  reuse: true
+  mcap: false
+
+hydra:
+  run:
+    dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
+  sweep:
+    dir: runs/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false
+  help:
+    app_name: locomo
+    header: |
+      locomo: declarative humanoid motion experiments with a data lake.
+
+      Run an experiment:   python -m locomo +experiment=NAME [key=value ...]
+      Print the config:    python -m locomo +experiment=NAME --cfg job
+      Experiments are the options of the `experiment` group below.
+    footer: |
+      Datasets go to lake.root (default data/lake; env LOCOMO_LAKE overrides).
+      Run outputs (metrics.json, report.md, report.html, figures/) go to the Hydra run directory.

@@ -1,0 +1,155 @@
+"""Structured-config schemas (Hydra ConfigStore) and the value checks run right after composition.
+
+Types and unknown keys are checked by Hydra while it composes (the schemas below); ranges are
+checked by `validate`, so a bad value fails before any stage runs, with one line naming the key.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING, DictConfig, OmegaConf
+
+
+class ConfigError(ValueError):
+    """A composed config value is out of its allowed range."""
+
+
+@dataclass
+class LakeConfig:
+    root: str = "data/lake"
+    reuse: bool = True
+    mcap: bool = False
+
+
+@dataclass
+class LocomoConfig:
+    robot: Any = MISSING
+    env: Any = MISSING
+    train_env: Any = MISSING
+    motion: Any = MISSING
+    learner: Any = MISSING
+    search: Any = MISSING
+    experiment: str = "none"
+    pipeline: list[str] = field(default_factory=list)
+    # Environment name -> overrides of `env` keys; empty = just `env` (see locomo.pipeline).
+    environments: dict[str, Any] = field(default_factory=dict)
+    # Which locomo.report module turns the datasets into metrics.json and report.md/html.
+    report: str = "none"
+    seed: int = 0
+    workers: int | None = None
+    lake: LakeConfig = field(default_factory=LakeConfig)
+
+
+@dataclass(frozen=True)
+class RangeRule:
+    """An allowed interval for one config key; bounds are inclusive unless marked open."""
+
+    key: str
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    unit: str = ""
+
+    def allowed(self) -> str:
+        unit = f" {self.unit}" if self.unit else ""
+        if self.high is None:
+            return f"{'>' if self.low_open else '>='} {self.low:g}{unit}"
+        return f"{self.low:g}..{self.high:g}{unit}"
+
+    def holds(self, value: float) -> bool:
+        if not math.isfinite(value):
+            return False
+        if self.low is not None and (value <= self.low if self.low_open else value < self.low):
+            return False
+        return self.high is None or value <= self.high
+
+
+def _env_rules(group: str) -> list[RangeRule]:
+    return [
+        RangeRule(f"{group}.chair_height_mm", 40, 300, unit="mm"),
+        RangeRule(f"{group}.slope_deg", -30, 30, unit="deg"),
+        RangeRule(f"{group}.friction", 0, None, low_open=True),
+    ]
+
+
+RANGE_RULES: list[RangeRule] = [
+    *_env_rules("env"),
+    *_env_rules("train_env"),
+    RangeRule("workers", 1, None),
+    RangeRule("seed", 0, None),
+]
+
+# Extra checks that need more than one value (e.g. slice times against the motion's duration);
+# stage packages append to this list at import time.
+CROSS_CHECKS: list[Callable[[DictConfig], None]] = []
+
+
+def _lookup(cfg: DictConfig, key: str) -> Any:
+    return OmegaConf.select(cfg, key, default=None, throw_on_missing=False)
+
+
+def check_ranges(cfg: DictConfig, rules: Iterable[RangeRule]) -> None:
+    for rule in rules:
+        value = _lookup(cfg, rule.key)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ConfigError(f"{rule.key}={value!r} is not a number; allowed: {rule.allowed()}")
+        if not rule.holds(float(value)):
+            raise ConfigError(f"{rule.key}={value!r} is out of range; allowed: {rule.allowed()}")
+
+
+def check_pipeline(cfg: DictConfig) -> None:
+    from locomo.stages import stage_names
+
+    known = stage_names()
+    for name in cfg.pipeline:
+        if name not in known:
+            raise ConfigError(f"pipeline: unknown stage {name!r}; allowed: {', '.join(known)}")
+
+
+def check_environments(cfg: DictConfig) -> None:
+    for name, overrides in cfg.environments.items():
+        rules = [RangeRule(f"environments.{name}.{r.key.split('.', 1)[1]}", r.low, r.high,
+                           r.low_open, r.unit) for r in _env_rules("env")]
+        for key in overrides:
+            if key not in cfg.env:
+                raise ConfigError(f"environments.{name}.{key}: unknown env key")
+        check_ranges(cfg, rules)
+
+
+def validate(cfg: DictConfig) -> None:
+    """Raise ConfigError (one line, naming the key) on the first bad value."""
+    check_ranges(cfg, RANGE_RULES)
+    check_pipeline(cfg)
+    check_environments(cfg)
+    for check in CROSS_CHECKS:
+        check(cfg)
+
+
+def register_schemas() -> None:
+    """Register the primary schema and the per-group schemas that conf/ files extend."""
+    cs = ConfigStore.instance()
+    cs.store(name="locomo_schema", node=LocomoConfig)
+    for group, name, node in _group_schemas():
+        cs.store(group=f"schema/{group}", name=name, node=node)
+
+
+def _group_schemas() -> list[tuple[str, str, type]]:
+    from locomo.learn.config import C45LearnerConfig, CartLearnerConfig
+    from locomo.robots.spec import RobotSpec
+    from locomo.search.config import DfsConfig
+    from locomo.sim.config import EnvConfig
+
+    return [
+        ("robot", "robot", RobotSpec),
+        ("env", "env", EnvConfig),
+        ("learner", "c45", C45LearnerConfig),
+        ("learner", "cart", CartLearnerConfig),
+        ("search", "dfs", DfsConfig),
+    ]

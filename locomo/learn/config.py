@@ -1,0 +1,43 @@
+"""Schemas of the `learner` config group (conf/learner/*.yaml extend these)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class SliceConfig:
+    """Paper 1 Fig. 2: one training set per time instant, attributes = stability values then."""
+
+    times_ms: list[int] = field(default_factory=lambda: [400, 800, 1200, 1600, 2000])
+    attributes: list[str] = field(default_factory=lambda: ["COM_x", "COM_z"])
+
+
+@dataclass
+class GuidepostConfig:
+    # raw = the paper's leaf accuracy; laplace/pessimistic stop tiny pure leaves from winning.
+    accuracy: str = "laplace"
+    min_support: int = 10
+    # independent = each tree's best success leaf (the paper); joint = the chain of leaves the
+    # most successful training motions pass through, so the guideposts are consistent.
+    selection: str = "joint"
+
+
+@dataclass
+class C45LearnerConfig:
+    name: str = "c45"
+    confidence_factor: float = 0.25
+    min_objects: int = 2
+    unpruned: bool = False
+    slices: SliceConfig = field(default_factory=SliceConfig)
+    guideposts: GuidepostConfig = field(default_factory=GuidepostConfig)
+
+
+@dataclass
+class CartLearnerConfig:
+    name: str = "cart"
+    max_depth: int | None = None
+    min_samples_leaf: int = 2
+    ccp_alpha: float = 0.0
+    slices: SliceConfig = field(default_factory=SliceConfig)
+    guideposts: GuidepostConfig = field(default_factory=GuidepostConfig)

@@ -1,0 +1,33 @@
+"""Schema of the `search` config group (conf/search/dfs.yaml extends it)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class DfsConfig:
+    name: str = "dfs"
+    # One search level per guidepost time: a node is a keyframe reached after `step_ms`.
+    step_ms: int = 400
+    # Candidate keyframes: each joint changes by k * step_deg, k in -reach..reach.
+    step_deg: float = 15.0
+    reach: int = 2
+    # At most this many distinct children that meet the subgoal are kept per node.
+    max_children: int = 4
+    # Local descent steps that move a missing candidate's COM towards the guidepost box.
+    refine_steps: int = 3
+    # Simulated segments (expanded nodes) allowed per search; the unguided baseline gets the same.
+    node_budget: int = 600
+    # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted.
+    check: str = "simulate"
+    # Mistracking recovery: a guidepost that no child can meet is skipped (and recorded).
+    skip_unmet: bool = True
+    # Guidepost subsets searched per environment for the ablation table ("all" = every one).
+    ablation: list[str] = field(
+        default_factory=lambda: [
+            "all", "GP_1", "GP_2", "GP_3", "GP_4", "GP_5",
+            "GP_1+GP_3+GP_4", "GP_1+GP_2", "GP_3+GP_4",
+        ]
+    )
+    run_unguided: bool = True

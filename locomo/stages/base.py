@@ -1,0 +1,38 @@
+"""What a stage is: a plain function from (config, input datasets) to one output dataset."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from omegaconf import DictConfig
+
+from locomo.lake import Dataset, DatasetWriter
+
+
+@dataclass(frozen=True)
+class StageContext:
+    """Everything a stage's build function may use besides the writer."""
+
+    cfg: DictConfig
+    inputs: dict[str, Dataset]
+    workers: int
+    environment: str | None = None
+
+
+@dataclass(frozen=True)
+class Stage:
+    """A pipeline step.
+
+    `reads` returns the part of the config the stage depends on: it is hashed into the dataset
+    id, so it must hold every value that changes the output and nothing else. Stages with
+    `per_environment` run once for each environment the experiment evaluates.
+    """
+
+    name: str
+    schema_version: int
+    inputs: tuple[str, ...]
+    reads: Callable[[DictConfig], dict[str, Any]]
+    build: Callable[[StageContext, DatasetWriter], None]
+    per_environment: bool = False
