@@ -1,0 +1,407 @@
+"""Guideposts: the best root-to-success-leaf path of each slice's tree, as plain data.
+
+Paper 1 takes, from each time slice's tree, the most accurate path that ends in a success leaf;
+its conditions, merged per attribute into the tightest interval (`COM_x > -0.035`,
+`COM_x <= -0.026`), are the guidepost the search tracks at that time. The accuracy measure is
+configurable (`raw` leaf accuracy as in the paper, `laplace`, or C4.5's `pessimistic` bound)
+and leaves below `min_support` cases are skipped, since raw accuracy favours tiny pure leaves.
+`selection="joint"` instead picks one success leaf per tree so that the most successful
+training motions pass through all of them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+import polars as pl
+
+from locomo.learn.c45_stats import added_errors, as_java_float
+from locomo.learn.data import columns_by_name
+from locomo.learn.tree import Condition, Leaf, LearnedTree, as_learned_tree
+
+MEASURES = ("raw", "laplace", "pessimistic")
+SELECTIONS = ("independent", "joint")
+# Scores closer than this are ties (they differ by float noise only).
+SCORE_TIE = 1e-12
+
+
+@dataclass(frozen=True)
+class GuidepostOptions:
+    """How guideposts are chosen; `accuracy` names the measure (a key of the learner config)."""
+
+    accuracy: str = "raw"
+    min_support: int = 1
+    selection: str = "independent"
+    success_class: Any = "success"
+    confidence_factor: float = 0.25
+
+    def __post_init__(self) -> None:
+        if self.accuracy not in MEASURES:
+            raise ValueError(f"guideposts.accuracy {self.accuracy!r} is not one of {MEASURES}")
+        if self.selection not in SELECTIONS:
+            raise ValueError(f"guideposts.selection {self.selection!r} is not one of {SELECTIONS}")
+        if isinstance(self.min_support, bool) or not isinstance(self.min_support, int) or (
+            self.min_support < 1
+        ):
+            raise ValueError(f"guideposts.min_support must be an integer >= 1, "
+                             f"got {self.min_support!r}")
+        if not 0 < self.confidence_factor <= 0.5:
+            raise ValueError(f"guideposts.confidence_factor must be in (0, 0.5], "
+                             f"got {self.confidence_factor!r}")
+
+    @classmethod
+    def from_mapping(cls, settings: Mapping[str, Any]) -> GuidepostOptions:
+        allowed = [f.name for f in fields(cls)]
+        unknown = sorted(set(settings) - set(allowed))
+        if unknown:
+            raise ValueError(f"guideposts has no setting {unknown[0]!r} (allowed: {allowed})")
+        return cls(**dict(settings))
+
+
+@dataclass(frozen=True)
+class Guidepost:
+    """A box in attribute space to pass through at `t_ms`.
+
+    `accuracy` is the value of the measure named by `measure` (for `raw`, successes/support);
+    `support` is the number of training cases at the leaf, `successes` how many succeeded.
+    """
+
+    name: str
+    t_ms: int
+    conditions: tuple[Condition, ...]
+    accuracy: float
+    support: int
+    successes: int
+    measure: str = "raw"
+
+    def bounds(self) -> dict[str, tuple[float, float]]:
+        """Numeric interval (low exclusive, high inclusive) per attribute; ±inf if open."""
+        intervals: dict[str, tuple[float, float]] = {}
+        for condition in self.conditions:
+            if condition.op == "=":
+                continue
+            low, high = intervals.get(condition.attr, (-math.inf, math.inf))
+            if condition.op == ">":
+                low = max(low, float(condition.value))
+            else:
+                high = min(high, float(condition.value))
+            intervals[condition.attr] = (low, high)
+        return intervals
+
+    def satisfied(self, values: Mapping[str, float | str]) -> bool:
+        """Whether a state's attribute values meet every condition."""
+        chosen = [_value(values, condition.attr) for condition in self.conditions]
+        return all(c.holds(v) for c, v in zip(self.conditions, chosen, strict=True))
+
+    def distance(self, values: Mapping[str, float | str]) -> float:
+        """0 inside the box, else the Euclidean distance to it in attribute units (inf if a
+        nominal condition is not met)."""
+        squared = 0.0
+        for attr, (low, high) in self.bounds().items():
+            value = float(_value(values, attr))
+            gap = low - value if value <= low else max(value - high, 0.0)
+            squared += gap * gap
+        for condition in self.conditions:
+            if condition.op == "=" and not condition.holds(_value(values, condition.attr)):
+                return math.inf
+        return math.sqrt(squared)
+
+    def describe(self, digits: int = 3) -> str:
+        """The conditions as in paper 1's Table 1, e.g. `COM_x > -0.035, COM_x <= -0.026`."""
+        parts = [
+            f"{c.attr} {c.op} {c.value}" if c.op == "=" else f"{c.attr} {c.op} {c.value:.{digits}f}"
+            for c in self.conditions
+        ]
+        return ", ".join(parts) if parts else "(always)"
+
+    def to_record(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "t_ms": self.t_ms,
+            "conditions": [{"attr": c.attr, "op": c.op, "value": c.value} for c in self.conditions],
+            "accuracy": self.accuracy,
+            "support": self.support,
+            "successes": self.successes,
+            "measure": self.measure,
+        }
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, Any]) -> Guidepost:
+        missing = [key for key in RECORD_KEYS if key not in record]
+        if missing:
+            raise ValueError(f"guidepost record lacks {missing}: {dict(record)}")
+        conditions = tuple(
+            Condition(str(c["attr"]), str(c["op"]),
+                      str(c["value"]) if c["op"] == "=" else float(c["value"]))
+            for c in record["conditions"]
+        )
+        return cls(str(record["name"]), int(record["t_ms"]), conditions,
+                   float(record["accuracy"]), int(record["support"]),
+                   int(record["successes"]), str(record.get("measure", "raw")))
+
+
+RECORD_KEYS = ("name", "t_ms", "conditions", "accuracy", "support", "successes")
+
+
+def _value(values: Mapping[str, float | str], attr: str) -> float | str:
+    if attr not in values:
+        raise ValueError(f"no value for attribute '{attr}' (have {sorted(values)})")
+    return values[attr]
+
+
+def merge_conditions(conditions: Sequence[Condition]) -> tuple[Condition, ...]:
+    """Conditions on one attribute merged into the tightest interval, `>` before `<=`;
+    attributes keep the order in which the path first tests them."""
+    merged: dict[str, dict[str, Any]] = {}
+    for condition in conditions:
+        slot = merged.setdefault(condition.attr, {})
+        if condition.op == "=":
+            slot["="] = condition.value
+        elif condition.op == ">":
+            slot[">"] = max(slot.get(">", -math.inf), float(condition.value))
+        else:
+            slot["<="] = min(slot.get("<=", math.inf), float(condition.value))
+    return tuple(
+        Condition(attr, op, slot[op])
+        for attr, slot in merged.items()
+        for op in ("=", ">", "<=")
+        if op in slot
+    )
+
+
+def path_score(successes: float, support: float, measure: str, confidence: float = 0.25) -> float:
+    """A success leaf's accuracy under `measure`."""
+    if support <= 0:
+        return 0.0
+    if measure == "raw":
+        return successes / support
+    if measure == "laplace":
+        return (successes + 1) / (support + 2)
+    if measure == "pessimistic":
+        errors = support - successes
+        return 1 - (errors + added_errors(support, errors, as_java_float(confidence))) / support
+    raise ValueError(f"accuracy measure {measure!r} is not one of {MEASURES}")
+
+
+@dataclass(frozen=True)
+class SuccessPath:
+    """A candidate guidepost: a success leaf, its merged conditions and its score."""
+
+    leaf: Leaf
+    conditions: tuple[Condition, ...]
+    successes: float
+    support: float
+    score: float
+
+
+def success_paths(tree: LearnedTree, options: GuidepostOptions) -> list[SuccessPath]:
+    """The tree's leaves that predict the success class and hold `min_support` cases."""
+    if options.success_class not in tree.classes:
+        raise ValueError(
+            f"success class {options.success_class!r} is not a class of the tree "
+            f"(classes: {list(tree.classes)})"
+        )
+    column = list(tree.classes).index(options.success_class)
+    paths = []
+    for leaf in tree.leaves():
+        if leaf.label != options.success_class or leaf.support < options.min_support:
+            continue
+        successes = float(leaf.class_counts[column])
+        score = path_score(successes, leaf.support, options.accuracy, options.confidence_factor)
+        paths.append(SuccessPath(leaf, merge_conditions(leaf.conditions), successes,
+                                 leaf.support, score))
+    return paths
+
+
+def best_path(paths: Sequence[SuccessPath]) -> SuccessPath:
+    """Highest score; on a tie the larger support, then the leftmost leaf."""
+    best = paths[0]
+    for path in paths[1:]:
+        if path.score > best.score + SCORE_TIE or (
+            abs(path.score - best.score) <= SCORE_TIE and path.support > best.support
+        ):
+            best = path
+    return best
+
+
+def extract_guideposts(
+    trees: Sequence[Any],
+    t_ms: Sequence[int],
+    options: GuidepostOptions | None = None,
+    slices_X: Sequence[Any] | None = None,
+    y: Any = None,
+    feature_names: Sequence[str] | None = None,
+) -> list[Guidepost]:
+    """One guidepost per tree (one tree per time slice), named GP_1.. in slice order.
+
+    `selection="joint"` needs the slices' training matrices `slices_X` (rows are the same
+    motions in the same order in every slice) and their labels `y`.
+    """
+    options = options or GuidepostOptions()
+    learned = [as_learned_tree(tree) for tree in trees]
+    times = [int(t) for t in t_ms]
+    if len(times) != len(learned):
+        raise ValueError(f"{len(times)} slice times for {len(learned)} trees")
+    if any(later <= earlier for earlier, later in zip(times, times[1:], strict=False)):
+        raise ValueError(f"slice times must increase: {times}")
+    candidates = []
+    for tree, t in zip(learned, times, strict=True):
+        paths = success_paths(tree, options)
+        if not paths:
+            raise ValueError(
+                f"the tree at t_ms={t} has no {options.success_class!r} leaf with at least "
+                f"{options.min_support} cases"
+            )
+        candidates.append(paths)
+    if options.selection == "joint":
+        if slices_X is None or y is None:
+            raise ValueError("selection 'joint' needs slices_X and y (the training slices)")
+        chosen = joint_choice(candidates, slices_X, y, feature_names, options.success_class)
+    else:
+        chosen = [best_path(paths) for paths in candidates]
+    return [_guidepost(f"GP_{i + 1}", t, path, options.accuracy)
+            for i, (t, path) in enumerate(zip(times, chosen, strict=True))]
+
+
+def _guidepost(name: str, t_ms: int, path: SuccessPath, measure: str) -> Guidepost:
+    return Guidepost(name, t_ms, path.conditions, path.score, int(round(path.support)),
+                     int(round(path.successes)), measure)
+
+
+def success_mask(y: Any, success_class: Any, n_rows: int) -> np.ndarray:
+    """Which training motions succeeded."""
+    labels = y.to_list() if isinstance(y, pl.Series) else np.asarray(y).tolist()
+    if len(labels) != n_rows:
+        raise ValueError(f"y has {len(labels)} labels for {n_rows} motions")
+    return np.array([label == success_class for label in labels], dtype=bool)
+
+
+def conditions_mask(
+    conditions: Sequence[Condition], data: Any, feature_names: Sequence[str] | None
+) -> np.ndarray:
+    """Which rows of a slice satisfy all `conditions`."""
+    needed = sorted({condition.attr for condition in conditions})
+    columns = columns_by_name(data, feature_names, needed)
+    mask = np.ones(_row_count(data), dtype=bool)
+    for condition in conditions:
+        mask &= condition.mask(columns[condition.attr])
+    return mask
+
+
+def _row_count(data: Any) -> int:
+    return data.height if isinstance(data, pl.DataFrame) else len(data)
+
+
+def _check_slices(slices_X: Sequence[Any], n_slices: int) -> int:
+    if len(slices_X) != n_slices:
+        raise ValueError(f"{len(slices_X)} slice matrices for {n_slices} slices")
+    counts = {_row_count(data) for data in slices_X}
+    if len(counts) != 1:
+        raise ValueError(f"slices hold different numbers of motions: {sorted(counts)}")
+    return counts.pop()
+
+
+def joint_choice(
+    candidates: Sequence[Sequence[SuccessPath]],
+    slices_X: Sequence[Any],
+    y: Any,
+    feature_names: Sequence[str] | None,
+    success_class: Any,
+) -> list[SuccessPath]:
+    """One success leaf per slice so that the most successful motions pass through them all;
+    ties go to the larger summed score, then the larger summed support.
+
+    A motion passes through exactly one leaf per tree, so only leaf combinations that some
+    successful motion actually follows can count; with none, this is the per-tree best.
+    """
+    n_rows = _check_slices(slices_X, len(candidates))
+    succeeded = success_mask(y, success_class, n_rows)
+    leaf_of = np.full((n_rows, len(candidates)), -1, dtype=np.intp)
+    for s, (paths, data) in enumerate(zip(candidates, slices_X, strict=True)):
+        for index, path in enumerate(paths):
+            leaf_of[conditions_mask(path.conditions, data, feature_names), s] = index
+    complete = leaf_of[succeeded & np.all(leaf_of >= 0, axis=1)]
+    if complete.shape[0] == 0:
+        return [best_path(paths) for paths in candidates]
+    combos, counts = np.unique(complete, axis=0, return_counts=True)
+    best_key, best_combo = None, None
+    for combo, count in zip(combos, counts, strict=True):
+        chosen = [candidates[s][index] for s, index in enumerate(combo)]
+        key = (int(count), round(sum(p.score for p in chosen), 12), sum(p.support for p in chosen))
+        if best_key is None or key > best_key:
+            best_key, best_combo = key, chosen
+    return list(best_combo)
+
+
+def guidepost_consistency(
+    guideposts: Sequence[Guidepost],
+    slices_X: Sequence[Any],
+    y: Any,
+    feature_names: Sequence[str] | None = None,
+    success_class: Any = "success",
+) -> int:
+    """How many successful training motions satisfy every guidepost at its slice."""
+    n_rows = _check_slices(slices_X, len(guideposts))
+    passing = success_mask(y, success_class, n_rows)
+    for guidepost, data in zip(guideposts, slices_X, strict=True):
+        passing &= conditions_mask(guidepost.conditions, data, feature_names)
+    return int(np.count_nonzero(passing))
+
+
+def guideposts_to_records(guideposts: Sequence[Guidepost]) -> list[dict[str, Any]]:
+    """JSON-ready records, one per guidepost."""
+    return [guidepost.to_record() for guidepost in guideposts]
+
+
+def guideposts_from_records(records: Sequence[Mapping[str, Any]]) -> list[Guidepost]:
+    return [Guidepost.from_record(record) for record in records]
+
+
+GUIDEPOST_SCHEMA = {
+    "name": pl.String,
+    "t_ms": pl.Int64,
+    "position": pl.Int64,
+    "attr": pl.String,
+    "op": pl.String,
+    "value": pl.Float64,
+    "category": pl.String,
+    "accuracy": pl.Float64,
+    "support": pl.Int64,
+    "successes": pl.Int64,
+    "measure": pl.String,
+}
+
+
+def guideposts_to_frame(guideposts: Sequence[Guidepost]) -> pl.DataFrame:
+    """One row per condition (a guidepost without conditions gets one row with null attr)."""
+    rows = []
+    for guidepost in guideposts:
+        common = {"name": guidepost.name, "t_ms": guidepost.t_ms, "accuracy": guidepost.accuracy,
+                  "support": guidepost.support, "successes": guidepost.successes,
+                  "measure": guidepost.measure}
+        if not guidepost.conditions:
+            rows.append({**common, "position": None, "attr": None, "op": None,
+                         "value": None, "category": None})
+        for position, c in enumerate(guidepost.conditions):
+            nominal = c.op == "="
+            rows.append({**common, "position": position, "attr": c.attr, "op": c.op,
+                         "value": None if nominal else float(c.value),
+                         "category": str(c.value) if nominal else None})
+    return pl.DataFrame(rows, schema=GUIDEPOST_SCHEMA)
+
+
+def guideposts_from_frame(frame: pl.DataFrame) -> list[Guidepost]:
+    missing = [name for name in GUIDEPOST_SCHEMA if name not in frame.columns]
+    if missing:
+        raise ValueError(f"guidepost frame lacks the columns {missing}")
+    records: dict[str, dict[str, Any]] = {}
+    for row in frame.sort(["t_ms", "position"], nulls_last=True).to_dicts():
+        record = records.setdefault(row["name"], {**row, "conditions": []})
+        if row["attr"] is not None:
+            value = row["category"] if row["op"] == "=" else row["value"]
+            record["conditions"].append({"attr": row["attr"], "op": row["op"], "value": value})
+    return guideposts_from_records(list(records.values()))
