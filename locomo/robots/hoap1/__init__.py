@@ -1,0 +1,25 @@
+"""Fujitsu HOAP-1 (paper 1): spec from conf/robot/hoap1.yaml and its named postures."""
+
+from __future__ import annotations
+
+from locomo.robots.postures import Postures, RobotModel, SeatedParams
+from locomo.robots.spec import RobotSpec, load_robot_spec
+
+NAME = "hoap1"
+
+# Upright, straight legs, arms hanging: the posture whose COM paper 1 reports as GP_F.
+# Seated: the ankles about one thigh length (97 mm) ahead of the hip axis, so that on the
+# 120 mm training chair the shanks are close to vertical and the thighs level on the seat.
+POSTURES = Postures(
+    standing_deg={},
+    seated=SeatedParams(ankle_ahead_of_hip_m=0.09),
+    lying_deg={},
+)
+
+
+def default_config() -> RobotSpec:
+    return load_robot_spec(NAME)
+
+
+def build() -> RobotModel:
+    return RobotModel(default_config(), POSTURES)

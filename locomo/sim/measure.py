@@ -1,0 +1,169 @@
+"""Reads the simulated robot once per control tick and turns it into StabilityValues.
+
+Cost matters (it runs every tick): one batched link-state query, the base pose and velocity,
+one contact query, then a little numpy on cached masses and offsets. Finite differences (COM
+acceleration for the ZMP, IMU acceleration) keep the last two ticks in `history`, which is
+part of a saved world state.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as p
+
+from locomo.robots.kinematics import quaternion_to_matrix
+from locomo.robots.postures import pelvis_links
+from locomo.robots.spec import RobotSpec
+from locomo.sim.stability import PARTS, StabilityValues, convex_hull
+
+FOOT, PELVIS, OTHER = (0, 1), 4, 5  # indices into PARTS
+MIN_HEADING = 0.4  # sum of two unit axes' horizontal parts: below this the feet are too steep
+
+
+@dataclass
+class History:
+    """Last two world COMs and the last IMU velocity (None until a tick has filled them)."""
+
+    com: list[tuple[float, float, float]]
+    imu_velocity: np.ndarray | None = None
+
+    def copy(self) -> History:
+        return History(list(self.com), self.imu_velocity)
+
+
+class Meter:
+    """Computes the stability values of one robot body in one pybullet client."""
+
+    def __init__(self, client: int, body: int, spec: RobotSpec, link_ids: dict[str, int],
+                 gravity_mps2: float, dt_s: float):
+        self._client, self._body = client, body
+        self._g, self._dt = gravity_mps2, dt_s
+        names = [n for n in link_ids if n != spec.trunk_link]
+        self._link_ids = [link_ids[n] for n in names]
+        self._masses = np.array([spec.link(spec.trunk_link).mass_kg]
+                                + [spec.link(n).mass_kg for n in names])
+        self._total_mass = float(self._masses.sum())
+        feet = [spec.foot("l_foot"), spec.foot("r_foot")]
+        self._foot_rows = [names.index(f.link) for f in feet]
+        self._sole = [(f.sole_xyz_m[0], f.sole_xyz_m[1], f.sole_xyz_m[2] - f.sole_size_m[2] / 2)
+                      for f in feet]
+        trunk_com = np.array(spec.link(spec.trunk_link).com_xyz_m)
+        self._imu_offset = np.asarray(spec.imu_xyz_m) - trunk_com  # from the base COM
+        self._part = self._part_table(spec, link_ids)
+        self.floor_id = -1
+        self.chair_id = -1
+        self.history = History([])
+        self.foot_points: list[tuple[float, float, float]] = []
+        self.feet_origin = (0.0, 0.0, 0.0)
+        self.feet_yaw = 0.0
+
+    def measure(self, t_s: float) -> StabilityValues:
+        """Stability values of the current physics state (advances the finite differences)."""
+        cid, body = self._client, self._body
+        states = p.getLinkStates(body, self._link_ids, computeForwardKinematics=1,
+                                 physicsClientId=cid)
+        base_pos, base_orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        lin_vel, ang_vel = p.getBaseVelocity(body, physicsClientId=cid)
+        total = self._total_mass
+        mx, my, mz = (self._masses @ np.array([base_pos, *(s[0] for s in states)])).tolist()
+        com = (mx / total, my / total, mz / total)
+        rot = quaternion_to_matrix(base_orn)
+        (ox, oy, oz), yaw = self._feet_frame(states, rot)
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy, com_z = com[0] - ox, com[1] - oy, com[2] - oz
+        com_x, com_y = c * dx + s * dy, -s * dx + c * dy
+        ax, ay = self._com_acceleration(com)
+        zmp_x = com_x - com_z / self._g * (c * ax + s * ay)
+        zmp_y = com_y - com_z / self._g * (-s * ax + c * ay)
+        pitch = math.atan2(-rot[2, 0], math.hypot(rot[2, 1], rot[2, 2]))
+        roll = math.atan2(rot[2, 1], rot[2, 2])
+        acc_imu, gyro = self._imu(rot, lin_vel, ang_vel)
+        return StabilityValues(t_s, *com, com_x, com_y, com_z, zmp_x, zmp_y, float(pitch),
+                               float(roll), *acc_imu, *gyro, ox, oy, oz, yaw, *self._contacts())
+
+    def support_polygon(self) -> list[tuple[float, float]]:
+        """Convex hull (feet frame, x/y) of the last tick's foot-floor contact points."""
+        c, s = math.cos(self.feet_yaw), math.sin(self.feet_yaw)
+        ox, oy = self.feet_origin[0], self.feet_origin[1]
+        return convex_hull([(c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy))
+                            for x, y, _ in self.foot_points])
+
+    def _feet_frame(self, states: list, trunk: np.ndarray
+                    ) -> tuple[tuple[float, float, float], float]:
+        """Feet-frame origin (world) and heading. The heading falls back to the trunk's x axis,
+        then its z axis (where the head points), while the feet are too steep to define it,
+        e.g. lying on the floor."""
+        soles, hx, hy, ax, ay = [], 0.0, 0.0, 0.0, 0.0
+        for row, (sx, sy, sz) in zip(self._foot_rows, self._sole, strict=True):
+            pos, (x, y, z, w) = states[row][4], states[row][5]
+            ax, ay = ax + pos[0] / 2, ay + pos[1] / 2
+            # First column and last row of the foot's rotation matrix.
+            hx, hy = hx + 1 - 2 * (y * y + z * z), hy + 2 * (x * y + z * w)
+            soles.append(pos[2] + 2 * (x * z - y * w) * sx + 2 * (y * z + x * w) * sy
+                         + (1 - 2 * (x * x + y * y)) * sz)
+        for fallback in (trunk[:2, 0], trunk[:2, 2]):
+            if math.hypot(hx, hy) >= MIN_HEADING:
+                break
+            hx, hy = 2 * fallback
+        self.feet_yaw = math.atan2(hy, hx)
+        self.feet_origin = (ax, ay, min(soles))
+        return self.feet_origin, self.feet_yaw
+
+    def _com_acceleration(self, com: tuple[float, float, float]) -> tuple[float, float]:
+        """Horizontal world COM acceleration by second differences over control ticks."""
+        hist = self.history.com
+        acc = (0.0, 0.0)
+        if len(hist) == 2:
+            (x0, y0, _), (x1, y1, _) = hist
+            acc = ((com[0] - 2 * x1 + x0) / self._dt**2, (com[1] - 2 * y1 + y0) / self._dt**2)
+        self.history.com = [*hist[-1:], com]
+        return acc
+
+    def _imu(self, rot: np.ndarray, lin_vel: tuple[float, float, float],
+             ang_vel: tuple[float, float, float]) -> tuple[list[float], list[float]]:
+        """Specific force and angular velocity in the trunk frame at the IMU point."""
+        (rx, ry, rz), (wx, wy, wz) = rot @ self._imu_offset, ang_vel
+        velocity = np.array([lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
+                             lin_vel[2] + wx * ry - wy * rx])
+        previous = self.history.imu_velocity
+        acc = np.zeros(3) if previous is None else (velocity - previous) / self._dt
+        self.history.imu_velocity = velocity
+        acc[2] += self._g
+        return (acc @ rot).tolist(), (np.asarray(ang_vel) @ rot).tolist()
+
+    def _contacts(self) -> tuple[bool | float, ...]:
+        """The contact fields of StabilityValues, in their order: contact_<part>,
+        force_<part>_n, floor_<part>, pelvis_on_chair, force_pelvis_chair_n, force_floor_n,
+        force_chair_n. Also keeps the foot-floor contact points for the support polygon."""
+        force = [0.0] * len(PARTS)
+        on_floor = [False] * len(PARTS)
+        floor_force = chair_force = pelvis_chair_force = 0.0
+        self.foot_points = []
+        for contact in p.getContactPoints(bodyA=self._body, physicsClientId=self._client):
+            normal = contact[9]
+            if normal <= 0.0:
+                continue
+            part = self._part.get(contact[3], OTHER)
+            force[part] += normal
+            if contact[2] == self.floor_id:
+                on_floor[part] = True
+                floor_force += normal
+                if part in FOOT:
+                    self.foot_points.append(contact[6])
+            elif contact[2] == self.chair_id:
+                chair_force += normal
+                if part == PELVIS:
+                    pelvis_chair_force += normal
+        return (*(f > 0.0 for f in force), *force, *on_floor, pelvis_chair_force > 0.0,
+                pelvis_chair_force, floor_force, chair_force)
+
+    @staticmethod
+    def _part_table(spec: RobotSpec, link_ids: dict[str, int]) -> dict[int, int]:
+        """pybullet link index -> index into PARTS."""
+        table = {link_ids[name]: PELVIS for name in pelvis_links(spec)}
+        for contact in [*spec.feet, *spec.hands]:
+            table[link_ids[contact.link]] = PARTS.index(contact.part)
+        return table

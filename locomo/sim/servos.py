@@ -1,0 +1,50 @@
+"""Position servos on pybullet joints, with each servo's torque and velocity limits.
+
+pybullet's POSITION_CONTROL motor is a velocity constraint solved together with the contacts:
+it drives the joint velocity to ``positionGain * error / dt + (1 - velocityGain) * velocity``,
+clamped to ``maxVelocity``, using at most ``force``. With positionGain = kp_per_s * dt that is
+the spec's servo model (velocity = kp_per_s * error, saturating at the servo's speed and
+torque). Being implicit it stays stable for stiff servos at the 1 ms step, and needs no Python
+work per physics step (a hand-written PD torque loop would: one call per substep).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+
+from locomo.robots.spec import RobotSpec
+
+
+class ServoBank:
+    """The robot's servos in spec joint order."""
+
+    def __init__(self, client: int, body: int, joint_ids: list[int], spec: RobotSpec,
+                 time_step_s: float):
+        self._client, self._body, self._ids = client, body, joint_ids
+        servos = [j.servo for j in spec.joints]
+        self.lower = np.radians([j.lower_deg for j in spec.joints])
+        self.upper = np.radians([j.upper_deg for j in spec.joints])
+        self.max_torque = [s.max_torque_nm for s in servos]
+        self._kp = [s.kp_per_s * time_step_s for s in servos]
+        self._kd = [s.kd for s in servos]
+        self.max_velocity = [s.max_velocity_rad_s for s in servos]
+        self.targets = np.zeros(len(joint_ids))
+
+    def configure(self) -> None:
+        """Set each motor's velocity limit and current target. pybullet keeps the limit across
+        later array commands (which cannot carry it) and state restores, so this runs once per
+        placement."""
+        for i, joint in enumerate(self._ids):
+            p.setJointMotorControl2(
+                self._body, joint, p.POSITION_CONTROL, targetPosition=float(self.targets[i]),
+                force=self.max_torque[i], positionGain=self._kp[i], velocityGain=self._kd[i],
+                maxVelocity=self.max_velocity[i], physicsClientId=self._client)
+
+    def command(self, targets: np.ndarray) -> None:
+        """New position targets (rad, spec order), clipped to the joint limits."""
+        self.targets = np.clip(np.asarray(targets, dtype=float), self.lower, self.upper)
+        p.setJointMotorControlArray(
+            self._body, self._ids, p.POSITION_CONTROL, targetPositions=self.targets.tolist(),
+            forces=self.max_torque, positionGains=self._kp, velocityGains=self._kd,
+            physicsClientId=self._client)

@@ -1,0 +1,113 @@
+"""Motion stability values of one control tick, and the support-polygon check.
+
+Feet frame (where COM_x/COM_z and the ZMP live), gravity aligned:
+- z is up (against gravity); x is the feet's heading: the mean of the two foot x axes projected
+  on the horizontal plane; y = z cross x (left);
+- origin: horizontally, the midpoint of the two ankle axes (foot link origins); vertically, the
+  centre of the lower sole. So COM_x is "forward of the ankle axis" and COM_z "above the sole".
+
+ZMP follows paper 2's Eq. 5: zmp = com - com_z / g * com_acc (x and y), with the COM
+acceleration from second differences of the world COM over control ticks, expressed in the feet
+frame. Body gradient (paper 1 Fig. 10): trunk pitch (forward lean > 0) and roll (lean to the
+left > 0) relative to gravity. The IMU sits on the trunk and reports in the trunk frame: specific
+force (reads +g upward at rest) and angular velocity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+
+PARTS = ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other")
+
+
+@dataclass(slots=True)
+class StabilityValues:
+    """All values of one control tick (SI units; `contact_*`/`floor_*` are booleans)."""
+
+    t_s: float
+    com_world_x_m: float
+    com_world_y_m: float
+    com_world_z_m: float
+    com_x_m: float
+    com_y_m: float
+    com_z_m: float
+    zmp_x_m: float
+    zmp_y_m: float
+    body_pitch_rad: float
+    body_roll_rad: float
+    acc_x_mps2: float
+    acc_y_mps2: float
+    acc_z_mps2: float
+    gyro_x_rad_s: float
+    gyro_y_rad_s: float
+    gyro_z_rad_s: float
+    feet_x_m: float  # feet-frame origin in the world ...
+    feet_y_m: float
+    feet_z_m: float
+    feet_yaw_rad: float  # ... and its heading
+    contact_l_foot: bool  # the part touches anything (floor or chair)
+    contact_r_foot: bool
+    contact_l_hand: bool
+    contact_r_hand: bool
+    contact_pelvis: bool
+    contact_other: bool
+    force_l_foot_n: float  # summed normal force on the part
+    force_r_foot_n: float
+    force_l_hand_n: float
+    force_r_hand_n: float
+    force_pelvis_n: float
+    force_other_n: float
+    floor_l_foot: bool  # the part touches the floor
+    floor_r_foot: bool
+    floor_l_hand: bool
+    floor_r_hand: bool
+    floor_pelvis: bool
+    floor_other: bool
+    pelvis_on_chair: bool
+    force_pelvis_chair_n: float
+    force_floor_n: float  # all robot-floor normal force
+    force_chair_n: float  # all robot-chair normal force
+
+    def as_dict(self) -> dict[str, float | bool]:
+        return {name: getattr(self, name) for name in FIELDS}
+
+
+FIELDS: tuple[str, ...] = tuple(f.name for f in fields(StabilityValues))
+
+
+def convex_hull(points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Counter-clockwise hull of 2-D points (Andrew's monotone chain); fewer than 3 distinct
+    points come back as they are (a point or a segment)."""
+    pts = sorted(set(points))
+    if len(pts) < 3:
+        return pts
+
+    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        chain: list[tuple[float, float]] = []
+        for pt in seq:
+            while len(chain) >= 2 and _cross(chain[-2], chain[-1], pt) <= 0:
+                chain.pop()
+            chain.append(pt)
+        return chain
+
+    lower, upper = half(pts), half(pts[::-1])
+    return lower[:-1] + upper[:-1]
+
+
+def inside_polygon(point: tuple[float, float], hull: Sequence[tuple[float, float]],
+                   margin_m: float = 0.0) -> bool:
+    """Whether `point` lies in the counter-clockwise convex `hull`, at least `margin_m` inside
+    every edge (a negative margin tolerates points that far outside)."""
+    if len(hull) < 3:
+        return False
+    for a, b in zip(hull, [*hull[1:], hull[0]], strict=True):
+        edge = math.dist(a, b)
+        if _cross(a, b, point) / edge < margin_m:
+            return False
+    return True
+
+
+def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])

@@ -1,0 +1,287 @@
+"""A pybullet world: one robot on a (sloped) floor, optionally a chair, servos, stability values.
+
+    world = World(robot_spec, env_config, seed=0)
+    values = world.reset("seated")          # placed, settled under its servos, t = 0
+    world.set_joint_targets(q)              # rad, spec joint order (or {name: rad})
+    values = world.step()                   # one control tick = n physics steps
+
+Each World owns its own DIRECT-mode client, so several can live in one process. Runs are
+deterministic: the same config, seed and commands give bit-identical results, whatever the
+world did before a `reset` (postures are settled once, snapshotted, and restored from then on).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pybullet as p
+
+from locomo.robots import postures as named
+from locomo.robots.kinematics import Kinematics, matrix_to_quaternion, pose, quaternion_to_matrix
+from locomo.robots.postures import Placement, Postures
+from locomo.robots.registry import postures_for
+from locomo.robots.spec import RobotSpec
+from locomo.robots.urdf import urdf_path
+from locomo.sim.config import EnvConfig
+from locomo.sim.measure import History, Meter
+from locomo.sim.scene import build_scene, floor_transform
+from locomo.sim.servos import ServoBank
+from locomo.sim.stability import StabilityValues
+
+POSTURE_NAMES = ("seated", "standing", "prone", "supine")
+FAR_AWAY_M = 1000.0
+
+
+@dataclass(frozen=True)
+class Camera:
+    """Orbit camera for `World.render`: target (world; None = the robot's COM), distance, yaw
+    (0 = from the robot's right side, 90 = from its front, 180 = from its left) and pitch
+    (negative = looking down)."""
+
+    target: tuple[float, float, float] | None = None
+    distance_m: float = 0.9
+    yaw_deg: float = 60.0
+    pitch_deg: float = -15.0
+    fov_deg: float = 40.0
+
+
+@dataclass
+class _Saved:
+    bullet_state: int
+    targets: np.ndarray
+    history: History
+    t_s: float
+    values: StabilityValues
+
+
+class World:
+    """One robot in one pybullet world built from an EnvConfig (see the module docstring)."""
+
+    def __init__(self, robot: RobotSpec, env: EnvConfig, seed: int = 0,
+                 postures: Postures | None = None):
+        robot.validate()
+        env.validate()
+        self.robot, self.env, self.seed = robot, env, seed
+        self.postures = postures or postures_for(robot.name)
+        self.kinematics = Kinematics(robot)
+        self.time_step_s = env.physics.time_step_s
+        self.substeps = _substeps(robot.control_dt_s, self.time_step_s)
+        self.control_dt_s = self.substeps * self.time_step_s
+        self.client_id = p.connect(p.DIRECT)
+        self._configure_physics()
+        self._seated_ref = None
+        self.chair_front_edge_x_m = None
+        if env.chair.present:
+            self._seated_ref = named.seated(
+                self.kinematics, self.postures.seated, env.chair_height_mm / 1000,
+                env.chair.front_edge_ahead_of_hip_mm / 1000)
+            self.chair_front_edge_x_m = self._seated_ref.front_edge_x_m
+        self.scene = build_scene(self.client_id, env, self.chair_front_edge_x_m)
+        self.body = p.loadURDF(str(urdf_path(robot)), flags=p.URDF_USE_INERTIA_FROM_FILE,
+                               physicsClientId=self.client_id)
+        self._joint_ids, self._link_ids = self._index_body()
+        for link in self._link_ids.values():
+            p.changeDynamics(self.body, link, lateralFriction=1.0, restitution=0.0,
+                             physicsClientId=self.client_id)
+        self.servos = ServoBank(self.client_id, self.body, self._joint_ids, robot, self.time_step_s)
+        self.meter = Meter(self.client_id, self.body, robot, self._link_ids,
+                           env.physics.gravity_mps2, self.control_dt_s)
+        self.meter.floor_id = self.scene.floor_id
+        self.meter.chair_id = -1 if self.scene.chair_id is None else self.scene.chair_id
+        self._base_com = np.array(robot.link(robot.trunk_link).com_xyz_m)
+        self._postures: dict[tuple[str, int], int] = {}
+        self._saved: dict[int, _Saved] = {}
+        self.t_s = 0.0
+        self.last: StabilityValues | None = None
+        # Every placement starts from this untouched state (velocities, motors, contacts), so
+        # nothing from earlier runs leaks into a new posture's settling.
+        self._pristine = p.saveState(physicsClientId=self.client_id)
+
+    # ------------------------------------------------------------------ control
+    def reset(self, posture: str, seed: int | None = None) -> StabilityValues:
+        """Place the robot in a named posture, let it settle under its servos, start at t = 0.
+        `seed` (default: the world's) seeds `env.init_noise_deg`."""
+        if posture not in POSTURE_NAMES:
+            raise ValueError(f"unknown posture {posture!r}; known: {', '.join(POSTURE_NAMES)}")
+        key = (posture, self.seed if seed is None else seed)
+        if key not in self._postures:
+            self._place(self._placement(posture), key[1])
+            settle_ticks = round(self.env.physics.settle_s / self.control_dt_s)
+            for _ in range(settle_ticks):
+                self.step()
+            self.last = replace(self.last, t_s=0.0) if settle_ticks else self.meter.measure(0.0)
+            self.t_s = 0.0
+            self._postures[key] = self.save_state()
+        self.restore_state(self._postures[key])
+        assert self.last is not None
+        return self.last
+
+    def set_joint_targets(self, q: np.ndarray | dict[str, float]) -> None:
+        """Servo targets, rad: an array in spec joint order, or {joint name: angle} (joints not
+        named keep their current target)."""
+        if isinstance(q, dict):
+            targets = self.servos.targets.copy()
+            for name, angle in q.items():
+                targets[self.kinematics.joint_names.index(name)] = angle
+            q = targets
+        self.servos.command(q)
+
+    def step(self) -> StabilityValues:
+        """Advance one control tick and return its stability values."""
+        for _ in range(self.substeps):
+            p.stepSimulation(physicsClientId=self.client_id)
+        self.t_s += self.control_dt_s
+        self.last = self.meter.measure(self.t_s)
+        return self.last
+
+    # ------------------------------------------------------------------ state
+    def save_state(self) -> int:
+        """Snapshot everything (physics, servo targets, finite-difference history, time). The
+        world continues from the restored snapshot, so going on now and restoring later give
+        the same results."""
+        state = p.saveState(physicsClientId=self.client_id)
+        assert self.last is not None
+        self._saved[state] = _Saved(state, self.servos.targets.copy(), self.meter.history.copy(),
+                                    self.t_s, self.last)
+        self.restore_state(state)
+        return state
+
+    def restore_state(self, state_id: int) -> None:
+        saved = self._saved.get(state_id)
+        if saved is None:
+            raise KeyError(f"no saved world state {state_id}")
+        self._clear_contacts()
+        p.restoreState(stateId=saved.bullet_state, physicsClientId=self.client_id)
+        self.servos.command(saved.targets)
+        self.meter.history = saved.history.copy()
+        self.t_s, self.last = saved.t_s, saved.values
+
+    def discard_state(self, state_id: int) -> None:
+        """Free a snapshot from `save_state` (posture snapshots are kept by the world)."""
+        if state_id in self._postures.values():
+            return
+        if self._saved.pop(state_id, None) is not None:
+            p.removeState(state_id, physicsClientId=self.client_id)
+
+    # ------------------------------------------------------------------ readings
+    def joint_positions(self) -> np.ndarray:
+        return np.array([s[0] for s in self._joint_states()])
+
+    def joint_velocities(self) -> np.ndarray:
+        return np.array([s[1] for s in self._joint_states()])
+
+    def joint_torques(self) -> np.ndarray:
+        """Torque each servo applied in the last physics step (N m)."""
+        return np.array([s[3] for s in self._joint_states()])
+
+    def base_pose(self) -> np.ndarray:
+        """Trunk link frame in the world (4x4)."""
+        pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client_id)
+        rot = quaternion_to_matrix(orn)
+        return pose(np.asarray(pos) - rot @ self._base_com, rot)
+
+    def link_frames(self) -> np.ndarray:
+        """All link frames in the world, spec link order, shape (n_links, 4, 4)."""
+        return self.kinematics.link_frames(self.joint_positions(), self.base_pose())
+
+    def support_polygon(self) -> list[tuple[float, float]]:
+        """Convex hull of the last tick's foot-floor contacts in the feet frame (x, y)."""
+        return self.meter.support_polygon()
+
+    def render(self, width: int = 320, height: int = 240, camera: Camera | None = None
+               ) -> np.ndarray:
+        """RGB image (height, width, 3) uint8 from pybullet's TinyRenderer."""
+        camera = camera or Camera()
+        target = camera.target
+        if target is None:
+            assert self.last is not None
+            target = (self.last.com_world_x_m, self.last.com_world_y_m, self.last.com_world_z_m)
+        view = p.computeViewMatrixFromYawPitchRoll(
+            list(target), camera.distance_m, camera.yaw_deg, camera.pitch_deg, 0.0, 2,
+            physicsClientId=self.client_id)
+        proj = p.computeProjectionMatrixFOV(camera.fov_deg, width / height, 0.01, 10.0,
+                                            physicsClientId=self.client_id)
+        image = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER,
+                                 physicsClientId=self.client_id)[2]
+        return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+
+    def close(self) -> None:
+        if self.client_id >= 0:
+            p.disconnect(physicsClientId=self.client_id)
+            self.client_id = -1
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ internals
+    def _configure_physics(self) -> None:
+        phys = self.env.physics
+        p.setPhysicsEngineParameter(fixedTimeStep=phys.time_step_s,
+                                    numSolverIterations=phys.solver_iterations,
+                                    deterministicOverlappingPairs=1,
+                                    physicsClientId=self.client_id)
+        p.setGravity(0.0, 0.0, -phys.gravity_mps2, physicsClientId=self.client_id)
+
+    def _index_body(self) -> tuple[list[int], dict[str, int]]:
+        joints, links = {}, {self.robot.trunk_link: -1}
+        for i in range(p.getNumJoints(self.body, physicsClientId=self.client_id)):
+            info = p.getJointInfo(self.body, i, physicsClientId=self.client_id)
+            joints[info[1].decode()] = i
+            links[info[12].decode()] = i
+        return [joints[name] for name in self.robot.joint_names], links
+
+    def _placement(self, posture: str) -> Placement:
+        slope = math.radians(self.env.slope_deg)
+        if posture == "seated":
+            if self._seated_ref is None:
+                raise ValueError(f"posture 'seated' needs a chair; env {self.env.name!r} has "
+                                 "chair.present = false")
+            return self._seated_ref
+        if posture == "standing":
+            return named.standing(self.kinematics, self.postures, slope)
+        return named.lying(self.kinematics, self.postures, face_down=posture == "prone",
+                           min_x_m=self.chair_front_edge_x_m)
+
+    def _place(self, placement: Placement, seed: int) -> None:
+        self._clear_contacts()
+        p.restoreState(stateId=self._pristine, physicsClientId=self.client_id)
+        q = placement.q.copy()
+        noise = math.radians(self.env.init_noise_deg)
+        if noise > 0:
+            q += np.random.default_rng(seed).uniform(-noise, noise, size=q.shape)
+        q = np.clip(q, self.servos.lower, self.servos.upper)
+        base = floor_transform(self.env.slope_deg) @ placement.base
+        rot = base[:3, :3]
+        p.resetBasePositionAndOrientation(self.body, (rot @ self._base_com + base[:3, 3]).tolist(),
+                                          matrix_to_quaternion(rot), physicsClientId=self.client_id)
+        p.resetBaseVelocity(self.body, [0.0] * 3, [0.0] * 3, physicsClientId=self.client_id)
+        for joint, angle in zip(self._joint_ids, q, strict=True):
+            p.resetJointState(self.body, joint, float(angle), 0.0, physicsClientId=self.client_id)
+        self.servos.targets = q
+        self.servos.configure()
+        self.meter.history = History([])
+        self.t_s = 0.0
+
+    def _clear_contacts(self) -> None:
+        """Drop every cached contact (and its warm-start impulses) left by earlier runs: lift
+        the robot clear of everything and run collision detection. pybullet's restoreState
+        does not reset these caches fully, so every restore and placement starts here."""
+        p.resetBasePositionAndOrientation(self.body, [0.0, 0.0, FAR_AWAY_M], [0, 0, 0, 1],
+                                          physicsClientId=self.client_id)
+        p.performCollisionDetection(physicsClientId=self.client_id)
+
+    def _joint_states(self) -> list:
+        return p.getJointStates(self.body, self._joint_ids, physicsClientId=self.client_id)
+
+
+def _substeps(control_dt_s: float, time_step_s: float) -> int:
+    n = round(control_dt_s / time_step_s)
+    if n < 1 or abs(n * time_step_s - control_dt_s) > 1e-9:
+        raise ValueError(f"robot control_dt_s={control_dt_s} is not a whole multiple of "
+                         f"env.physics.time_step_s={time_step_s}")
+    return n
