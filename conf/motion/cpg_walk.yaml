@@ -1,0 +1,45 @@
+# CPG omnidirectional walk for the DARwIn-OP (paper 2, Eq. 1-4; locomo.motions.cpg).
+# Starting point: the Robotis walking-engine defaults (shared/reference/robots.md). Foot offsets
+# are sole positions in the body frame relative to the straight-leg stance; see docs/motions.md.
+tick_ms: 8                       # control tick; one RK4 step of Eq. 1 per tick
+period_ms: 600                   # gait period (omega = 2 pi / period)
+dsp_ratio: 0.1                   # double-support fraction of the period (feet both down)
+# Peak foot lift. Robotis default 40 mm; in pybullet (locomo.sim servo model, flat floor) 40 mm
+# rocks the robot over sideways within ~4 s even in place, 20 mm walks 20 s in every direction.
+foot_height_mm: 20
+swing_rl_mm: 20                  # lateral body sway amplitude (Robotis swing right-left)
+swing_td_mm: 5                   # vertical body bob amplitude, twice per period (swing top-down)
+x_offset_mm: -10                 # feet behind the hip
+y_offset_mm: 5                   # extra stance width (each foot y_offset/2 outward)
+z_offset_mm: 20                  # feet raised: knees bent by this much leg shortening
+hip_pitch_offset_deg: 13         # trunk forward lean added as hip flexion after IK
+arm_swing_gain_deg_per_mm: 1.5   # shoulder-pitch swing amplitude per mm of stride amplitude
+# Eq. 3/4: commands are normalised to [-1, 1] of these maxima (x_max of Eq. 4 is 1).
+x_max_mm: 20                     # foot stride amplitude (each foot swings +-x_max)
+y_max_mm: 20                     # sideways step (foot lateral excursion)
+a_max_deg: 15                    # turn per step (foot yaw excursion)
+alpha: 0.25                      # Eq. 4 acceleration step per half cycle
+beta: 0.5                        # Eq. 4 decay factor per half cycle
+# Eq. 1 coupling: K_ij for the seven 1:1 oscillators (all-to-all); phi_ij = psi_j - psi_i.
+coupling_per_s: 2.0
+phase_offsets_deg:               # psi_i relative to the left leg (stride phase 0 = mid-swing)
+  l_leg: 0
+  r_leg: 180                     # legs in antiphase
+  sway: 90                       # body over the right foot while the left swings
+  l_lift: 90                     # lift peaks at mid-swing
+  r_lift: 270
+  l_arm: 0                       # left arm back when the left foot is forward
+  r_arm: 180
+bob_phase_offset_deg: -90        # bob (2 omega): body lowest in double support
+initial_phase_deg: -90           # start in double support before the left swing
+start_ramp_s: 0.6                # gait envelope ramp from the standing pose (and back on stop)
+stop_amplitude: 0.02             # stop(): envelope ramps down once amplitudes decay below this
+pose_deg:                        # non-leg joints (legs come from IK); arms slightly out, elbows bent
+  r_shoulder_pitch: 0
+  l_shoulder_pitch: 0
+  r_shoulder_roll: -10
+  l_shoulder_roll: 10
+  r_elbow: -30
+  l_elbow: -30
+  head_pan: 0
+  head_tilt: 0

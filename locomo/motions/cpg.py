@@ -1,0 +1,415 @@
+"""CPG omnidirectional walk for the DARwIn-OP (paper 2, Eq. 1-4).
+
+Rhythm: coupled phase oscillators (Eq. 1)
+    dtheta_i/dt = omega_i + sum_j K_ij sin(theta_j - theta_i - phi_ij)
+integrated with one classical Runge-Kutta (RK4) step per control tick (deterministic, explicit).
+Outputs: Eq. 2, q_i = A_i sin(theta_i) + q_i0, applied - as in the Robotis walking engine - to
+the foot trajectories in the body frame, which leg inverse kinematics turns into joint angles:
+
+  oscillator  omega  drives (each term is A sin(theta) + q0)
+  l_leg/r_leg  w     foot x = X sin, foot y = Y/2 sin +- |Y|/2, foot yaw = A/2 sin +- |A|/2
+  sway         w     lateral body sway: both feet y += swing_rl sin (body over the stance foot)
+  l_lift/r_lift w    foot lift = foot_height * smoothstep(max(0, (sin - c) / (1 - c))),
+                     c = sin(pi dsp / 2): Eq. 2 rectified at the floor (down for the DSP fraction)
+  l_arm/r_arm  w     shoulder pitch += arm_gain * X sin (arms swing against the legs)
+  bob          2w    vertical body bob: both feet z += swing_td sin + swing_td (Robotis z_swap)
+
+The seven 1:1 oscillators are coupled all-to-all with gain K and biases phi_ij = psi_j - psi_i
+(psi = configured phase offsets), so any perturbation decays back to the gait pattern. The bob
+runs at twice the gait frequency; Eq. 1's sine coupling only locks 1:1, so it is uncoupled
+(K = 0) and starts in phase with the pattern.
+
+Commands (Eq. 3): x_amp (forward), y_amp (left), a_amp (turn left) are normalised to [-1, 1]
+of x_max_mm, y_max_mm and a_max_deg. The amplitudes follow Eq. 4 once per half gait cycle (each
+step), with the command as the cap; between updates the amplitude ramps linearly so the joint
+targets stay continuous. A gait envelope (0..1) scales every oscillating term: it ramps up
+from the standing pose when walking starts and back down after stop(). See docs/motions.md.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from locomo.motions.leg_ik import LEG_JOINTS, LegGeometry, Side, leg_ik, rot_z
+
+DARWIN_OP_JOINT_NAMES = (
+    "r_shoulder_pitch", "l_shoulder_pitch", "r_shoulder_roll", "l_shoulder_roll",
+    "r_elbow", "l_elbow", "r_hip_yaw", "l_hip_yaw", "r_hip_roll", "l_hip_roll",
+    "r_hip_pitch", "l_hip_pitch", "r_knee", "l_knee", "r_ankle_pitch", "l_ankle_pitch",
+    "r_ankle_roll", "l_ankle_roll", "head_pan", "head_tilt",
+)  # fmt: skip
+LOCKED_OSCILLATORS = ("l_leg", "r_leg", "sway", "l_lift", "r_lift", "l_arm", "r_arm")
+OSCILLATORS = (*LOCKED_OSCILLATORS, "bob")
+AXES = ("x", "y", "a")
+
+
+# ----------------------------------------------------------------------------- Eq. 1, 2, 4
+
+
+class PhaseOscillators:
+    """Eq. 1: N phase oscillators, integrated by RK4 (phases kept unwrapped, in rad)."""
+
+    def __init__(
+        self,
+        omega_rad_s: NDArray[np.float64],
+        coupling_per_s: NDArray[np.float64],
+        bias_rad: NDArray[np.float64],
+        phases_rad: NDArray[np.float64],
+    ) -> None:
+        self.omega = np.asarray(omega_rad_s, dtype=float)
+        self.coupling = np.asarray(coupling_per_s, dtype=float)
+        self.bias = np.asarray(bias_rad, dtype=float)
+        self.phases = np.asarray(phases_rad, dtype=float).copy()
+        n = len(self.omega)
+        if self.coupling.shape != (n, n) or self.bias.shape != (n, n) or self.phases.shape != (n,):
+            raise ValueError(
+                f"PhaseOscillators: need omega (n,), K and phi (n, n), phases (n,); n={n}"
+            )
+
+    def derivative(self, phases: NDArray[np.float64]) -> NDArray[np.float64]:
+        """dtheta_i/dt = omega_i + sum_j K_ij sin(theta_j - theta_i - phi_ij)."""
+        differences = phases[None, :] - phases[:, None] - self.bias
+        return self.omega + np.sum(self.coupling * np.sin(differences), axis=1)
+
+    def step(self, dt_s: float) -> None:
+        """Advance by one classical RK4 step of dt_s."""
+        k1 = self.derivative(self.phases)
+        k2 = self.derivative(self.phases + 0.5 * dt_s * k1)
+        k3 = self.derivative(self.phases + 0.5 * dt_s * k2)
+        k4 = self.derivative(self.phases + dt_s * k3)
+        self.phases = self.phases + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def oscillator_output(amplitude: float, phase_rad: float, neutral: float = 0.0) -> float:
+    """Eq. 2: q = A sin(theta) + q0."""
+    return amplitude * math.sin(phase_rad) + neutral
+
+
+def eq4_update(amplitude: float, command: float, alpha: float = 0.25, beta: float = 0.5) -> float:
+    """Eq. 4 on normalised amplitudes (x_max = 1), with the command as target and cap.
+
+    command 0 -> no drive: decay u(1 - beta); command >= u -> accelerate min(u + alpha, command);
+    command < u -> decelerate max(u - alpha, command). With command +-1 the caps are Eq. 4's
+    +-x_max exactly.
+    """
+    if command == 0.0:
+        return amplitude * (1.0 - beta)
+    if command >= amplitude:
+        return min(amplitude + alpha, command)
+    return max(amplitude - alpha, command)
+
+
+def rectified_lift(phase_rad: float, height_m: float, dsp_ratio: float) -> float:
+    """Foot lift from Eq. 2: sin(theta) clipped at the floor, then smoothed.
+
+    The foot is down while sin(theta) <= c = sin(pi dsp / 2), i.e. for the double-support
+    fraction of the cycle; r = (sin - c) / (1 - c) in [0, 1] goes through smoothstep
+    r^2 (3 - 2 r) so the foot leaves and meets the floor with zero vertical speed (as the
+    Robotis engine's raised-cosine lift does).
+    """
+    threshold = math.sin(math.pi * dsp_ratio / 2.0)
+    rise = max(0.0, (math.sin(phase_rad) - threshold) / (1.0 - threshold))
+    return height_m * rise * rise * (3.0 - 2.0 * rise)
+
+
+# ----------------------------------------------------------------------------- parameters
+
+_DEFAULT_PHASE_OFFSETS_DEG = {
+    "l_leg": 0.0, "r_leg": 180.0, "sway": 90.0, "l_lift": 90.0, "r_lift": 270.0,
+    "l_arm": 0.0, "r_arm": 180.0,
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class CpgWalkParams:
+    """Walker parameters in SI units; `from_config` reads the mm/deg keys of cpg_walk.yaml."""
+
+    tick_s: float = 0.008
+    period_s: float = 0.6
+    dsp_ratio: float = 0.1
+    foot_height_m: float = 0.040
+    swing_rl_m: float = 0.020
+    swing_td_m: float = 0.005
+    x_offset_m: float = -0.010
+    y_offset_m: float = 0.005
+    z_offset_m: float = 0.020
+    hip_pitch_offset_rad: float = math.radians(13.0)
+    arm_swing_gain_rad_per_m: float = math.radians(1.5) / 0.001
+    x_max_m: float = 0.020
+    y_max_m: float = 0.020
+    a_max_rad: float = math.radians(15.0)
+    alpha: float = 0.25
+    beta: float = 0.5
+    coupling_per_s: float = 2.0
+    start_ramp_s: float = 0.6
+    stop_amplitude: float = 0.02
+    initial_phase_rad: float = -math.pi / 2.0
+    phase_offsets_rad: Mapping[str, float] = field(
+        default_factory=lambda: {k: math.radians(v) for k, v in _DEFAULT_PHASE_OFFSETS_DEG.items()}
+    )
+    bob_phase_offset_rad: float = -math.pi / 2.0
+    pose_rad: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        _check_params(self)
+
+    @classmethod
+    def from_config(cls, cfg: Mapping[str, Any]) -> CpgWalkParams:
+        """Read cpg_walk.yaml keys (mm, deg, ms); unknown keys are an error."""
+        unknown = sorted(set(cfg) - set(_CONFIG_KEYS))
+        if unknown:
+            raise ValueError(
+                f"cpg_walk: unknown key '{unknown[0]}' (allowed: {sorted(_CONFIG_KEYS)})"
+            )
+        values: dict[str, Any] = {}
+        for key, raw in cfg.items():
+            name, convert = _CONFIG_KEYS[key]
+            try:
+                values[name] = convert(raw)
+            except (TypeError, ValueError, AttributeError):
+                raise ValueError(f"cpg_walk: {key}: bad value {raw!r}") from None
+        return cls(**values)
+
+
+def _deg_map(raw: Mapping[str, Any]) -> dict[str, float]:
+    return {str(k): math.radians(float(v)) for k, v in dict(raw).items()}
+
+
+_CONFIG_KEYS: dict[str, tuple[str, Any]] = {
+    "tick_ms": ("tick_s", lambda v: float(v) / 1000.0),
+    "period_ms": ("period_s", lambda v: float(v) / 1000.0),
+    "dsp_ratio": ("dsp_ratio", float),
+    "foot_height_mm": ("foot_height_m", lambda v: float(v) / 1000.0),
+    "swing_rl_mm": ("swing_rl_m", lambda v: float(v) / 1000.0),
+    "swing_td_mm": ("swing_td_m", lambda v: float(v) / 1000.0),
+    "x_offset_mm": ("x_offset_m", lambda v: float(v) / 1000.0),
+    "y_offset_mm": ("y_offset_m", lambda v: float(v) / 1000.0),
+    "z_offset_mm": ("z_offset_m", lambda v: float(v) / 1000.0),
+    "hip_pitch_offset_deg": ("hip_pitch_offset_rad", lambda v: math.radians(float(v))),
+    "arm_swing_gain_deg_per_mm": (
+        "arm_swing_gain_rad_per_m", lambda v: math.radians(float(v)) * 1000.0
+    ),
+    "x_max_mm": ("x_max_m", lambda v: float(v) / 1000.0),
+    "y_max_mm": ("y_max_m", lambda v: float(v) / 1000.0),
+    "a_max_deg": ("a_max_rad", lambda v: math.radians(float(v))),
+    "alpha": ("alpha", float),
+    "beta": ("beta", float),
+    "coupling_per_s": ("coupling_per_s", float),
+    "start_ramp_s": ("start_ramp_s", float),
+    "stop_amplitude": ("stop_amplitude", float),
+    "initial_phase_deg": ("initial_phase_rad", lambda v: math.radians(float(v))),
+    "phase_offsets_deg": ("phase_offsets_rad", _deg_map),
+    "bob_phase_offset_deg": ("bob_phase_offset_rad", lambda v: math.radians(float(v))),
+    "pose_deg": ("pose_rad", _deg_map),
+}  # fmt: skip
+
+
+def _check_params(p: CpgWalkParams) -> None:
+    for f in fields(p):
+        value = getattr(p, f.name)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"cpg_walk: {f.name}: {value!r} is not finite")
+    positive = ("tick_s", "period_s", "x_max_m", "y_max_m", "a_max_rad", "start_ramp_s")
+    for name in positive:
+        if getattr(p, name) <= 0.0:
+            raise ValueError(f"cpg_walk: {name}: {getattr(p, name)} must be > 0")
+    if not 0.0 <= p.dsp_ratio < 1.0:
+        raise ValueError(f"cpg_walk: dsp_ratio: {p.dsp_ratio} must be in [0, 1)")
+    if not 0.0 < p.alpha <= 1.0 or not 0.0 <= p.beta <= 1.0:
+        raise ValueError(f"cpg_walk: alpha {p.alpha} must be in (0, 1], beta {p.beta} in [0, 1]")
+    if p.coupling_per_s < 0.0 or p.stop_amplitude < 0.0:
+        raise ValueError("cpg_walk: coupling_per_s and stop_amplitude must be >= 0")
+    if set(p.phase_offsets_rad) != set(LOCKED_OSCILLATORS):
+        raise ValueError(f"cpg_walk: phase_offsets_deg: need exactly the keys {LOCKED_OSCILLATORS}")
+    leg_joints = {f"{side}_{j}" for side in "lr" for j in LEG_JOINTS}
+    bad = sorted(set(p.pose_rad) - (set(DARWIN_OP_JOINT_NAMES) - leg_joints))
+    if bad:
+        raise ValueError(
+            f"cpg_walk: pose_deg: '{bad[0]}' is a leg joint or unknown (legs come from IK)"
+        )
+
+
+# ----------------------------------------------------------------------------- the walker
+
+
+def _network(params: CpgWalkParams) -> PhaseOscillators:
+    omega = 2.0 * math.pi / params.period_s
+    n = len(OSCILLATORS)
+    psi = np.array([params.phase_offsets_rad[name] for name in LOCKED_OSCILLATORS] + [0.0])
+    coupling = np.zeros((n, n))
+    locked = len(LOCKED_OSCILLATORS)
+    coupling[:locked, :locked] = params.coupling_per_s
+    np.fill_diagonal(coupling, 0.0)
+    bias = psi[None, :] - psi[:, None]  # phi_ij = psi_j - psi_i
+    phases = params.initial_phase_rad + psi
+    phases[-1] = 2.0 * params.initial_phase_rad + params.bob_phase_offset_rad
+    omegas = np.full(n, omega)
+    omegas[-1] = 2.0 * omega
+    return PhaseOscillators(omegas, coupling, bias, phases)
+
+
+class CpgWalker:
+    """Omnidirectional CPG walk: command(x, y, a) in [-1, 1], step(dt) -> joint targets (rad).
+
+    Starts walking in place (the gait envelope ramps from the standing pose over start_ramp_s).
+    stop() drives the command to zero and, once the amplitudes have decayed below
+    stop_amplitude, ramps the envelope back to the standing pose.
+    """
+
+    def __init__(self, params: CpgWalkParams, leg: LegGeometry | None = None) -> None:
+        self.params = params
+        self.leg = leg if leg is not None else LegGeometry()
+        self.oscillators = _network(params)
+        self.time_s = 0.0
+        self._command = np.zeros(3)
+        self._amp_from = np.zeros(3)  # Eq. 4 value at the last half-cycle boundary
+        self._amp_to = np.zeros(3)  # Eq. 4 value the amplitude reaches at the next boundary
+        self._half_cycle = self._half_cycle_index()
+        self.envelope = 0.0
+        self._stopping = False
+        self.foot_poses: dict[str, tuple[float, float, float, float]] = {}
+
+    # --- commands
+    def command(self, x_amp: float, y_amp: float, a_amp: float) -> None:
+        """Targets for the normalised amplitudes, each in [-1, 1]."""
+        values = np.array([x_amp, y_amp, a_amp], dtype=float)
+        for axis, value in zip(AXES, values, strict=True):
+            if not (math.isfinite(value) and -1.0 <= value <= 1.0):
+                raise ValueError(f"command: {axis}_amp = {value!r} is outside [-1, 1]")
+        self._command = values
+        self._stopping = False
+
+    def start(self) -> None:
+        """Cancel a stop(): the envelope ramps back up (commands stay zero until given)."""
+        self._stopping = False
+
+    def stop(self) -> None:
+        """Zero the commands; the envelope ramps down once the amplitudes have decayed."""
+        self._command = np.zeros(3)
+        self._stopping = True
+
+    @property
+    def stopped(self) -> bool:
+        return self._stopping and self.envelope == 0.0
+
+    # --- state for logging
+    @property
+    def phases(self) -> dict[str, float]:
+        """Oscillator phases wrapped to [0, 2 pi)."""
+        wrapped = np.mod(self.oscillators.phases, 2.0 * math.pi)
+        return dict(zip(OSCILLATORS, wrapped.tolist(), strict=True))
+
+    @property
+    def amplitudes(self) -> dict[str, float]:
+        """Current normalised amplitudes (x, y, a) in [-1, 1]."""
+        frac = self._half_cycle_fraction()
+        current = self._amp_from + (self._amp_to - self._amp_from) * frac
+        return dict(zip(AXES, current.tolist(), strict=True))
+
+    def log_values(self) -> dict[str, float]:
+        """Flat numbers for a log row: time, phases, amplitudes, commands, envelope, feet."""
+        row = {"time_s": self.time_s, "envelope": self.envelope}
+        row |= {f"phase_{k}_rad": v for k, v in self.phases.items()}
+        row |= {f"amp_{k}": v for k, v in self.amplitudes.items()}
+        row |= {f"cmd_{k}": float(v) for k, v in zip(AXES, self._command, strict=True)}
+        for side, (x, y, z, yaw) in self.foot_poses.items():
+            row |= {f"{side}_foot_x_m": x, f"{side}_foot_y_m": y, f"{side}_foot_z_m": z}
+            row[f"{side}_foot_yaw_rad"] = yaw
+        return row
+
+    # --- stepping
+    def step(self, dt_s: float | None = None) -> dict[str, float]:
+        """Advance the CPG by dt_s (default: the control tick); joint targets for all joints."""
+        dt = self.params.tick_s if dt_s is None else float(dt_s)
+        if not (math.isfinite(dt) and dt > 0.0):
+            raise ValueError(f"step: dt_s = {dt_s!r} must be a positive time")
+        self.oscillators.step(dt)
+        self.time_s += dt
+        self._update_amplitudes()
+        self._update_envelope(dt)
+        self.foot_poses = {side: self._foot_pose(side, self.envelope) for side in ("l", "r")}
+        return self._joint_targets(self.foot_poses, self.envelope)
+
+    def standing_pose(self) -> dict[str, float]:
+        """Joint targets with the gait envelope at zero (the pose walking starts from)."""
+        feet = {side: self._foot_pose(side, 0.0) for side in ("l", "r")}
+        return self._joint_targets(feet, 0.0)
+
+    # --- internals
+    def _left_leg_phase(self) -> float:
+        return float(self.oscillators.phases[0])
+
+    def _half_cycle_index(self) -> int:
+        return math.floor(self._left_leg_phase() / math.pi)
+
+    def _half_cycle_fraction(self) -> float:
+        ratio = self._left_leg_phase() / math.pi
+        return min(1.0, max(0.0, ratio - self._half_cycle))
+
+    def _update_amplitudes(self) -> None:
+        """Eq. 4 at each half-cycle boundary (sin of the leg phases is 0: feet mid-swing/stance)."""
+        index = self._half_cycle_index()
+        while self._half_cycle < index:
+            self._half_cycle += 1
+            self._amp_from = self._amp_to
+            self._amp_to = np.array(
+                [
+                    eq4_update(u, c, self.params.alpha, self.params.beta)
+                    for u, c in zip(self._amp_to, self._command, strict=True)
+                ]
+            )
+
+    def _update_envelope(self, dt: float) -> None:
+        settled = max(np.abs(self._amp_from).max(), np.abs(self._amp_to).max())
+        target = 0.0 if self._stopping and settled < self.params.stop_amplitude else 1.0
+        rate = dt / self.params.start_ramp_s
+        self.envelope = (
+            min(target, self.envelope + rate)
+            if target > self.envelope
+            else max(target, self.envelope - rate)
+        )
+
+    def _foot_pose(self, side: Side, envelope: float) -> tuple[float, float, float, float]:
+        """Sole point (x, y, z) in the body frame and foot yaw for one side."""
+        p, theta, amps = self.params, self.phases, self.amplitudes
+        sign = 1.0 if side == "l" else -1.0
+        stride_x, stride_y = amps["x"] * p.x_max_m, amps["y"] * p.y_max_m
+        turn = amps["a"] * p.a_max_rad
+        leg_phase = theta[f"{side}_leg"]
+        x = p.x_offset_m + envelope * oscillator_output(stride_x, leg_phase)
+        y = sign * (self.leg.hip_offset_y_m + p.y_offset_m / 2.0) + envelope * (
+            oscillator_output(stride_y / 2.0, leg_phase, sign * abs(stride_y) / 2.0)
+            + oscillator_output(p.swing_rl_m, theta["sway"])
+        )
+        stance_z = self.leg.hip_offset_z_m - self.leg.leg_length_m + p.z_offset_m
+        z = stance_z + envelope * (
+            rectified_lift(theta[f"{side}_lift"], p.foot_height_m, p.dsp_ratio)
+            + oscillator_output(p.swing_td_m, theta["bob"], p.swing_td_m)
+        )
+        yaw = envelope * oscillator_output(turn / 2.0, leg_phase, sign * abs(turn) / 2.0)
+        return x, y, z, yaw
+
+    def _joint_targets(
+        self, feet: Mapping[str, tuple[float, float, float, float]], envelope: float
+    ) -> dict[str, float]:
+        """Leg IK of the foot poses, arm swing, and the fixed pose of the other joints."""
+        p = self.params
+        targets = {name: 0.0 for name in DARWIN_OP_JOINT_NAMES} | dict(p.pose_rad)
+        stride_x = self.amplitudes["x"] * p.x_max_m
+        sides: tuple[Side, Side] = ("l", "r")
+        for side in sides:
+            x, y, z, yaw = feet[side]
+            angles = leg_ik(np.array([x, y, z]), rot_z(yaw), self.leg, side)
+            angles[2] -= p.hip_pitch_offset_rad  # trunk leans forward: more hip flexion
+            targets |= {f"{side}_{j}": float(a) for j, a in zip(LEG_JOINTS, angles, strict=True)}
+            swing = oscillator_output(
+                p.arm_swing_gain_rad_per_m * stride_x, self.phases[f"{side}_arm"]
+            )
+            targets[f"{side}_shoulder_pitch"] += envelope * swing
+        return targets

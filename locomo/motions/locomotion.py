@@ -1,0 +1,148 @@
+"""Paper 2's locomotion experiment config (`conf/motion/locomotion.yaml`): what to run and how
+to judge it.
+
+`walk` holds the CPG walker keys (conf/motion/cpg_walk.yaml), `pages` the page library
+(conf/motion/pages/darwin_op.yaml). `walk_runs` are walks at one command each, `modes` the
+alternative locomotion modes of Table I, `basics` the other pages (get-ups, sit/stand). The
+dataclasses are the Hydra schema of the group; plain mutable dataclasses, treat as read-only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from locomo.motions.cpg import DARWIN_OP_JOINT_NAMES, CpgWalkParams
+from locomo.motions.pages import ZMP_ACTIONS, Page, PageLibrary, page_library_from_mapping
+
+POSTURES = ("stand", "crawl", "inverted", "hop")
+START_POSTURES = ("standing", "prone", "supine")
+
+
+@dataclass
+class WalkRunConfig:
+    """One walk: Eq. 3 command (each in [-1, 1]) held for duration_s, then stop()."""
+
+    x_amp: float = 0.0
+    y_amp: float = 0.0
+    a_amp: float = 0.0
+    duration_s: float = 20.0
+    stop_s: float = 2.0  # time after stop() for the gait to decay back to the standing pose
+
+
+@dataclass
+class PageRunConfig:
+    """Pages played in order from a world posture; each runs to the end of its next-chain.
+
+    `cycle_page`: the page whose passes are the mode's cycles (its repeat is set to `cycles`);
+    `posture`: the posture the robot must keep during the cycles (stand | crawl | inverted |
+    hop); `direction`: +1 forward, -1 backward (the sign displacement is reported in).
+    """
+
+    pages: list[str] = field(default_factory=list)
+    start_posture: str = "standing"
+    cycle_page: str | None = None
+    cycles: int = 5
+    posture: str = "stand"
+    direction: float = 1.0
+    hold_s: float = 1.0  # targets held after the last page before the end is judged
+    zmp_action: str = "log"
+    end_standing: bool = True  # whether the run should end standing (checked, reported)
+
+
+@dataclass
+class FallConfig:
+    """What counts as a fall (flipped or lost posture); angles between trunk axes and gravity."""
+
+    # stand/hop: the trunk's up axis more than this from vertical
+    stand_tilt_deg: float = 50.0
+    # crawl: chest (trunk x axis) must point at least this far below horizontal ...
+    crawl_chest_down_deg: float = 25.0
+    # inverted: head axis (trunk z) at least this far below horizontal to count as inverted
+    inverted_head_down_deg: float = 45.0
+    # any posture: lateral axis (trunk y) more than this from horizontal = rolled on the side
+    side_roll_deg: float = 60.0
+    # a posture lost for longer than this during the cycles is a fall
+    lost_posture_s: float = 0.3
+    # standing at the end: trunk within this of upright and trunk height above this fraction
+    end_upright_deg: float = 25.0
+    end_height_fraction: float = 0.75
+
+
+@dataclass
+class SnapshotConfig:
+    frames: int = 8
+    width_px: int = 240
+    height_px: int = 200
+    distance_m: float = 1.0
+    yaw_deg: float = 90.0  # camera azimuth: 90 = looking at the robot's left side
+    pitch_deg: float = -15.0
+
+
+@dataclass
+class LocomotionConfig:
+    name: str = "locomotion"
+    body_length_m: float = 0.4545
+    walk: dict[str, Any] = field(default_factory=dict)
+    pages: dict[str, Any] = field(default_factory=dict)
+    walk_runs: dict[str, WalkRunConfig] = field(default_factory=dict)
+    modes: dict[str, PageRunConfig] = field(default_factory=dict)
+    basics: dict[str, PageRunConfig] = field(default_factory=dict)
+    fall: FallConfig = field(default_factory=FallConfig)
+    snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
+    # Hop flight: every floor contact gone for at least this long (contact jitter is shorter).
+    min_flight_s: float = 0.016
+
+
+def walk_params(cfg: LocomotionConfig) -> CpgWalkParams:
+    return CpgWalkParams.from_config(cfg.walk)
+
+
+def page_library(cfg: LocomotionConfig) -> PageLibrary:
+    return page_library_from_mapping(cfg.pages, DARWIN_OP_JOINT_NAMES, source="motion.pages")
+
+
+def with_cycles(library: PageLibrary, run: PageRunConfig) -> PageLibrary:
+    """The library with the run's cycle page repeated `run.cycles` times."""
+    if run.cycle_page is None:
+        return library
+    page = library[run.cycle_page]
+    pages = dict(library.pages)
+    pages[page.name] = Page(**{**page.__dict__, "repeat": run.cycles})
+    return PageLibrary(pages, library.joint_names, library.source, library.modes)
+
+
+def check_locomotion(cfg: LocomotionConfig) -> None:
+    """Raise ValueError naming the key on a value no run can use (pages must exist, ...)."""
+    library = page_library(cfg)
+    walk_params(cfg)
+    if not (math.isfinite(cfg.body_length_m) and cfg.body_length_m > 0):
+        raise ValueError(f"motion.body_length_m: {cfg.body_length_m!r} must be > 0")
+    for name, walk in cfg.walk_runs.items():
+        for axis in ("x_amp", "y_amp", "a_amp"):
+            if not -1.0 <= getattr(walk, axis) <= 1.0:
+                raise ValueError(f"motion.walk_runs.{name}.{axis}: must be in [-1, 1]")
+        if walk.duration_s <= 0 or walk.stop_s < 0:
+            raise ValueError(f"motion.walk_runs.{name}: duration_s > 0 and stop_s >= 0 needed")
+    for group in ("modes", "basics"):
+        for name, run in getattr(cfg, group).items():
+            _check_run(run, f"motion.{group}.{name}", library)
+
+
+def _check_run(run: PageRunConfig, where: str, library: PageLibrary) -> None:
+    if not run.pages:
+        raise ValueError(f"{where}.pages: needs at least one page")
+    for page in [*run.pages, *([run.cycle_page] if run.cycle_page else [])]:
+        if page not in library:
+            raise ValueError(f"{where}: unknown page '{page}'")
+    if run.start_posture not in START_POSTURES:
+        raise ValueError(f"{where}.start_posture: '{run.start_posture}' not in {START_POSTURES}")
+    if run.posture not in POSTURES:
+        raise ValueError(f"{where}.posture: '{run.posture}' not in {POSTURES}")
+    if run.zmp_action not in ZMP_ACTIONS:
+        raise ValueError(f"{where}.zmp_action: '{run.zmp_action}' not in {ZMP_ACTIONS}")
+    if not 1 <= run.cycles <= 255:
+        raise ValueError(f"{where}.cycles: {run.cycles} must be in 1..255")
+    if run.direction not in (1.0, -1.0):
+        raise ValueError(f"{where}.direction: {run.direction} must be 1 or -1")

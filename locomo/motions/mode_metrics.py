@@ -1,0 +1,162 @@
+"""Paper 2's measurements (issue 6, part 4) over the per-tick columns of a run (see runner.Trace).
+
+Displacement is signed along the robot's initial facing: the feet heading at the first tick,
+from the COM position there. A mode's cycles are the passes of its cycle page; the displacement
+of a cycle is the forward COM travel from the tick before the pass to its last tick.
+Everything here is numpy over plain columns, so the report can recompute it from the lake.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from locomo.motions.locomotion import FallConfig, PageRunConfig
+
+Columns = Mapping[str, Any]
+FLOOR_PARTS = ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other")
+
+
+def _col(columns: Columns, name: str) -> np.ndarray:
+    return np.asarray(columns[name])
+
+
+def facing_components(columns: Columns) -> tuple[np.ndarray, np.ndarray]:
+    """COM travel since the first tick: (forward, left) along the initial feet heading (m)."""
+    x, y = _col(columns, "com_world_x_m"), _col(columns, "com_world_y_m")
+    yaw = float(_col(columns, "feet_yaw_rad")[0])
+    dx, dy = x - x[0], y - y[0]
+    c, s = math.cos(yaw), math.sin(yaw)
+    return c * dx + s * dy, -s * dx + c * dy
+
+
+def longest_true_s(mask: np.ndarray, dt_s: float) -> float:
+    """Duration of the longest run of consecutive True values (s)."""
+    best = count = 0
+    for value in np.asarray(mask, dtype=bool):
+        count = count + 1 if value else 0
+        best = max(best, count)
+    return best * dt_s
+
+
+def on_floor(columns: Columns, parts: tuple[str, ...] = FLOOR_PARTS) -> np.ndarray:
+    return np.logical_or.reduce([_col(columns, f"floor_{part}").astype(bool) for part in parts])
+
+
+def flipped(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
+    """Per tick: rolled onto a side, or (unless inverted on purpose) lying on the back."""
+    side = np.abs(_col(columns, "trunk_left_z")) > math.sin(math.radians(fall.side_roll_deg))
+    if posture == "inverted":
+        return side
+    on_back = _col(columns, "trunk_front_z") > math.sin(math.radians(45.0))
+    return side | on_back
+
+
+def in_posture(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
+    """Per tick: whether the trunk holds the posture the mode needs."""
+    up = _col(columns, "trunk_up_z")
+    if posture in ("stand", "hop"):
+        return up >= math.cos(math.radians(fall.stand_tilt_deg))
+    if posture == "crawl":
+        return _col(columns, "trunk_front_z") <= -math.sin(math.radians(fall.crawl_chest_down_deg))
+    if posture == "inverted":
+        head_down = up <= -math.sin(math.radians(fall.inverted_head_down_deg))
+        return head_down & ~on_floor(columns, ("l_foot", "r_foot"))
+    raise ValueError(f"posture: unknown posture '{posture}'")
+
+
+def cycle_displacements_m(columns: Columns, forward_m: np.ndarray) -> np.ndarray:
+    """Forward travel (m) of each pass of the cycle page, in order."""
+    cycle = _col(columns, "cycle")
+    out = []
+    for k in sorted(set(cycle[cycle >= 0].tolist())):
+        ticks = np.flatnonzero(cycle == k)
+        before = max(ticks[0] - 1, 0)
+        out.append(forward_m[ticks[-1]] - forward_m[before])
+    return np.asarray(out, dtype=float)
+
+
+def flight_per_cycle_s(columns: Columns, dt_s: float) -> np.ndarray:
+    """Longest airborne time (no part on the floor) within each cycle (s)."""
+    cycle = _col(columns, "cycle")
+    airborne = ~on_floor(columns)
+    cycles = sorted(set(cycle[cycle >= 0].tolist()))
+    return np.asarray([longest_true_s(airborne[cycle == k], dt_s) for k in cycles], dtype=float)
+
+
+def ended_standing(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> bool:
+    up = float(_col(columns, "trunk_up_z")[-1])
+    height = float(_col(columns, "com_z_m")[-1])
+    return (up >= math.cos(math.radians(fall.end_upright_deg))
+            and height >= fall.end_height_fraction * standing_com_z_m)
+
+
+def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: float,
+                 body_length_m: float, standing_com_z_m: float,
+                 min_flight_s: float) -> dict[str, Any]:
+    """The metrics of one mode run (issue 6 metrics.json layout, plus diagnostics)."""
+    forward, left = facing_components(columns)
+    per_cycle = cycle_displacements_m(columns, forward) * run.direction
+    cycle = _col(columns, "cycle")
+    in_cycles = cycle >= 0
+    posture_ok = in_posture(columns, run.posture, fall)
+    lost_s = longest_true_s(in_cycles & ~posture_ok, dt_s)
+    any_flip = bool(np.any(flipped(columns, run.posture, fall)))
+    summary: dict[str, Any] = {
+        "cycles": int(len(per_cycle)),
+        "displacement_m_per_cycle": _mean(per_cycle),
+        "displacement_bl_per_cycle": _mean(per_cycle) / body_length_m,
+        "std_m": _std(per_cycle),
+        "std_bl": _std(per_cycle) / body_length_m,
+        "per_cycle_m": per_cycle.tolist(),
+        "lateral_m": float(left[in_cycles][-1] - left[in_cycles][0]) if in_cycles.any() else 0.0,
+        "flipped": any_flip,
+        "lost_posture_s": lost_s,
+        "fell": any_flip or lost_s > fall.lost_posture_s,
+        "ended_standing": ended_standing(columns, fall, standing_com_z_m),
+        "zmp_in_support_fraction": float(np.mean(_col(columns, "zmp_inside"))),
+    }
+    if run.posture == "hop":
+        flights = flight_per_cycle_s(columns, dt_s)
+        summary["flight_s_per_cycle"] = _mean(flights)
+        summary["flight_s_min"] = float(flights.min()) if len(flights) else 0.0
+        summary["flight_every_cycle"] = bool(len(flights) and flights.min() >= min_flight_s)
+    if run.posture == "inverted":
+        summary["held_s"] = longest_true_s(posture_ok, dt_s)
+        summary["reached"] = summary["held_s"] > 0.0
+        head = on_floor(columns, ("other",)) & posture_ok
+        summary["head_on_floor_fraction"] = (
+            float(head.sum() / posture_ok.sum()) if posture_ok.any() else 0.0)
+    return summary
+
+
+def walk_summary(columns: Columns, duration_s: float, fall: FallConfig) -> dict[str, Any]:
+    """Speed along and across the initial facing, turn rate and ZMP share of one walk run."""
+    forward, left = facing_components(columns)
+    segment = np.asarray(columns["segment"])
+    walking = np.flatnonzero(segment == "walk")
+    start, end = max(walking[0] - 1, 0), walking[-1]
+    yaw = np.unwrap(_col(columns, "trunk_yaw_rad"))
+    gait = (segment == "walk") | (segment == "stop")
+    tilt_ok = _col(columns, "trunk_up_z") >= math.cos(math.radians(fall.stand_tilt_deg))
+    return {
+        "forward_speed_mps": float(forward[end] - forward[start]) / duration_s,
+        "strafe_speed_mps": float(left[end] - left[start]) / duration_s,
+        "turn_rate_deg_s": math.degrees(float(yaw[end] - yaw[start])) / duration_s,
+        "forward_m": float(forward[end] - forward[start]),
+        "lateral_drift_m": float(left[end] - left[start]),
+        "heading_change_deg": math.degrees(float(yaw[end] - yaw[start])),
+        "zmp_in_support_fraction": float(np.mean(_col(columns, "zmp_inside")[gait])),
+        "fell": bool(np.any(~tilt_ok) or np.any(flipped(columns, "stand", fall))),
+    }
+
+
+def _mean(values: np.ndarray) -> float:
+    return float(np.mean(values)) if len(values) else 0.0
+
+
+def _std(values: np.ndarray) -> float:
+    return float(np.std(values)) if len(values) else 0.0

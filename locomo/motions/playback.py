@@ -1,0 +1,79 @@
+"""Play a keyframed joint trajectory on a world and record every control tick.
+
+The world is anything with the `World` methods used below (locomo.sim.world.World), so this
+module needs no physics of its own. The record is plain numpy arrays, ready for a Parquet table.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from locomo.motions.interpolation import keyframe_trajectory
+from locomo.robots.kinematics import matrix_to_quaternion
+
+
+class PlaybackWorld(Protocol):
+    control_dt_s: float
+
+    def set_joint_targets(self, q: np.ndarray) -> None: ...
+    def step(self) -> object: ...
+    def joint_positions(self) -> np.ndarray: ...
+    def base_pose(self) -> np.ndarray: ...
+
+
+@dataclass
+class Recording:
+    """Per-tick arrays: `values` maps stability-value names to arrays of length n_ticks."""
+
+    t_s: np.ndarray
+    q_cmd: np.ndarray  # (n_ticks, n_joints) commanded joint angles, rad
+    q: np.ndarray  # (n_ticks, n_joints) measured joint angles, rad
+    values: dict[str, np.ndarray]
+
+    def column(self, name: str) -> np.ndarray:
+        return self.values[name]
+
+
+def tick_times(duration_s: float, control_dt_s: float) -> np.ndarray:
+    """Times (s) of the control ticks after t = 0 up to and including duration_s."""
+    n_ticks = int(round(duration_s / control_dt_s))
+    return np.arange(1, n_ticks + 1) * control_dt_s
+
+
+def play(
+    world: PlaybackWorld,
+    keyframes: Sequence[tuple[float, np.ndarray]],
+    duration_s: float,
+    stop_early: callable | None = None,
+) -> Recording:
+    """Command the interpolated keyframes tick by tick for duration_s and record each tick.
+
+    `stop_early(values)` may end the episode before duration_s (e.g. a NaN state): the record
+    then holds the ticks simulated so far.
+    """
+    times = tick_times(duration_s, world.control_dt_s)
+    commands = keyframe_trajectory(keyframes, times)
+    rows, measured = [], []
+    for q_cmd in commands:
+        world.set_joint_targets(q_cmd)
+        values = world.step()
+        rows.append(values.as_dict() | _trunk_pose(world.base_pose(), values.feet_z_m))
+        measured.append(world.joint_positions())
+        if stop_early is not None and stop_early(values):
+            break
+    n = len(rows)
+    columns = {name: np.array([r[name] for r in rows]) for name in rows[0]}
+    return Recording(times[:n], commands[:n], np.array(measured), columns)
+
+
+def _trunk_pose(base: np.ndarray, feet_z_m: float) -> dict[str, float]:
+    """Trunk frame in the world (position, quaternion xyzw) and its origin's height above the
+    soles along gravity, `trunk_z_m` (for HOAP-1 the trunk origin is the hip-axis midpoint)."""
+    qx, qy, qz, qw = matrix_to_quaternion(base[:3, :3])
+    x, y, z = base[:3, 3]
+    return {"trunk_x_m": x, "trunk_y_m": y, "trunk_world_z_m": z, "trunk_qx": qx, "trunk_qy": qy,
+            "trunk_qz": qz, "trunk_qw": qw, "trunk_z_m": z - feet_z_m}

@@ -1,0 +1,178 @@
+"""Drive a simulated world with the motion manager or the CPG walker and trace every tick.
+
+This is the bridge between the pure motion code of this package and a `locomo.sim.World`:
+it reads the world's public API, plus one pybullet contact query (`floor_contacts_xy`) because
+the world's own support polygon holds only the feet, while crawling and handstands stand on
+hands, knees and head too. The trace is plain columns (numpy-ready) for tables and metrics.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+import pybullet as p
+
+from locomo.motions.cpg import CpgWalker, CpgWalkParams
+from locomo.motions.locomotion import PageRunConfig, WalkRunConfig, with_cycles
+from locomo.motions.pages import MotionManager, PageLibrary
+from locomo.motions.zmp import support_margin_m
+from locomo.robots.kinematics import matrix_to_quaternion
+
+
+class RunWorld(Protocol):
+    control_dt_s: float
+    body: int
+    client_id: int
+    scene: Any
+    last: Any
+
+    def set_joint_targets(self, q: dict[str, float]) -> None: ...
+    def step(self) -> Any: ...
+    def joint_positions(self) -> np.ndarray: ...
+    def joint_velocities(self) -> np.ndarray: ...
+    def joint_torques(self) -> np.ndarray: ...
+    def base_pose(self) -> np.ndarray: ...
+
+
+def floor_contacts_xy(world: RunWorld) -> list[tuple[float, float]]:
+    """World (x, y) of every robot-floor contact point of the last physics step."""
+    contacts = p.getContactPoints(bodyA=world.body, bodyB=world.scene.floor_id,
+                                  physicsClientId=world.client_id)
+    return [(c[5][0], c[5][1]) for c in contacts if c[9] > 0.0]
+
+
+def zmp_world_xy(values: Any) -> tuple[float, float]:
+    """Eq. 5's ZMP (given in the feet frame) in world coordinates."""
+    c, s = math.cos(values.feet_yaw_rad), math.sin(values.feet_yaw_rad)
+    return (values.feet_x_m + c * values.zmp_x_m - s * values.zmp_y_m,
+            values.feet_y_m + s * values.zmp_x_m + c * values.zmp_y_m)
+
+
+@dataclass
+class Trace:
+    """Per-tick columns of one run. `segment`: what played (page name, walk, stop, hold);
+    `cycle`: pass index of the run's cycle page (-1 elsewhere)."""
+
+    joint_names: Sequence[str]
+    columns: dict[str, list[Any]] = field(default_factory=dict)
+    on_tick: Callable[[RunWorld, float], None] | None = None
+
+    def add(self, world: RunWorld, values: Any, q_cmd: dict[str, float], segment: str,
+            step: int, cycle: int, zmp_inside: bool, margin_m: float) -> None:
+        rot = world.base_pose()
+        row: dict[str, Any] = {"segment": segment, "step": step, "cycle": cycle}
+        row |= values.as_dict()
+        qx, qy, qz, qw = matrix_to_quaternion(rot[:3, :3])
+        row |= {"trunk_x_m": rot[0, 3], "trunk_y_m": rot[1, 3], "trunk_world_z_m": rot[2, 3],
+                "trunk_qx": qx, "trunk_qy": qy, "trunk_qz": qz, "trunk_qw": qw,
+                "trunk_front_z": rot[2, 0], "trunk_left_z": rot[2, 1], "trunk_up_z": rot[2, 2],
+                "trunk_yaw_rad": math.atan2(rot[1, 0], rot[0, 0]),
+                "zmp_inside": bool(zmp_inside), "support_margin_m": margin_m}
+        measured = world.joint_positions()
+        for j, name in enumerate(self.joint_names):
+            row[f"q_cmd_{name}_rad"] = q_cmd[name]
+            row[f"q_{name}_rad"] = float(measured[j])
+        for key, value in row.items():
+            self.columns.setdefault(key, []).append(value)
+        if self.on_tick is not None:
+            self.on_tick(world, values.t_s)
+
+    def array(self, name: str) -> np.ndarray:
+        return np.asarray(self.columns[name])
+
+    def __len__(self) -> int:
+        return len(self.columns.get("t_s", []))
+
+
+def support_check(world: RunWorld, values: Any) -> tuple[bool, float]:
+    """(ZMP inside the hull of all floor contacts, signed margin in m; -inf without contact)."""
+    margin = support_margin_m(zmp_world_xy(values), floor_contacts_xy(world))
+    return margin >= 0.0, margin
+
+
+def _current_q(world: RunWorld, names: Sequence[str]) -> dict[str, float]:
+    return dict(zip(names, world.joint_positions().tolist(), strict=True))
+
+
+def _tick(world: RunWorld, trace: Trace, q_cmd: dict[str, float], segment: str, step: int,
+          cycle: int) -> tuple[Any, bool, float]:
+    world.set_joint_targets(q_cmd)
+    values = world.step()
+    inside, margin = support_check(world, values)
+    trace.add(world, values, q_cmd, segment, step, cycle, inside, margin)
+    return values, inside, margin
+
+
+def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], trace: Trace,
+               cycle_page: str | None = None, hold_s: float = 0.0,
+               q_cmd: dict[str, float] | None = None) -> dict[str, float]:
+    """Play each page to the end of its next-chain (Algorithm 1, one manager tick per control
+    tick, ZMP checked against all floor contacts), then hold the last targets for hold_s.
+    Returns the last targets. A page starts from the last targets (commands stay continuous)."""
+    names = trace.joint_names
+    q_cmd = dict(q_cmd) if q_cmd is not None else _current_q(world, names)
+    values = world.last
+    for page in pages:
+        manager.start(page)
+        inside = True
+        while True:
+            name, step = manager.page or "", manager.step_index
+            cycle = -1
+            if name == cycle_page:
+                cycle = manager.library[name].repeat - manager.repeat_left
+            stability = {"zmp_x_m": values.zmp_x_m, "zmp_y_m": values.zmp_y_m,
+                         "support_polygon": [], "inside": inside}
+            targets = manager.tick(q_cmd, stability)
+            if targets is None:
+                break
+            q_cmd = targets
+            values, inside, _ = _tick(world, trace, q_cmd, name, step, cycle)
+    for _ in range(round(hold_s / world.control_dt_s)):
+        _tick(world, trace, q_cmd, "hold", 0, -1)
+    return q_cmd
+
+
+def inside_flag(stability: dict[str, Any]) -> bool:
+    """ZMP check for the manager: the runner computes it after each tick (all floor contacts)
+    and hands the flag of the previous tick in `inside`."""
+    return bool(stability["inside"])
+
+
+def walk(world: RunWorld, walker: CpgWalker, command: tuple[float, float, float],
+         duration_s: float, stop_s: float, trace: Trace) -> dict[str, float]:
+    """Command (x_amp, y_amp, a_amp) for duration_s, then stop() and run stop_s more."""
+    walker.command(*command)
+    q_cmd: dict[str, float] = {}
+    for _ in range(round(duration_s / world.control_dt_s)):
+        q_cmd = walker.step(world.control_dt_s)
+        _tick(world, trace, q_cmd, "walk", 0, -1)
+    walker.stop()
+    for _ in range(round(stop_s / world.control_dt_s)):
+        q_cmd = walker.step(world.control_dt_s)
+        _tick(world, trace, q_cmd, "stop", 0, -1)
+    return q_cmd
+
+
+def run_pages(world: Any, library: PageLibrary, run: PageRunConfig, trace: Trace) -> Trace:
+    """A page run from its world posture (reset), with the cycle page repeated run.cycles."""
+    world.reset(run.start_posture)
+    library = with_cycles(library, run)
+    manager = MotionManager(library, world.control_dt_s, zmp_action=run.zmp_action,
+                            zmp_inside=inside_flag)
+    play_pages(world, manager, run.pages, trace, run.cycle_page, run.hold_s)
+    return trace
+
+
+def run_walk(world: Any, library: PageLibrary, params: CpgWalkParams, run: WalkRunConfig,
+             trace: Trace, ready_page: str = "walk_ready") -> Trace:
+    """A walk from standing: play `ready_page` (the walker's standing pose), then walk."""
+    world.reset("standing")
+    manager = MotionManager(library, world.control_dt_s, zmp_inside=inside_flag)
+    play_pages(world, manager, [ready_page], trace, hold_s=0.5)
+    walk(world, CpgWalker(params), (run.x_amp, run.y_amp, run.a_amp), run.duration_s,
+         run.stop_s, trace)
+    return trace

@@ -1,0 +1,131 @@
+"""Paper 1's training motion library: seated -> middle posture -> standing, two linear segments.
+
+A motion is fixed by its middle posture (symmetric hip, knee and ankle pitch; every other joint
+held). The library samples middle postures in a box of joint angles with a scrambled-free Halton
+sequence, so the same config always gives the same motions and any prefix covers the box evenly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.stats import qmc
+
+LEG_JOINTS = ("hip_pitch", "knee", "ankle_pitch")
+SIDES = ("l", "r")
+
+
+@dataclass
+class StandupSuccessConfig:
+    """The success test of a stand-up (training, search and evaluation all use this one)."""
+
+    # Trunk pitch and roll from vertical at the end of the settle time.
+    upright_deg: float = 20.0
+    # Hip axis height above the soles at the end, as a fraction of the standing one.
+    hip_height_fraction: float = 0.85
+    # Largest horizontal displacement of the feet frame during the motion.
+    max_foot_slip_mm: float = 30.0
+    # A trunk pitch beyond this at any tick is a fall.
+    fall_pitch_deg: float = 60.0
+
+
+@dataclass
+class StandupLibraryConfig:
+    name: str = "standup"
+    n_motions: int = 477
+    duration_ms: int = 2000
+    middle_at_ms: int = 1000
+    settle_ms: int = 1000
+    # Middle-posture box (deg); each range is [low, high].
+    hip_pitch_deg: list[float] = field(default_factory=lambda: [-115.0, -95.0])
+    knee_deg: list[float] = field(default_factory=lambda: [70.0, 120.0])
+    ankle_pitch_deg: list[float] = field(default_factory=lambda: [-45.0, 0.0])
+    # Joints held at these angles (deg) during the whole motion: arms reaching forward, which
+    # moves the COM ahead as a person rising from a chair does.
+    hold_deg: dict[str, float] = field(
+        default_factory=lambda: {"l_shoulder_pitch": -60.0, "r_shoulder_pitch": -60.0})
+    success: StandupSuccessConfig = field(default_factory=StandupSuccessConfig)
+
+
+def middle_postures_deg(library: StandupLibraryConfig) -> np.ndarray:
+    """(n_motions, 3) hip, knee, ankle pitch (deg), a Halton sample of the middle-posture box."""
+    ranges = np.array([library.hip_pitch_deg, library.knee_deg, library.ankle_pitch_deg])
+    unit = qmc.Halton(d=3, scramble=False).random(library.n_motions + 1)[1:]  # skip the corner
+    return ranges[:, 0] + unit * (ranges[:, 1] - ranges[:, 0])
+
+
+def with_legs(q: np.ndarray, joint_names: list[str], legs_deg: np.ndarray) -> np.ndarray:
+    """A copy of q with both legs' hip, knee and ankle pitch set to legs_deg."""
+    out = q.copy()
+    for side in SIDES:
+        for joint, angle in zip(LEG_JOINTS, legs_deg, strict=True):
+            out[joint_names.index(f"{side}_{joint}")] = math.radians(float(angle))
+    return out
+
+
+def with_held(q: np.ndarray, joint_names: list[str], hold_deg: dict[str, float]) -> np.ndarray:
+    out = q.copy()
+    for name, angle in hold_deg.items():
+        out[joint_names.index(name)] = math.radians(angle)
+    return out
+
+
+def legs_deg_of(q: np.ndarray, joint_names: list[str]) -> np.ndarray:
+    """The left leg's hip, knee, ankle pitch (deg) of a posture (legs are symmetric here)."""
+    return np.degrees([q[joint_names.index(f"l_{j}")] for j in LEG_JOINTS])
+
+
+def training_keyframes(
+    seated_q: np.ndarray, middle_q: np.ndarray, standing_q: np.ndarray,
+    library: StandupLibraryConfig,
+) -> list[tuple[float, np.ndarray]]:
+    """Seated at 0, middle at middle_at_ms, standing at duration_ms (then held)."""
+    return [
+        (0.0, seated_q),
+        (library.middle_at_ms / 1000, middle_q),
+        (library.duration_ms / 1000, standing_q),
+    ]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    success: bool
+    reason: str  # "success", "fell_backward", "fell_forward", "stayed_seated", "slipped",
+    #              "not_upright", "sim_unstable"
+
+
+def fall_reason(values: dict[str, np.ndarray], test: StandupSuccessConfig) -> str | None:
+    """"fell_forward"/"fell_backward" if the trunk tipped past the limit or anything but the
+    feet touched the floor at some tick, else None."""
+    pitch = values["body_pitch_rad"]
+    touched_floor = values["floor_pelvis"] | values["floor_other"] | values["floor_l_hand"] \
+        | values["floor_r_hand"]
+    fallen = (np.abs(pitch) > math.radians(test.fall_pitch_deg)) | touched_floor
+    if not fallen.any():
+        return None
+    return "fell_forward" if pitch[int(np.argmax(fallen))] > 0 else "fell_backward"
+
+
+def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
+             standing_trunk_z_m: float) -> Outcome:
+    """Label a stand-up episode from its per-tick stability values (the settle time included)."""
+    if not all(np.all(np.isfinite(v.astype(float))) for v in values.values()):
+        return Outcome(False, "sim_unstable")
+    fall = fall_reason(values, test)
+    if fall is not None:
+        return Outcome(False, fall)
+    slip = np.hypot(values["feet_x_m"] - values["feet_x_m"][0],
+                    values["feet_y_m"] - values["feet_y_m"][0]).max()
+    if slip > test.max_foot_slip_mm / 1000:
+        return Outcome(False, "slipped")
+    end = {k: v[-1] for k, v in values.items()}
+    if end["pelvis_on_chair"] or end["trunk_z_m"] < test.hip_height_fraction * standing_trunk_z_m:
+        return Outcome(False, "stayed_seated")
+    upright = math.radians(test.upright_deg)
+    touching = end["contact_pelvis"] or end["contact_other"] or end["contact_l_hand"] \
+        or end["contact_r_hand"]
+    if abs(end["body_pitch_rad"]) > upright or abs(end["body_roll_rad"]) > upright or touching:
+        return Outcome(False, "not_upright")
+    return Outcome(True, "success")

@@ -1,0 +1,231 @@
+"""CPG walker: config, Eq. 2 on the feet, amplitude response (Eq. 4), continuity, IK output."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+from motions_helpers import CPG_YAML
+
+from locomo.motions.cpg import (
+    DARWIN_OP_JOINT_NAMES,
+    LOCKED_OSCILLATORS,
+    CpgWalker,
+    CpgWalkParams,
+)
+from locomo.motions.leg_ik import LEG_JOINTS, leg_fk
+
+
+@pytest.fixture(scope="module")
+def params() -> CpgWalkParams:
+    return CpgWalkParams.from_config(yaml.safe_load(CPG_YAML.read_text()))
+
+
+def _run(walker: CpgWalker, ticks: int, dt: float | None = None) -> list[dict[str, float]]:
+    return [walker.step(dt) for _ in range(ticks)]
+
+
+def test_config_starts_from_the_robotis_defaults(params: CpgWalkParams) -> None:
+    assert params.period_s == pytest.approx(0.6)
+    assert params.tick_s == pytest.approx(0.008)
+    assert params.dsp_ratio == pytest.approx(0.1)
+    assert params.foot_height_m == pytest.approx(0.020)  # Robotis 40 mm; see cpg_walk.yaml
+    assert params.swing_rl_m == pytest.approx(0.020)
+    assert params.swing_td_m == pytest.approx(0.005)
+    assert (params.x_offset_m, params.y_offset_m, params.z_offset_m) == pytest.approx(
+        (-0.010, 0.005, 0.020)
+    )
+    assert params.hip_pitch_offset_rad == pytest.approx(math.radians(13.0))
+    assert params.arm_swing_gain_rad_per_m == pytest.approx(math.radians(1.5) * 1000.0)
+    assert (params.alpha, params.beta) == (0.25, 0.5)
+
+
+def test_bad_config_values_raise_one_line_errors() -> None:
+    with pytest.raises(ValueError, match="unknown key 'period_s'"):
+        CpgWalkParams.from_config({"period_s": 0.6})
+    with pytest.raises(ValueError, match="dsp_ratio"):
+        CpgWalkParams.from_config({"dsp_ratio": 1.5})
+    with pytest.raises(ValueError, match="pose_deg: 'l_knee'"):
+        CpgWalkParams.from_config({"pose_deg": {"l_knee": 10}})
+    with pytest.raises(ValueError, match="period_ms: bad value"):
+        CpgWalkParams.from_config({"period_ms": "fast"})
+
+
+def test_outputs_every_joint_and_starts_at_the_standing_pose(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    standing = walker.standing_pose()
+    first = walker.step()
+    assert set(first) == set(DARWIN_OP_JOINT_NAMES)
+    assert max(abs(first[j] - standing[j]) for j in first) < 0.01  # envelope ramps from 0
+    # Standing: legs bent by the z offset, trunk leaning forward by the hip pitch offset.
+    foot_pitch = standing["l_hip_pitch"] + standing["l_knee"] + standing["l_ankle_pitch"]
+    assert foot_pitch == pytest.approx(-params.hip_pitch_offset_rad)
+    assert standing["l_knee"] > 0.5
+
+
+def test_eq2_drives_the_feet_and_ik_realises_them(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(1.0, 0.0, 0.0)
+    _run(walker, 800)  # amplitude settles at 1 after four half cycles, envelope at 1
+    for _ in range(40):
+        q = walker.step()
+        phases, amplitudes = walker.phases, walker.amplitudes
+        assert amplitudes["x"] == 1.0
+        for side in ("l", "r"):
+            x, y, z, yaw = walker.foot_poses[side]
+            expected_x = params.x_offset_m + params.x_max_m * math.sin(phases[f"{side}_leg"])
+            assert x == pytest.approx(expected_x, abs=1e-12)
+            angles = [q[f"{side}_{j}"] for j in LEG_JOINTS]
+            angles[2] += params.hip_pitch_offset_rad
+            sole, _ = leg_fk(angles, walker.leg, side)
+            assert np.allclose(sole, [x, y, z], atol=1e-9)
+        swing = params.arm_swing_gain_rad_per_m * params.x_max_m
+        assert q["l_shoulder_pitch"] == pytest.approx(swing * math.sin(phases["l_arm"]))
+
+
+def test_oscillators_keep_the_configured_phase_pattern(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    # Perturb every oscillator; the all-to-all coupling (rate N K = 14/s) restores the pattern.
+    walker.oscillators.phases[: len(LOCKED_OSCILLATORS)] += np.linspace(-0.5, 0.5, 7)
+    _run(walker, 125)  # 1 s
+    phases = walker.oscillators.phases
+    for index, name in enumerate(LOCKED_OSCILLATORS):
+        offset = phases[index] - phases[0]
+        expected = params.phase_offsets_rad[name] - params.phase_offsets_rad["l_leg"]
+        assert math.remainder(offset - expected, 2.0 * math.pi) == pytest.approx(0.0, abs=1e-4)
+
+
+def _amplitudes_at_boundaries(walker: CpgWalker, seconds: float) -> list[dict[str, float]]:
+    """Amplitudes at the first tick after each half-cycle boundary of the left leg."""
+    samples = []
+    phase = walker.phases["l_leg"]
+    for _ in range(round(seconds / walker.params.tick_s)):
+        walker.step()
+        if math.floor(walker.phases["l_leg"] / math.pi) != math.floor(phase / math.pi):
+            samples.append(walker.amplitudes)
+        phase = walker.phases["l_leg"]
+    return samples
+
+
+def test_amplitude_follows_eq4_once_per_half_cycle(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(1.0, -1.0, 0.0)
+    at_boundaries = _amplitudes_at_boundaries(walker, 1.8)  # boundaries at 0.15 + 0.3 k s
+    one_tick_of_ramp = params.alpha * params.tick_s / (params.period_s / 2.0)
+    expected = [0.0, 0.25, 0.5, 0.75, 1.0, 1.0]
+    assert [a["x"] for a in at_boundaries] == pytest.approx(expected, abs=one_tick_of_ramp + 1e-9)
+    assert [a["y"] for a in at_boundaries] == pytest.approx(
+        [-v for v in expected], abs=one_tick_of_ramp + 1e-9
+    )
+    assert all(a["a"] == 0.0 for a in at_boundaries)
+
+
+def test_amplitude_ramps_without_jumps(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(1.0, 0.0, 0.0)
+    amplitudes = []
+    for _ in range(400):
+        walker.step()
+        amplitudes.append(walker.amplitudes["x"])
+    ticks_per_half_cycle = params.period_s / 2.0 / params.tick_s
+    assert np.abs(np.diff(amplitudes)).max() <= params.alpha / ticks_per_half_cycle * 1.001
+
+
+def test_release_decays_the_amplitude(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(1.0, 0.0, 0.0)
+    _run(walker, 400)
+    walker.command(0.0, 0.0, 0.0)
+    at_boundaries = _amplitudes_at_boundaries(walker, 1.5)
+    one_tick_of_ramp = params.beta * params.tick_s / (params.period_s / 2.0)
+    assert [a["x"] for a in at_boundaries] == pytest.approx(
+        [1.0, 0.5, 0.25, 0.125, 0.0625], abs=one_tick_of_ramp
+    )
+
+
+def test_joint_targets_are_continuous_through_command_changes(params: CpgWalkParams) -> None:
+    """Halving the tick halves the largest per-tick change: no jumps anywhere."""
+
+    def largest_change(dt: float) -> float:
+        walker = CpgWalker(params)
+        schedule = [(1.0, (1.0, 0.0, 0.0)), (1.3, (-1.0, 1.0, -1.0)), (1.0, (0.3, -0.5, 1.0))]
+        previous = walker.standing_pose()
+        worst = 0.0
+        for duration, command in schedule:
+            walker.command(*command)
+            for q in _run(walker, round(duration / dt), dt):
+                worst = max(worst, max(abs(q[j] - previous[j]) for j in q))
+                previous = q
+        walker.stop()
+        for q in _run(walker, round(3.0 / dt), dt):
+            worst = max(worst, max(abs(q[j] - previous[j]) for j in q))
+            previous = q
+        return worst
+
+    coarse, fine = largest_change(0.008), largest_change(0.004)
+    assert fine < 0.6 * coarse
+    assert coarse < 0.1  # rad per 8 ms tick
+
+
+def test_stop_returns_exactly_to_the_standing_pose(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(0.5, 0.5, 0.5)
+    _run(walker, 300)
+    walker.stop()
+    _run(walker, 600)
+    assert walker.stopped
+    assert walker.step() == walker.standing_pose()
+
+
+def test_lateral_and_turning_steps_never_cross_the_feet_inward(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    nominal_y = walker.leg.hip_offset_y_m + params.y_offset_m / 2.0
+    for command in ((0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)):
+        walker.command(*command)
+        _run(walker, 400)
+        lateral, yaws = [], []
+        for _ in range(150):
+            walker.step()
+            (_, l_y, _, l_yaw), (_, r_y, _, r_yaw) = walker.foot_poses["l"], walker.foot_poses["r"]
+            sway = params.swing_rl_m * math.sin(walker.phases["sway"])
+            lateral.append((l_y - sway - nominal_y, -(r_y - sway) - nominal_y))
+            yaws.append((l_yaw, -r_yaw))
+        assert np.min(lateral) > -1e-12  # each foot at or outside its nominal track
+        assert np.min(yaws) > -1e-12  # toes turn outward only
+    assert np.max(lateral) > 0.0 and np.max(yaws) > 0.0
+
+
+def test_forward_command_moves_the_stance_foot_backwards(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(1.0, 0.0, 0.0)
+    _run(walker, 800)
+    for _ in range(100):
+        x_before = walker.foot_poses["l"][0]
+        walker.step()
+        x_after, _, z, _ = walker.foot_poses["l"]
+        nominal_z = walker.leg.hip_offset_z_m - walker.leg.leg_length_m + params.z_offset_m
+        bob_max = 2.0 * params.swing_td_m
+        lifted = z - nominal_z > bob_max + 1e-9
+        if lifted:
+            assert x_after > x_before  # swing: foot moves forward
+        elif z - nominal_z < 1e-9 + bob_max and math.cos(walker.phases["l_leg"]) < -0.2:
+            assert x_after < x_before  # stance: foot pushes backwards relative to the body
+
+
+def test_command_validation(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    with pytest.raises(ValueError, match="y_amp"):
+        walker.command(0.0, 1.5, 0.0)
+    with pytest.raises(ValueError, match="dt_s"):
+        walker.step(0.0)
+
+
+def test_log_values_are_flat_numbers(params: CpgWalkParams) -> None:
+    walker = CpgWalker(params)
+    walker.command(0.2, 0.0, 0.0)
+    walker.step()
+    row = walker.log_values()
+    assert {"time_s", "envelope", "amp_x", "cmd_x", "phase_bob_rad", "l_foot_z_m"} <= set(row)
+    assert all(isinstance(v, float) for v in row.values())
