@@ -123,11 +123,21 @@ def check_environments(cfg: DictConfig) -> None:
         check_ranges(cfg, rules)
 
 
+def import_stage_checks() -> None:
+    """Import every stage module: each appends its CROSS_CHECKS at import time, and `validate`
+    runs before the pipeline would import them, so without this their checks would be skipped."""
+    from locomo.stages import get_stage, stage_names
+
+    for name in stage_names():
+        get_stage(name)
+
+
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError (one line, naming the key) on the first bad value."""
     check_ranges(cfg, RANGE_RULES)
     check_pipeline(cfg)
     check_environments(cfg)
+    import_stage_checks()
     for check in CROSS_CHECKS:
         check(cfg)
 
@@ -142,6 +152,8 @@ def register_schemas() -> None:
 
 def _group_schemas() -> list[tuple[str, str, type]]:
     from locomo.learn.config import C45LearnerConfig, CartLearnerConfig
+    from locomo.motions.locomotion import LocomotionConfig
+    from locomo.motions.standup import StandupLibraryConfig
     from locomo.robots.spec import RobotSpec
     from locomo.search.config import DfsConfig
     from locomo.sim.config import EnvConfig
@@ -152,4 +164,6 @@ def _group_schemas() -> list[tuple[str, str, type]]:
         ("learner", "c45", C45LearnerConfig),
         ("learner", "cart", CartLearnerConfig),
         ("search", "dfs", DfsConfig),
+        ("motion", "standup", StandupLibraryConfig),
+        ("motion", "locomotion", LocomotionConfig),
     ]

@@ -1,0 +1,79 @@
+"""`python -m locomo.lake [--root PATH] ls|show ID|lineage ID|verify [ID]|gc [--dry-run]`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from locomo.lake.catalog import catalog_table, human_size, lineage_tree, show_dataset
+from locomo.lake.errors import LakeError
+from locomo.lake.lake import Lake
+
+EXIT_PROBLEMS = 1
+EXIT_ERROR = 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="python -m locomo.lake", description="Inspect and maintain the locomo data lake."
+    )
+    parser.add_argument("--root", help="lake root (default: $LOCOMO_LAKE, else data/lake)")
+    commands = parser.add_subparsers(dest="command", required=True)
+    ls = commands.add_parser("ls", help="list datasets")
+    ls.add_argument("--stage", help="only datasets of this stage")
+    commands.add_parser("show", help="card and table schemas").add_argument("id")
+    commands.add_parser("lineage", help="inputs, recursively").add_argument("id")
+    verify = commands.add_parser("verify", help="re-hash files; quarantine corrupt datasets")
+    verify.add_argument("id", nargs="?")
+    gc = commands.add_parser("gc", help="remove abandoned builds and quarantined data")
+    gc.add_argument("--dry-run", action="store_true", help="only list what would be removed")
+    return parser
+
+
+def _run(args: argparse.Namespace) -> int:
+    lake = Lake(args.root)
+    if args.command == "ls":
+        print(catalog_table(lake.find(args.stage)))
+    elif args.command == "show":
+        print(show_dataset(lake.open(args.id)))
+    elif args.command == "lineage":
+        print(lineage_tree(lake.lineage(args.id)))
+    elif args.command == "verify":
+        return _verify(lake, args.id)
+    elif args.command == "gc":
+        _gc(lake, args.dry_run)
+    return 0
+
+
+def _verify(lake: Lake, ds_id: str | None) -> int:
+    count = 1 if ds_id is not None else len(lake.find())
+    problems = lake.verify(ds_id)
+    for problem in problems:
+        print(problem)
+    if problems:
+        print(f"{len(problems)} problem(s) found; corrupt data moved to .quarantine")
+        return EXIT_PROBLEMS
+    print(f"ok: {count} dataset(s) verified")
+    return 0
+
+
+def _gc(lake: Lake, dry_run: bool) -> None:
+    removed = lake.gc(dry_run=dry_run)
+    for path, size in removed:
+        print(f"{'would remove' if dry_run else 'removed'} {path} ({human_size(size)})")
+    total = human_size(sum(size for _, size in removed))
+    print(f"{len(removed)} item(s), {total} {'to free' if dry_run else 'freed'}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return _run(args)
+    except (LakeError, OSError) as error:
+        print(f"locomo.lake: error: {error}", file=sys.stderr)
+        return EXIT_ERROR
+
+
+if __name__ == "__main__":
+    sys.exit(main())

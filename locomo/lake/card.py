@@ -1,0 +1,109 @@
+"""The dataset card (dataset.json): what a dataset is, how it was made, and its file checksums."""
+
+from __future__ import annotations
+
+import json
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from locomo.lake.errors import LakeError
+from locomo.lake.files import relative_files, sha256_file
+from locomo.lake.ids import dataset_id, key_config_values
+from locomo.lake.provenance import provenance
+from locomo.lake.writer import CARD_FILE
+
+CARD_FORMAT = "locomo.dataset/1"
+_REQUIRED = ("format", "id", "stage", "schema_version", "config", "inputs", "rows", "files")
+
+
+def file_checksums(folder: Path) -> dict[str, dict[str, Any]]:
+    """sha256 and size of every file in the folder except the card itself."""
+    return {
+        rel: {"sha256": sha256_file(folder / rel), "size": (folder / rel).stat().st_size}
+        for rel in relative_files(folder, exclude={CARD_FILE})
+    }
+
+
+def make_card(
+    *,
+    dataset_id: str,
+    stage: str,
+    schema_version: int,
+    config: Any,
+    inputs: dict[str, str],
+    rows: dict[str, int],
+    files: dict[str, dict[str, Any]],
+    wall_s: float,
+) -> dict[str, Any]:
+    return {
+        "format": CARD_FORMAT,
+        "id": dataset_id,
+        "stage": stage,
+        "schema_version": schema_version,
+        "config": config,
+        "inputs": inputs,
+        "key_config": key_config_values(config),
+        "rows": rows,
+        "files": files,
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+        "wall_s": round(wall_s, 6),
+        "provenance": provenance(),
+    }
+
+
+def read_card(folder: Path) -> dict[str, Any]:
+    path = folder / CARD_FILE
+    try:
+        card = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise LakeError(f"{path}: missing dataset card") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise LakeError(f"{path}: unreadable dataset card: {error}") from None
+    if not isinstance(card, dict) or any(key not in card for key in _REQUIRED):
+        raise LakeError(f"{path}: dataset card lacks one of {', '.join(_REQUIRED)}")
+    return card
+
+
+def card_problems(folder: Path) -> list[str]:
+    """Everything wrong with a dataset folder: card, id, missing/extra/changed files."""
+    try:
+        card = read_card(folder)
+    except LakeError as error:
+        return [str(error)]
+    problems = _identity_problems(folder, card)
+    listed = card["files"] if isinstance(card["files"], dict) else {}
+    present = set(relative_files(folder, exclude={CARD_FILE}))
+    problems += [f"missing file {rel}" for rel in sorted(set(listed) - present)]
+    problems += [f"unexpected file {rel}" for rel in sorted(present - set(listed))]
+    for rel in sorted(set(listed) & present):
+        problems += _file_problems(folder / rel, rel, listed[rel])
+    return problems
+
+
+def _identity_problems(folder: Path, card: dict[str, Any]) -> list[str]:
+    problems = []
+    if card["id"] != folder.name:
+        problems.append(f"card id {card['id']!r} differs from folder name")
+    if card["stage"] != folder.parent.name:
+        problems.append(f"card stage {card['stage']!r} differs from folder {folder.parent.name!r}")
+    try:
+        recomputed = dataset_id(
+            card["stage"], card["schema_version"], card["config"], card["inputs"]
+        )
+    except LakeError as error:
+        return [*problems, f"card fields invalid: {error}"]
+    if recomputed != card["id"]:
+        problems.append("card's stage/config/inputs/schema_version do not hash to its id")
+    return problems
+
+
+def _file_problems(path: Path, rel: str, expected: Any) -> list[str]:
+    if not isinstance(expected, dict) or "sha256" not in expected or "size" not in expected:
+        return [f"card entry for {rel} lacks sha256/size"]
+    size = path.stat().st_size
+    if size != expected["size"]:
+        return [f"{rel}: size {size} bytes, card says {expected['size']} (truncated or changed)"]
+    if sha256_file(path) != expected["sha256"]:
+        return [f"{rel}: sha256 differs from the card (corrupt or changed)"]
+    return []

@@ -1,0 +1,165 @@
+"""Run many independent tasks (simulated episodes) in a process pool, results in task order.
+
+Each task's result depends only on the task (its seed travels with it), so the results are
+the same, bit for bit, for any number of workers. Worker processes are started with `spawn`:
+forking a process whose polars/BLAS thread pools are live can deadlock, and a fresh process
+also guarantees every worker builds its own pybullet client.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import pickle
+import sys
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_EXCEPTION, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, TypeVar
+
+from tqdm import tqdm
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+JOBS_ENV = "LOCOMO_PARALLEL_JOBS"
+PROGRESS_ENV = "LOCOMO_PROGRESS"
+_CHUNKS_PER_WORKER = 8
+
+
+class TaskError(RuntimeError):
+    """A task raised; the message names the task index and the original error."""
+
+
+def default_workers() -> int:
+    """Usable cores, shared between $LOCOMO_PARALLEL_JOBS concurrent jobs; at least 1."""
+    if hasattr(os, "sched_getaffinity"):
+        cores = len(os.sched_getaffinity(0))
+    else:
+        cores = os.cpu_count() or 1
+    raw = os.environ.get(JOBS_ENV, "").strip()
+    if not raw:
+        return max(1, cores)
+    try:
+        jobs = int(raw)
+    except ValueError:
+        raise ValueError(f"{JOBS_ENV}={raw!r} is not an integer") from None
+    if jobs < 1:
+        raise ValueError(f"{JOBS_ENV}={raw!r} must be >= 1")
+    return max(1, cores // jobs)
+
+
+def parallel_map(
+    fn: Callable[[T], R],
+    tasks: Sequence[T],
+    workers: int | None = None,
+    desc: str = "tasks",
+    *,
+    unit: str = "task",
+    progress: bool | None = None,
+    chunk_size: int | None = None,
+) -> list[R]:
+    """[fn(task) for task in tasks], run by `workers` processes (None: default_workers()).
+
+    workers=1 runs in this process. progress=None shows a bar only when stderr is a terminal
+    (or $LOCOMO_PROGRESS=1). Tasks go to workers in chunks so that many short tasks stay cheap.
+    """
+    workers = default_workers() if workers is None else workers
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers={workers!r} must be an int >= 1")
+    tasks = list(tasks)
+    with tqdm(total=len(tasks), desc=desc, unit=unit, disable=not _show(progress),
+              file=sys.stderr, dynamic_ncols=True) as bar:
+        if workers == 1 or len(tasks) <= 1:
+            return _run_here(fn, tasks, desc, bar)
+        return _run_pool(fn, tasks, workers, desc, bar, chunk_size)
+
+
+def _show(progress: bool | None) -> bool:
+    if progress is not None:
+        return progress
+    return os.environ.get(PROGRESS_ENV) == "1" or sys.stderr.isatty()
+
+
+def _run_here(fn: Callable[[T], R], tasks: list[T], desc: str, bar: tqdm) -> list[R]:
+    results = []
+    for index, task in enumerate(tasks):
+        results.extend(_run_chunk(fn, index, [task], desc))
+        bar.update(1)
+    return results
+
+
+def _run_pool(
+    fn: Callable[[T], R],
+    tasks: list[T],
+    workers: int,
+    desc: str,
+    bar: tqdm,
+    chunk_size: int | None,
+) -> list[R]:
+    _check_picklable(fn, desc)
+    size = chunk_size or max(1, math.ceil(len(tasks) / (workers * _CHUNKS_PER_WORKER)))
+    starts = range(0, len(tasks), size)
+    workers = min(workers, len(starts))
+    try:
+        chunk_results = _collect_chunks(fn, tasks, workers, desc, bar, starts, size)
+    except BrokenProcessPool:
+        raise RuntimeError(
+            f"{desc}: a worker process died (killed, out of memory, or the main module cannot "
+            f"be re-imported by a spawned process, e.g. code read from stdin)"
+        ) from None
+    return [result for start in starts for result in chunk_results[start]]
+
+
+def _collect_chunks(
+    fn: Callable[[T], R],
+    tasks: list[T],
+    workers: int,
+    desc: str,
+    bar: tqdm,
+    starts: range,
+    size: int,
+) -> dict[int, list[R]]:
+    context = multiprocessing.get_context("spawn")
+    chunk_results: dict[int, list[R]] = {}
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        pending: dict[Future[list[R]], int] = {
+            pool.submit(_run_chunk, fn, start, tasks[start : start + size], desc): start
+            for start in starts
+        }
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_EXCEPTION)
+            for future in done:
+                start = pending.pop(future)
+                if future.exception() is not None:
+                    pool.shutdown(wait=True, cancel_futures=True)
+                    raise future.exception()  # type: ignore[misc]
+                chunk_results[start] = future.result()
+                bar.update(len(chunk_results[start]))
+    return chunk_results
+
+
+def _run_chunk(fn: Callable[[Any], R], first_index: int, chunk: list[Any], desc: str) -> list[R]:
+    """Run consecutive tasks; runs in the worker, so a failure names its global task index."""
+    results = []
+    for offset, task in enumerate(chunk):
+        try:
+            results.append(fn(task))
+        except Exception as error:
+            index = first_index + offset
+            raise TaskError(
+                f"{desc}: task {index} failed: {type(error).__name__}: {error}"
+            ) from error
+    return results
+
+
+def _check_picklable(fn: Callable[..., Any], desc: str) -> None:
+    """Worker processes receive fn by reference; lambdas and closures cannot be sent."""
+    try:
+        pickle.dumps(fn)
+    except (pickle.PicklingError, AttributeError, TypeError) as error:
+        raise ValueError(
+            f"{desc}: {fn!r} cannot be sent to worker processes (use a module-level "
+            f"function or functools.partial of one): {error}"
+        ) from None

@@ -1,0 +1,181 @@
+"""Lake.materialize: build, reuse, determinism check, failures that leave nothing behind."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+import pytest
+
+from locomo.lake import DatasetWriter, Lake, LakeError
+
+CONFIG = {"env": {"chair_height_mm": 120, "slope_deg": 0}, "robot": {"name": "hoap1"}}
+
+
+def _visible_datasets(lake: Lake) -> list[Path]:
+    return [p for p in lake.root.glob("*/*") if not p.parent.name.startswith(".")]
+
+
+def test_first_run_builds_second_run_reuses(lake: Lake, episodes_table, table_builder) -> None:
+    calls: list[int] = []
+    build = table_builder(episodes_table(0.0), calls)
+    first = lake.materialize("generate", 1, CONFIG, {}, build)
+    second = lake.materialize("generate", 1, {**CONFIG}, {}, build)
+    assert (first.reused, second.reused) == (False, True)
+    assert len(calls) == 1
+    assert first.dataset.id == second.dataset.id
+    assert first.dataset.path == lake.root / "generate" / first.dataset.id
+    assert second.metrics()["reused"] is True
+    assert first.dataset.table("episodes").equals(episodes_table(0.0))
+
+
+def test_card_records_config_inputs_rows_checksums_and_provenance(
+    lake: Lake, episodes_table, table_builder
+) -> None:
+    upstream = lake.materialize("generate", 1, CONFIG, {}, table_builder(episodes_table(0.0)))
+    inputs = {"generate": upstream.dataset.id}
+    ds = lake.materialize("slice", 3, {"slice": {"t_s": 0.5}}, inputs,
+                          table_builder(episodes_table(0.0, n=5))).dataset
+    card = ds.card
+    assert (card["stage"], card["schema_version"], card["inputs"]) == ("slice", 3, inputs)
+    assert card["config"] == {"slice": {"t_s": 0.5}}
+    assert card["rows"] == {"episodes": 5}
+    entry = card["files"]["episodes.parquet"]
+    assert entry["size"] == (ds.path / "episodes.parquet").stat().st_size
+    assert len(entry["sha256"]) == 64
+    assert card["wall_s"] >= 0 and card["created"].endswith("+00:00")
+    prov = card["provenance"]
+    assert prov["python"] and prov["libraries"]["polars"] == pl.__version__
+    assert set(prov["libraries"]) >= {"pybullet", "polars", "scikit_learn"}
+    assert "git_commit" in prov and prov["host"]
+
+
+def test_reuse_false_with_deterministic_build_verifies_and_keeps_old(
+    lake: Lake, episodes_table, table_builder
+) -> None:
+    build = table_builder(episodes_table(2.0))
+    first = lake.materialize("generate", 1, CONFIG, {}, build)
+    created = first.dataset.card["created"]
+    again = lake.materialize("generate", 1, CONFIG, {}, build, reuse=False)
+    assert (again.reused, again.verified_determinism) == (False, True)
+    assert lake.open(first.dataset.id).card["created"] == created
+    assert not any((lake.root / ".tmp").iterdir())
+
+
+def test_reuse_false_with_nondeterministic_build_fails_and_keeps_old(lake: Lake) -> None:
+    rng = np.random.default_rng()
+
+    def noisy(writer: DatasetWriter) -> None:
+        writer.write_table("episodes", pl.DataFrame({"com_x_m": rng.random(4)}))
+
+    first = lake.materialize("generate", 1, CONFIG, {}, noisy)
+    with pytest.raises(LakeError, match="determinism check failed.*episodes.parquet"):
+        lake.materialize("generate", 1, CONFIG, {}, noisy, reuse=False)
+    assert lake.verify() == []
+    assert lake.open(first.dataset.id).table("episodes").equals(first.dataset.table("episodes"))
+    assert not any((lake.root / ".tmp").iterdir())
+
+
+def test_exception_in_build_leaves_nothing_and_propagates(lake: Lake) -> None:
+    def failing(writer: DatasetWriter) -> None:
+        writer.write_table("episodes", pl.DataFrame({"x": [1]}))
+        raise ZeroDivisionError("physics exploded")
+
+    with pytest.raises(ZeroDivisionError, match="physics exploded"):
+        lake.materialize("generate", 1, CONFIG, {}, failing)
+    assert _visible_datasets(lake) == []
+    assert not any((lake.root / ".tmp").iterdir())
+
+
+def test_unclosed_mcap_episode_is_an_error(lake: Lake) -> None:
+    def leaky(writer: DatasetWriter) -> None:
+        writer.mcap_episode("ep0000").stability(0.0, {"com_x_m": 0.0})
+
+    with pytest.raises(LakeError, match="not closed: ep0000"):
+        lake.materialize("generate", 1, CONFIG, {}, leaky)
+    assert _visible_datasets(lake) == []
+
+
+def test_missing_input_dataset_is_refused(lake: Lake, episodes_table, table_builder) -> None:
+    with pytest.raises(LakeError, match="input 'generate'.*not in lake"):
+        lake.materialize("slice", 1, {}, {"generate": "ab" * 10},
+                         table_builder(episodes_table(0.0)))
+
+
+def test_writer_refuses_bad_names_and_duplicates(lake: Lake) -> None:
+    def build(writer: DatasetWriter) -> None:
+        with pytest.raises(LakeError, match="invalid table name"):
+            writer.write_table("../escape", pl.DataFrame({"x": [1]}))
+        writer.write_table("episodes", pl.DataFrame({"x": [1]}))
+        with pytest.raises(LakeError, match="written twice"):
+            writer.write_table("episodes", pl.DataFrame({"x": [2]}))
+        with pytest.raises(LakeError, match="reserved"):
+            writer.write_json("dataset", {})
+        with pytest.raises(LakeError, match="not JSON"):
+            writer.write_json("bad", {"x": float("nan")})
+        writer.write_json("tree", {"b": 0.1, "a": np.arange(3)})
+
+    ds = lake.materialize("learn", 1, {}, {}, build).dataset
+    assert ds.json("tree") == {"a": [0, 1, 2], "b": 0.1}
+    assert (ds.path / "tree.json").read_text().index('"a"') < (ds.path / "tree.json").read_text(
+    ).index('"b"')
+    with pytest.raises(LakeError, match="has no table 'missing'; has episodes"):
+        ds.table("missing")
+
+
+def test_info_card_fills_dtypes_and_requires_every_column(lake: Lake) -> None:
+    df = pl.DataFrame({"t_s": [0.0, 0.1], "com_x_m": [0.01, 0.02]})
+    spec = {"t_s": {"unit": "s", "description": "time"},
+            "com_x_m": {"unit": "m", "description": "COM ahead of the ankle axis"}}
+
+    def build(writer: DatasetWriter) -> None:
+        writer.write_table("samples", df)
+        writer.set_info({"samples": spec})
+
+    ds = lake.materialize("generate", 1, {"v": 1}, {}, build).dataset
+    assert ds.info()["features"]["samples"]["com_x_m"] == {**spec["com_x_m"], "dtype": "Float64"}
+
+    def incomplete(writer: DatasetWriter) -> None:
+        writer.write_table("samples", df)
+        writer.set_info({"samples": {"t_s": spec["t_s"]}})
+
+    with pytest.raises(LakeError, match="undescribed columns \\['com_x_m'\\]"):
+        lake.materialize("generate", 1, {"v": 2}, {}, incomplete)
+
+
+def test_root_from_env_and_bad_roots(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("LOCOMO_LAKE", str(tmp_path / "env_lake"))
+    assert Lake().root == tmp_path / "env_lake"
+    monkeypatch.delenv("LOCOMO_LAKE")
+    monkeypatch.chdir(tmp_path)
+    assert Lake().root == tmp_path / "data" / "lake"
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    with pytest.raises(LakeError, match=f"{afile} exists and is not a directory"):
+        Lake(afile)
+    if os.geteuid() != 0:  # root can write anywhere, so only check as a normal user
+        readonly = tmp_path / "ro"
+        readonly.mkdir(mode=0o500)
+        with pytest.raises(LakeError, match="not writable"):
+            Lake(readonly / "lake")
+
+
+def test_open_by_unique_prefix(lake: Lake, episodes_table, table_builder) -> None:
+    ds = lake.materialize("generate", 1, CONFIG, {}, table_builder(episodes_table(0.0))).dataset
+    assert lake.open(ds.id[:6]).id == ds.id
+    assert [d.id for d in lake.find("generate", ds.id[:6])] == [ds.id]
+    with pytest.raises(LakeError, match="no dataset with id"):
+        lake.open("f" * 20 if not ds.id.startswith("f") else "e" * 20)
+
+
+def test_lake_time_is_part_of_the_wall_time(lake: Lake) -> None:
+    import time
+
+    def slow_physics(writer: DatasetWriter) -> None:
+        time.sleep(0.2)  # the stage's own work
+        writer.write_table("episodes", pl.DataFrame({"x": [1.0]}))
+
+    m = lake.materialize("generate", 1, {"slow": True}, {}, slow_physics)
+    assert 0.0 < m.lake_s < m.wall_s - 0.19
