@@ -13,10 +13,15 @@ class DfsConfig:
     # Candidate keyframes: each joint changes by k * step_deg, k in -reach..reach.
     step_deg: float = 15.0
     reach: int = 2
+    # Also offer the training library's postures at each level time as children (the motion
+    # space the guideposts were learned on), besides the joint-angle steps.
+    library_moves: bool = True
     # At most this many distinct children that meet the subgoal are kept per node.
     max_children: int = 4
     # Local descent steps that move a missing candidate's COM towards the guidepost box.
     refine_steps: int = 3
+    # Simulated children tried per node before it is given up (or its guidepost skipped).
+    tries_per_node: int = 12
     # Simulated segments (expanded nodes) allowed per search; the unguided baseline gets the same.
     node_budget: int = 600
     # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted.

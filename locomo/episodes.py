@@ -1,0 +1,105 @@
+"""Shared by stages that execute stand-up motions: worlds cached per process, one episode runner.
+
+Workers of a process pool receive plain dataclasses; each process builds its pybullet world once
+per (robot, env) and restores the settled start posture for every episode, so episodes are
+independent of the order they run in and of the number of workers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import polars as pl
+
+from locomo.motions.playback import Recording, play
+from locomo.motions.standup import Outcome, StandupSuccessConfig, classify
+from locomo.robots.postures import q_from_deg
+from locomo.robots.registry import postures_for
+from locomo.robots.spec import RobotSpec
+from locomo.sim.config import EnvConfig
+from locomo.sim.stability import StabilityValues
+from locomo.sim.world import World
+
+_WORLDS: dict[tuple[str, str, int], World] = {}
+
+
+def world_for(robot: RobotSpec, env: EnvConfig, seed: int) -> World:
+    key = (robot.spec_hash(), repr(env), seed)
+    if key not in _WORLDS:
+        _WORLDS[key] = World(robot, env, seed=seed)
+    return _WORLDS[key]
+
+
+@dataclass(frozen=True)
+class StandupTask:
+    """One stand-up episode: keyframes (t_s, joint vector) played from `seated` for duration_s."""
+
+    robot: RobotSpec
+    env: EnvConfig
+    seed: int
+    keyframes: tuple[tuple[float, tuple[float, ...]], ...]
+    duration_s: float
+    success: StandupSuccessConfig
+    standing_trunk_z_m: float
+
+
+@dataclass
+class StandupResult:
+    recording: Recording
+    outcome: Outcome
+
+
+def run_standup(task: StandupTask) -> StandupResult:
+    world = world_for(task.robot, task.env, task.seed)
+    world.reset("seated")
+    keyframes = [(t, np.array(q)) for t, q in task.keyframes]
+    recording = play(world, keyframes, task.duration_s, stop_early=_unstable)
+    outcome = classify(recording.values, task.success, task.standing_trunk_z_m)
+    return StandupResult(recording, outcome)
+
+
+def standing_values(robot: RobotSpec, env: EnvConfig, seed: int) -> StabilityValues:
+    """Stability values of the settled standing posture on this floor."""
+    return world_for(robot, env, seed).reset("standing")
+
+
+def standing_trunk_z(robot: RobotSpec, env: EnvConfig, seed: int) -> float:
+    """Trunk-origin height above the soles of the settled standing posture on this floor."""
+    world = world_for(robot, env, seed)
+    values = world.reset("standing")
+    return float(world.base_pose()[2, 3] - values.feet_z_m)
+
+
+def seated_posture(robot: RobotSpec, env: EnvConfig, seed: int) -> np.ndarray:
+    """Joint angles of the settled seated posture in this environment (the motions' start)."""
+    world = world_for(robot, env, seed)
+    world.reset("seated")
+    return world.joint_positions()
+
+
+def standing_posture(robot: RobotSpec) -> np.ndarray:
+    """Joint angles of the robot's named standing posture (the stand-up target)."""
+    return q_from_deg(robot, postures_for(robot.name).standing_deg)
+
+
+def freeze(keyframes: list[tuple[float, np.ndarray]]) -> tuple[tuple[float, tuple[float, ...]], ...]:
+    """Keyframes as nested tuples: hashable, and cheap to send to worker processes."""
+    return tuple((float(t), tuple(q.tolist())) for t, q in keyframes)
+
+
+def _unstable(values: object) -> bool:
+    return not np.isfinite(values.com_world_z_m) or abs(values.com_world_z_m) > 10.0
+
+
+def ticks_frame(episode_id: int, recording: Recording, joint_names: list[str]) -> pl.DataFrame:
+    """One row per control tick: time, stability values, commanded and measured joint angles."""
+    columns: dict[str, object] = {
+        "episode": np.full(len(recording.t_s), episode_id, dtype=np.int32),
+        "t_ms": np.round(recording.t_s * 1000).astype(np.int32),
+    }
+    columns.update({k: v for k, v in recording.values.items() if k != "t_s"})
+    for j, name in enumerate(joint_names):
+        columns[f"q_cmd_{name}_rad"] = recording.q_cmd[:, j]
+        columns[f"q_{name}_rad"] = recording.q[:, j]
+    return pl.DataFrame(columns)

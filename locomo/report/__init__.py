@@ -1,0 +1,44 @@
+"""Reports: metrics.json, report.md, report.html and figures/ from lake datasets only.
+
+An experiment names its report module (`report: paper1`); the module has
+`build(cfg, datasets, run_dir) -> (metrics: dict, document: Document)` where `datasets` maps the
+run's stage keys (`generate`, `search[chair_100]`, ...) to lake datasets. Because only datasets go
+in, `python -m locomo.report RUN_DIR` can rebuild any old run's report without simulating.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig
+
+from locomo.lake import Dataset, Lake
+from locomo.report.document import to_html, to_markdown
+
+METRICS_FILE = "metrics.json"
+
+
+def write_report(cfg: DictConfig, datasets: dict[str, Dataset],
+                 stage_metrics: dict[str, dict[str, Any]], run_dir: Path) -> dict[str, Any]:
+    """Build and write the run's metrics.json, report.md and report.html; return the metrics."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    metrics: dict[str, Any] = {"experiment": cfg.experiment}
+    if cfg.report != "none":
+        module = importlib.import_module(f"locomo.report.{cfg.report}")
+        body, doc = module.build(cfg, datasets, run_dir)
+        metrics.update(body)
+        (run_dir / "report.md").write_text(to_markdown(doc, run_dir))
+        (run_dir / "report.html").write_text(to_html(doc))
+    metrics["stages"] = stage_metrics
+    (run_dir / METRICS_FILE).write_text(json.dumps(metrics, indent=2, sort_keys=False) + "\n")
+    return metrics
+
+
+def write_run_report(cfg: DictConfig, result: Any, lake: Lake, run_dir: Path) -> dict[str, Any]:
+    """After a pipeline run: the datasets it produced or reused go into the report."""
+    stage_metrics = result.stage_metrics()
+    datasets = {key: lake.open(m["dataset_id"]) for key, m in stage_metrics.items()}
+    return write_report(cfg, datasets, stage_metrics, run_dir)

@@ -1,0 +1,191 @@
+"""Paper 1 report: Table 1 (guideposts) beside the paper's, training summary, environments,
+ablation, COM trajectories (Fig. 8), body gradient (Fig. 10) and snapshot strips."""
+
+from __future__ import annotations
+
+import io
+
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import polars as pl  # noqa: E402
+from omegaconf import DictConfig  # noqa: E402
+from PIL import Image  # noqa: E402
+
+from locomo.lake import Dataset  # noqa: E402
+from locomo.report.document import Document, Figure, Heading, Table, Text  # noqa: E402
+
+REFERENCE = Path(__file__).parent / "reference" / "paper1_table1.csv"
+
+
+def per_environment(datasets: dict[str, Dataset], stage: str) -> dict[str, Dataset]:
+    prefix = f"{stage}["
+    return {k[len(prefix):-1]: d for k, d in datasets.items() if k.startswith(prefix)}
+
+
+def training_metrics(generate: Dataset) -> dict[str, Any]:
+    motions = generate.table("motions")
+    n, ok = motions.height, int(motions["success"].sum())
+    reasons = motions.group_by("reason").len().sort("reason")
+    return {"dataset_id": generate.id, "n_motions": n, "n_success": ok,
+            "success_rate": round(ok / n, 4) if n else 0.0,
+            "reasons": dict(zip(reasons["reason"], reasons["len"], strict=True))}
+
+
+def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
+                        learn: Dataset) -> dict[str, Any]:
+    env = search.card["config"]["env"]
+    runs = {r["label"]: r for r in search.table("searches").iter_rows(named=True)}
+    chosen = search.json("search")
+    outcome = evaluate.json("outcome")
+    unguided = runs.get("unguided", {})
+    return {
+        "chair_height_mm": env["chair_height_mm"], "slope_deg": env["slope_deg"],
+        "success": bool(outcome["success"]), "reason": outcome["reason"],
+        "search_run": chosen["run"], "tracked": chosen["tracked"], "skipped": chosen["skipped"],
+        "nodes_expanded": int(chosen["nodes_expanded"]),
+        "unguided_nodes_expanded": int(unguided.get("nodes_expanded", 0)),
+        "unguided_success": bool(unguided.get("success", False)),
+        "search_s": float(chosen["search_s"]),
+        "final_body_pitch_deg": outcome["final_body_pitch_deg"],
+        "guidepost_dataset_id": learn.id, "search_dataset_id": search.id,
+        "evaluate_dataset_id": evaluate.id,
+    }
+
+
+def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
+          ) -> tuple[dict[str, Any], Document]:
+    learn = datasets["learn"]
+    guideposts = list(learn.json("guideposts")) + [learn.json("target")]
+    learning = learn.json("learning")
+    searches, evaluations = per_environment(datasets, "search"), per_environment(datasets,
+                                                                                   "evaluate")
+    environments = {name: environment_metrics(name, searches[name], evaluations[name], learn)
+                    for name in searches}
+    ablation = {name: {r["label"]: bool(r["success"]) for r in
+                       searches[name].table("searches").iter_rows(named=True)
+                       if r["label"] not in ("all", "unguided")} for name in searches}
+    metrics = {
+        "training": training_metrics(datasets["generate"]),
+        "guideposts": guideposts,
+        "guidepost_dataset_id": learn.id,
+        "guidepost_consistency": learning["guidepost_consistency"],
+        "environments": environments,
+        "ablation": ablation,
+    }
+    return metrics, document(metrics, learning, evaluations, run_dir)
+
+
+def document(metrics: dict[str, Any], learning: dict[str, Any],
+             evaluations: dict[str, Dataset], run_dir: Path) -> Document:
+    doc = Document("Paper 1: HOAP-1 stands up from a chair (concept learning + guided DFS)")
+    t = metrics["training"]
+    doc.add(Heading("Training library"), Text(
+        f"{t['n_motions']} motions executed on the training chair, {t['n_success']} succeeded "
+        f"({100 * t['success_rate']:.1f}%). Failure reasons: "
+        + ", ".join(f"{k} {v}" for k, v in t["reasons"].items() if k != "success") + "."))
+    doc.add(Heading("Table 1: guideposts"), table1(metrics["guideposts"]), Text(
+        f"Consistency: {metrics['guidepost_consistency']} successful training motions satisfy "
+        "every guidepost at once."))
+    doc.add(Heading("Environments"), environment_table(metrics["environments"]))
+    doc.add(Heading("Ablation: which guidepost subsets find a stand-up"),
+            ablation_table(metrics["ablation"]))
+    figures = run_dir / "figures"
+    figures.mkdir(parents=True, exist_ok=True)
+    ticks = {name: ds.table("ticks") for name, ds in evaluations.items()
+             if "ticks" in ds.card.get("rows", {})}
+    chairs = {k: v for k, v in ticks.items() if k.startswith("chair_")}
+    if chairs:
+        doc.add(Heading("Fig. 8: COM trajectory for different chair heights"),
+                Figure("COM_z against COM_x of the generated motions (feet frame)",
+                       com_figure(chairs, figures / "fig8_com_trajectory.png")))
+    slopes = {k: v for k, v in ticks.items() if k == "chair_120" or k.startswith("slope_")}
+    if slopes:
+        doc.add(Heading("Fig. 10: body gradient on flat and sloped floors"),
+                Figure("Trunk pitch against time of the generated motions",
+                       gradient_figure(slopes, figures / "fig10_body_gradient.png")))
+    doc.add(Heading("Snapshots of the generated motions"))
+    for name, ds in evaluations.items():
+        if "snapshots" in ds.card.get("rows", {}):
+            path = strip(ds.table("snapshots"), figures / f"snapshots_{name}.png")
+            doc.add(Figure(f"{name}: the generated motion at "
+                           + ", ".join(str(v) for v in ds.table("snapshots")["t_ms"]) + " ms",
+                           path))
+    doc.add(Heading("Trees (J48 text)", 3))
+    for t_ms, text in learning["trees_text"].items():
+        if text:
+            doc.add(Text(f"t = {t_ms} ms:\n{text}"))
+    return doc
+
+
+def table1(guideposts: list[dict[str, Any]]) -> Table:
+    paper = pl.read_csv(REFERENCE)
+    rows = []
+    for g in guideposts:
+        ours = ", ".join(f"{c['attr']} {c['op']} {c['value']:.3f}" for c in g["conditions"])
+        ref = paper.filter(pl.col("guidepost") == g["name"])
+        theirs = ", ".join(f"{r['attribute']} {r['op']} {r['value']}" for r in
+                           ref.iter_rows(named=True))
+        rows.append([g["name"], g["t_ms"], ours, theirs, g.get("support"), g.get("accuracy")])
+    return Table("Guideposts learned on the 120 mm chair (ours) beside paper 1's Table 1",
+                 ["guidepost", "t_ms", "ours", "paper", "support", "accuracy"], rows)
+
+
+def environment_table(environments: dict[str, dict[str, Any]]) -> Table:
+    columns = ["environment", "chair_height_mm", "slope_deg", "success", "tracked", "skipped",
+               "nodes_expanded", "unguided_nodes_expanded", "unguided_success", "search_s",
+               "final_body_pitch_deg"]
+    rows = [[name] + [e[c] for c in columns[1:]] for name, e in environments.items()]
+    return Table("Search and evaluation per environment (guideposts learned once)", columns, rows)
+
+
+def ablation_table(ablation: dict[str, dict[str, bool]]) -> Table:
+    labels = sorted({label for runs in ablation.values() for label in runs})
+    rows = [[name] + [runs.get(label) for label in labels] for name, runs in ablation.items()]
+    return Table("Stand-up found when tracking only these guideposts", ["environment", *labels],
+                 rows)
+
+
+def com_figure(ticks: dict[str, pl.DataFrame], path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for name, t in sorted(ticks.items()):
+        ax.plot(t["com_x_m"], t["com_z_m"], label=name)
+    ax.set_xlabel("COM_x forward of the ankles (m)")
+    ax.set_ylabel("COM_z above the soles (m)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def gradient_figure(ticks: dict[str, pl.DataFrame], path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(6, 4))
+    styles = {"chair_120": "-", "slope_+10": "--", "slope_-10": ":"}
+    for name, t in sorted(ticks.items()):
+        ax.plot(t["t_ms"] / 1000, np.degrees(t["body_pitch_rad"]), styles.get(name, "-."),
+                label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("body gradient: trunk pitch (deg, forward > 0)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
+def strip(snapshots: pl.DataFrame, path: Path) -> Path:
+    frames = [np.asarray(Image.open(io.BytesIO(png)).convert("RGB")) for png in snapshots["png"]]
+    Image.fromarray(np.concatenate(frames, axis=1)).save(path)
+    return path
+
+
+def _save(fig: Any, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+

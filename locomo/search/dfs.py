@@ -1,0 +1,348 @@
+"""Guidepost-tracking depth-first search in joint space (paper 1 Fig. 4).
+
+The search builds a stand-up motion as keyframes, one search level per `step_ms`: a node holds
+its time, its keyframe posture, the simulator state reached there, the stability values, its
+subgoal (the next guidepost) and its parent. Children are keyframes one step later: joint-angle
+changes of k * step_deg (|k| <= reach) of the leg pitch joints, ordered nearest-to-subgoal first
+by a kinematic prediction of their COM. A child is simulated; one whose stability values break
+the guidepost due at its time is refined towards the guidepost box by local descent, then pruned
+if it still misses, and the search backtracks. The last level is the standing target itself;
+a complete path is accepted only if the whole motion passes the stand-up success test.
+
+Mistracking recovery: when no child of a node can meet a guidepost, the guidepost is skipped
+(recorded in `skipped`) and the search goes on towards the next one, as paper 1's search
+"recovers the mistracking of guideposts".
+
+The unguided baseline is the same search with no guideposts: children ordered by joint-space
+distance to the standing posture, same success test, limits and budget.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from locomo.learn import Guidepost
+
+
+class SegmentSimulator(Protocol):
+    """What the search needs from the physics (locomo.search.simulator adapts a World)."""
+
+    def root(self) -> tuple[Any, dict[str, float], np.ndarray]: ...
+    def segment(self, state: Any, q_from: np.ndarray, q_to: np.ndarray,
+                duration_s: float) -> tuple[Any, dict[str, float], bool, np.ndarray]: ...
+    def predict_com(self, q: np.ndarray) -> np.ndarray: ...
+    def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool: ...
+    def release(self, state: Any) -> None: ...
+
+
+@dataclass(frozen=True)
+class SearchSettings:
+    step_ms: int
+    step_deg: float
+    reach: int
+    max_children: int
+    refine_steps: int
+    node_budget: int
+    skip_unmet: bool
+    # Simulated children tried per node before the node is given up (or its guidepost skipped).
+    tries_per_node: int = 12
+
+
+@dataclass
+class Node:
+    t_ms: int
+    q: np.ndarray  # keyframe command (full joint vector, rad)
+    state: Any
+    values: dict[str, float]
+    q_measured: np.ndarray  # joint angles the simulation reached (lag behind the command)
+    parent: Node | None = None
+    subgoal: str | None = None
+
+    def path(self) -> list[Node]:
+        node, out = self, []
+        while node is not None:
+            out.append(node)
+            node = node.parent
+        return out[::-1]
+
+
+@dataclass
+class SearchResult:
+    success: bool
+    nodes_expanded: int
+    depth: int
+    search_s: float
+    keyframes: list[tuple[float, np.ndarray]] = field(default_factory=list)
+    tracked: list[str] = field(default_factory=list)
+    skipped: list[str] = field(default_factory=list)
+    budget_exhausted: bool = False
+
+
+LIFT_OFF_M = 0.005  # trunk this much above its seated height: the pelvis has left the seat
+SUPPORT_MARGIN_M = 0.005
+UNSUPPORTED_PENALTY = 1.0  # metres of guidepost distance: tried after every supported candidate
+GRID_PENALTY_M = 0.01  # kinematic guesses rank behind library postures of equal predicted gap
+DISTINCT_RAD = math.radians(2.0)  # candidates closer than this in every joint are one candidate
+
+
+class BudgetExhausted(Exception):
+    pass
+
+
+@dataclass
+class _Run:
+    """Mutable bookkeeping of one search."""
+
+    sim: SegmentSimulator
+    settings: SearchSettings
+    joints: np.ndarray  # (3, 2) indices: hip, knee, ankle pitch of both legs
+    lower: np.ndarray
+    upper: np.ndarray
+    target_q: np.ndarray
+    level_ms: list[int]
+    guideposts: dict[int, Guidepost]
+    attrs: dict[str, str]
+    hints: dict[int, tuple[np.ndarray, np.ndarray]]
+    target_com: np.ndarray
+    seated_trunk_z_m: float = 0.0
+    nodes: int = 0
+    skipped: list[str] = field(default_factory=list)
+
+    def charge(self) -> None:
+        if self.nodes >= self.settings.node_budget:
+            raise BudgetExhausted
+        self.nodes += 1
+
+
+def search(sim: SegmentSimulator, settings: SearchSettings, start_q: np.ndarray,
+           target_q: np.ndarray, leg_joints: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+           duration_ms: int, guideposts: Sequence[Guidepost],
+           attribute_columns: dict[str, str], target_com: np.ndarray,
+           hints: dict[int, tuple[np.ndarray, np.ndarray]] | None = None) -> SearchResult:
+    """Depth-first search from the start posture to target_q in duration_ms.
+
+    `target_com` is GP_F (COM_x, COM_z): the subgoal of every level when no guidepost is left
+    (the unguided baseline). `hints` (t_ms -> ((n, 3) leg angles in rad, (n, 2) COM_x/COM_z
+    recorded then)) are candidate keyframes from the training library: the motion space the
+    guideposts were learned on, with the COM each reached in training (their predicted COM).
+    """
+    started = time.perf_counter()
+    levels = list(range(settings.step_ms, duration_ms + 1, settings.step_ms))
+    run = _Run(sim, settings, leg_joints, lower, upper, target_q, levels,
+               {g.t_ms: g for g in guideposts}, attribute_columns, hints or {},
+               np.asarray(target_com, dtype=float))
+    state, values, q_measured = sim.root()
+    run.seated_trunk_z_m = values["trunk_z_m"]
+    root = Node(0, start_q.copy(), state, values, q_measured)
+    found, exhausted = None, False
+    try:
+        found = _expand(run, root)
+    except BudgetExhausted:
+        exhausted = True
+    elapsed = time.perf_counter() - started
+    if found is None:
+        return SearchResult(False, run.nodes, 0, elapsed, budget_exhausted=exhausted)
+    path = found.path()
+    used = [g.name for g in guideposts if g.name not in run.skipped]
+    return SearchResult(True, run.nodes, len(path) - 1, elapsed,
+                        [(n.t_ms / 1000, n.q) for n in path], used, list(run.skipped))
+
+
+def _expand(run: _Run, node: Node) -> Node | None:
+    level = run.level_ms.index(node.t_ms) + 1 if node.t_ms else 0
+    t_next = run.level_ms[level]
+    if t_next == run.level_ms[-1]:
+        return _finish(run, node, t_next)
+    guidepost = _due(run, t_next)
+    found = _try_children(run, node, t_next, guidepost)
+    if found is not None or guidepost is None or not run.settings.skip_unmet:
+        return found
+    run.skipped.append(guidepost.name)  # mistracking recovery: go on without this guidepost
+    found = _try_children(run, node, t_next, None)
+    if found is None:
+        run.skipped.pop()
+    return found
+
+
+def _due(run: _Run, t_ms: int) -> Guidepost | None:
+    guidepost = run.guideposts.get(t_ms)
+    if guidepost is None or guidepost.name in run.skipped:
+        return None
+    return guidepost
+
+
+def _try_children(run: _Run, node: Node, t_next: int, guidepost: Guidepost | None) -> Node | None:
+    steps_left = (run.level_ms[-1] - t_next) // run.settings.step_ms + 1
+    subgoal = guidepost or _next_guidepost(run, t_next)
+    kept, tries = 0, 0
+    for q in _candidates(run, node, t_next, steps_left, subgoal):
+        if kept >= run.settings.max_children or tries >= run.settings.tries_per_node:
+            break
+        tries += 1
+        child = _simulate_child(run, node, q, t_next, guidepost)
+        if child is None:
+            continue
+        kept += 1
+        child.subgoal = subgoal.name if subgoal else None
+        found = _expand(run, child)
+        if found is not None:
+            return found
+        run.sim.release(child.state)
+    return None
+
+
+def _next_guidepost(run: _Run, t_ms: int) -> Guidepost | None:
+    later = [t for t in run.guideposts if t >= t_ms and run.guideposts[t].name not in run.skipped]
+    return run.guideposts[min(later)] if later else None
+
+
+def _candidates(run: _Run, node: Node, t_next: int, steps_left: int,
+                subgoal: Guidepost | None):
+    """Keyframe postures one step on, reachable from here, best first: the training library's
+    postures at t_next (by the COM they reached in training), then joint-angle steps from here
+    (by the kinematic prediction of their COM, a less trusted guess)."""
+    step = math.radians(run.settings.step_deg)
+    reach = run.settings.reach
+    offsets = np.array(list(itertools.product(range(-reach, reach + 1), repeat=3))) * step
+    grid = np.clip(node.q[run.joints[:, 0]] + offsets, run.lower, run.upper)
+    grid_full = _full(run, node, grid)
+    grid_scores = _gaps(run, subgoal, _predicted(run, node, grid_full)) + GRID_PENALTY_M
+    grid_scores += _unsupported(run, _predicted(run, node, grid_full))
+    legs, scores = [grid], [grid_scores]
+    if t_next in run.hints:
+        hint_legs, hint_com = run.hints[t_next]
+        legs.append(np.clip(hint_legs, run.lower, run.upper))
+        scores.append(_gaps(run, subgoal, hint_com))
+    legs_next, score = np.concatenate(legs), np.concatenate(scores)
+    target = run.target_q[run.joints[:, 0]]
+    # Standing must stay reachable: each joint moves at most reach * step per remaining level.
+    reachable = np.all(np.abs(target - legs_next) <= reach * step * (steps_left - 1) + 1e-9, axis=1)
+    legs_next, score = legs_next[reachable], score[reachable]
+    score = score + 1e-3 * np.linalg.norm(legs_next - target, axis=1)  # ties: nearer standing
+    full = _full(run, node, legs_next)
+    seen: list[np.ndarray] = []
+    for i in np.argsort(score, kind="stable"):
+        if any(np.max(np.abs(legs_next[i] - other)) < DISTINCT_RAD for other in seen):
+            continue
+        seen.append(legs_next[i])
+        yield full[i]
+
+
+def _full(run: _Run, node: Node, legs: np.ndarray) -> np.ndarray:
+    full = np.repeat(node.q[None, :], len(legs), axis=0)
+    for k in range(3):
+        full[:, run.joints[k]] = legs[:, k:k + 1]
+    return full
+
+
+def _gaps(run: _Run, subgoal: Guidepost | None, com: np.ndarray) -> np.ndarray:
+    """Distance of each (COM_x, COM_z) to the subgoal box, or to GP_F when there is none."""
+    if subgoal is None:
+        return np.linalg.norm(com[:, :2] - run.target_com, axis=1)
+    return np.array([subgoal.distance({"COM_x": c[0], "COM_z": c[1]}) for c in com])
+
+
+def _unsupported(run: _Run, predicted: np.ndarray) -> np.ndarray:
+    """The planted-feet prediction holds only while the COM stays over the soles once the
+    pelvis has left the seat; a candidate predicted to lift off with the COM outside falls."""
+    heel, toe = run.sim.predict_com.support_x
+    lifted = predicted[:, 2] > run.seated_trunk_z_m + LIFT_OFF_M
+    outside = (predicted[:, 0] < heel + SUPPORT_MARGIN_M) | (predicted[:, 0] > toe - SUPPORT_MARGIN_M)
+    return np.where(lifted & outside, UNSUPPORTED_PENALTY, 0.0)
+
+
+def _predicted(run: _Run, node: Node, full: np.ndarray) -> np.ndarray:
+    """Kinematic (COM_x, COM_z, trunk height) of each candidate, offset by the node's
+    simulated-vs-kinematic error (chair contact, servo lag, slipping feet)."""
+    here = run.sim.predict_com(node.q_measured[None, :])[0]
+    measured = np.array([node.values[run.attrs["COM_x"]], node.values[run.attrs["COM_z"]],
+                         node.values["trunk_z_m"]])
+    return run.sim.predict_com(full) + (measured - here)
+
+
+def _simulate_child(run: _Run, node: Node, q: np.ndarray, t_next: int,
+                    guidepost: Guidepost | None) -> Node | None:
+    duration = (t_next - node.t_ms) / 1000
+    for attempt in range(run.settings.refine_steps + 1):
+        run.charge()
+        state, values, fell, q_measured = run.sim.segment(node.state, node.q, q, duration)
+        if fell:
+            run.sim.release(state)
+            return None
+        attrs = _attrs(run, values)
+        if guidepost is None or guidepost.satisfied(attrs):
+            return Node(t_next, q, state, values, q_measured, node)
+        run.sim.release(state)
+        if attempt == run.settings.refine_steps:
+            return None
+        q = _refine(run, q, attrs, guidepost)
+    return None
+
+
+def _attrs(run: _Run, values: dict[str, float]) -> dict[str, float]:
+    return {attr: values[column] for attr, column in run.attrs.items()}
+
+
+def _refine(run: _Run, q: np.ndarray, attrs: dict[str, float], guidepost: Guidepost) -> np.ndarray:
+    """One Gauss-Newton step of the leg angles moving the COM to just inside the box."""
+    goal = _inside_point(guidepost, attrs)
+    error = np.array([goal["COM_x"] - attrs["COM_x"], goal["COM_z"] - attrs["COM_z"]])
+    jac = _com_jacobian(run, q)
+    delta = np.linalg.lstsq(jac, error, rcond=None)[0]
+    legs = np.clip(q[run.joints[:, 0]] + delta, run.lower, run.upper)
+    refined = q.copy()
+    for k in range(3):
+        refined[run.joints[k]] = legs[k]
+    return refined
+
+
+def _inside_point(guidepost: Guidepost, attrs: dict[str, float]) -> dict[str, float]:
+    """The point of the box nearest to attrs, moved 20% of the box size (or 2 mm) inside."""
+    goal = dict(attrs)
+    for attr, (low, high) in guidepost.bounds().items():
+        margin = 0.002 if not math.isfinite(high - low) else 0.2 * (high - low)
+        goal[attr] = min(max(attrs[attr], low + margin), high - margin)
+    return goal
+
+
+def _com_jacobian(run: _Run, q: np.ndarray, eps: float = 1e-3) -> np.ndarray:
+    """d(COM_x, COM_z)/d(hip, knee, ankle) of the kinematic model, by central differences."""
+    probes = []
+    for k in range(3):
+        for sign in (1.0, -1.0):
+            probe = q.copy()
+            probe[run.joints[k]] += sign * eps
+            probes.append(probe)
+    com = run.sim.predict_com(np.array(probes))[:, :2]
+    return np.stack([(com[2 * k] - com[2 * k + 1]) / (2 * eps) for k in range(3)], axis=1)
+
+
+def _finish(run: _Run, node: Node, t_end: int) -> Node | None:
+    """The last level is the standing target; accept only a motion that passes the test."""
+    guidepost = _due(run, t_end)
+    run.charge()
+    state, values, fell, q_measured = run.sim.segment(node.state, node.q, run.target_q,
+                                                      (t_end - node.t_ms) / 1000)
+    if fell:
+        run.sim.release(state)
+        return None
+    end = Node(t_end, run.target_q.copy(), state, values, q_measured, node)
+    if guidepost is not None and not guidepost.satisfied(_attrs(run, values)):
+        if not run.settings.skip_unmet:
+            run.sim.release(state)
+            return None
+        run.skipped.append(guidepost.name)
+    run.charge()
+    if run.sim.accept([(n.t_ms / 1000, n.q) for n in end.path()]):
+        return end
+    if guidepost is not None and run.skipped and run.skipped[-1] == guidepost.name:
+        run.skipped.pop()
+    run.sim.release(state)
+    return None

@@ -1,0 +1,107 @@
+"""evaluate: execute the found stand-up motion in its environment with the same success test.
+
+Outputs: `ticks` (every control tick: stability values, joint commands and angles), `outcome.json`
+(success, reason, final body pitch), `snapshots` (PNG frames from pybullet's TinyRenderer, for
+the report's strips) and one MCAP episode (`episodes/standup.mcap`).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from typing import Any
+
+import numpy as np
+import polars as pl
+from omegaconf import DictConfig, OmegaConf
+from PIL import Image
+
+from locomo.episodes import StandupTask, run_standup, standing_trunk_z, ticks_frame, world_for
+from locomo.lake import DatasetWriter
+from locomo.motions.interpolation import keyframe_trajectory
+from locomo.sim.world import Camera
+from locomo.stages.base import Stage, StageContext
+from locomo.stages.search import reads as search_reads
+
+SNAPSHOT_TIMES_MS = (0, 400, 800, 1200, 1600, 2000, 3000)
+
+
+def reads(cfg: DictConfig) -> dict[str, Any]:
+    return search_reads(cfg)
+
+
+def keyframes_of(motion: pl.DataFrame, joint_names: list[str]) -> list[tuple[float, np.ndarray]]:
+    return [(row["t_ms"] / 1000, np.array([row[f"{n}_rad"] for n in joint_names]))
+            for row in motion.iter_rows(named=True)]
+
+
+def build(ctx: StageContext, out: DatasetWriter) -> None:
+    cfg = ctx.cfg
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
+    library = OmegaConf.to_object(cfg.motion)
+    motion = ctx.inputs["search"].table("motion")
+    if motion.is_empty():
+        out.write_json("outcome", {"success": False, "reason": "no_motion_found",
+                                   "final_body_pitch_deg": None})
+        return
+    keyframes = keyframes_of(motion, robot.joint_names)
+    duration_s = keyframes[-1][0] + library.settle_ms / 1000
+    task = StandupTask(robot, env, cfg.seed, tuple((t, tuple(q)) for t, q in keyframes),
+                       duration_s, library.success, standing_trunk_z(robot, env, cfg.seed))
+    result = run_standup(task)
+    rec = result.recording
+    out.write_table("ticks", ticks_frame(0, rec, robot.joint_names))
+    out.write_json("outcome", {
+        "success": result.outcome.success, "reason": result.outcome.reason,
+        "final_body_pitch_deg": math.degrees(float(rec.values["body_pitch_rad"][-1])),
+    })
+    out.write_table("snapshots", snapshots(task, keyframes))
+    with out.mcap_episode("standup") as episode:
+        write_episode(episode, rec, robot.joint_names)
+
+
+def snapshots(task: StandupTask, keyframes: list[tuple[float, np.ndarray]]) -> pl.DataFrame:
+    """Side views at SNAPSHOT_TIMES_MS, replaying the motion (deterministic, same as `ticks`)."""
+    world = world_for(task.robot, task.env, task.seed)
+    world.reset("seated")
+    camera = Camera(target=(0.0, 0.0, 0.15), distance_m=0.8, yaw_deg=0.0, pitch_deg=-5.0)
+    times, images = [], []
+    dt_ms = world.control_dt_s * 1000
+    n_ticks = round(SNAPSHOT_TIMES_MS[-1] / dt_ms)
+    commands = keyframe_trajectory(keyframes, np.arange(1, n_ticks + 1) * world.control_dt_s)
+    wanted = {round(t / dt_ms): t for t in SNAPSHOT_TIMES_MS}
+    if 0 in wanted:
+        times.append(0)
+        images.append(_png(world.render(240, 240, camera)))
+    for tick, q in enumerate(commands, start=1):
+        world.set_joint_targets(q)
+        world.step()
+        if tick in wanted:
+            times.append(wanted[tick])
+            images.append(_png(world.render(240, 240, camera)))
+    return pl.DataFrame({"t_ms": times, "png": images}, schema={"t_ms": pl.Int32, "png": pl.Binary})
+
+
+def _png(rgb: np.ndarray) -> bytes:
+    buffer = io.BytesIO()
+    Image.fromarray(rgb).save(buffer, format="PNG")
+    return buffer.getvalue()
+
+
+def write_episode(episode: Any, rec: Any, joint_names: list[str]) -> None:
+    """Joint states, stability values and the trunk frame for every tick."""
+    stability_keys = ("com_x_m", "com_z_m", "com_world_x_m", "com_world_y_m", "com_world_z_m",
+                      "zmp_x_m", "zmp_y_m", "body_pitch_rad", "body_roll_rad")
+    for i, t in enumerate(rec.t_s):
+        episode.joint_state(float(t), joint_names, rec.q[i].tolist(), None, None)
+        episode.stability(float(t), {k: float(rec.values[k][i]) for k in stability_keys})
+        v = rec.values
+        episode.frame_transforms(float(t), [(
+            "world", "trunk", (float(v["trunk_x_m"][i]), float(v["trunk_y_m"][i]),
+                               float(v["trunk_world_z_m"][i])),
+            (float(v["trunk_qx"][i]), float(v["trunk_qy"][i]), float(v["trunk_qz"][i]),
+             float(v["trunk_qw"][i])))])
+
+
+STAGE = Stage(name="evaluate", schema_version=1, inputs=("search",), reads=reads, build=build,
+              per_environment=True)

@@ -1,0 +1,101 @@
+"""generate: execute the training motion library on the robot in `train_env` and label each motion.
+
+Output tables: `motions` (one row per motion: middle posture, label, reason) and `ticks` (every
+control tick of every motion: stability values, commanded and measured joint angles).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import polars as pl
+from omegaconf import DictConfig, OmegaConf
+
+from locomo.episodes import (
+    StandupTask,
+    freeze,
+    run_standup,
+    seated_posture,
+    standing_posture,
+    standing_trunk_z,
+    standing_values,
+    ticks_frame,
+)
+from locomo.lake import DatasetWriter
+from locomo.motions.standup import (
+    StandupLibraryConfig,
+    middle_postures_deg,
+    training_keyframes,
+    with_held,
+    with_legs,
+)
+from locomo.parallel import parallel_map
+from locomo.robots.spec import RobotSpec
+from locomo.sim.config import EnvConfig
+from locomo.stages.base import Stage, StageContext
+
+
+def reads(cfg: DictConfig) -> dict[str, Any]:
+    return {
+        "robot": OmegaConf.to_container(cfg.robot, resolve=True),
+        "train_env": OmegaConf.to_container(cfg.train_env, resolve=True),
+        "motion": OmegaConf.to_container(cfg.motion, resolve=True),
+        "seed": cfg.seed,
+    }
+
+
+def plain(cfg: DictConfig) -> tuple[RobotSpec, EnvConfig, StandupLibraryConfig]:
+    return (
+        OmegaConf.to_object(cfg.robot),
+        OmegaConf.to_object(cfg.train_env),
+        OmegaConf.to_object(cfg.motion),
+    )
+
+
+def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
+                  seed: int) -> tuple[np.ndarray, list[StandupTask]]:
+    """The middle postures (deg) and one task per training motion."""
+    names = robot.joint_names
+    seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
+    standing_q = with_held(standing_posture(robot), names, library.hold_deg)
+    trunk_z = standing_trunk_z(robot, env, seed)
+    middles = middle_postures_deg(library)
+    duration_s = (library.duration_ms + library.settle_ms) / 1000
+    tasks = []
+    for legs in middles:
+        keyframes = training_keyframes(seated_q, with_legs(seated_q, names, legs), standing_q,
+                                       library)
+        tasks.append(StandupTask(robot, env, seed, freeze(keyframes), duration_s,
+                                 library.success, trunk_z))
+    return middles, tasks
+
+
+def standing_target(robot: RobotSpec, env: EnvConfig, seed: int,
+                    library: StandupLibraryConfig) -> pl.DataFrame:
+    """COM of the settled standing posture (GP_F) at the motion's end time."""
+    values = standing_values(robot, env, seed)
+    return pl.DataFrame({"t_ms": [library.duration_ms], "com_x_m": [values.com_x_m],
+                         "com_z_m": [values.com_z_m], "trunk_z_m": [
+                             standing_trunk_z(robot, env, seed)]})
+
+
+def build(ctx: StageContext, out: DatasetWriter) -> None:
+    robot, env, library = plain(ctx.cfg)
+    middles, tasks = library_tasks(robot, env, library, ctx.cfg.seed)
+    results = parallel_map(run_standup, tasks, ctx.workers, desc="generate: training motions")
+    out.write_table("motions", pl.DataFrame({
+        "episode": np.arange(len(tasks), dtype=np.int32),
+        "hip_pitch_deg": middles[:, 0],
+        "knee_deg": middles[:, 1],
+        "ankle_pitch_deg": middles[:, 2],
+        "success": [r.outcome.success for r in results],
+        "reason": [r.outcome.reason for r in results],
+    }))
+    out.write_table("target", standing_target(robot, env, ctx.cfg.seed, library))
+    out.write_table("ticks", pl.concat([
+        ticks_frame(i, r.recording, robot.joint_names) for i, r in enumerate(results)
+    ]))
+
+
+STAGE = Stage(name="generate", schema_version=1, inputs=(), reads=reads, build=build)

@@ -1,0 +1,160 @@
+"""search: guidepost-tracking depth-first search for a stand-up motion in one environment.
+
+Runs the search with all guideposts (mistracking recovery on), with each guidepost subset of the
+ablation, and without guideposts (the unguided baseline, same budget and success test). Uses the
+learned guideposts as they are: no re-learning per environment.
+Outputs: `searches` table (one row per run), `motion` table (keyframes of the chosen motion),
+`search.json` (the chosen run's summary).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import polars as pl
+from omegaconf import DictConfig, OmegaConf
+
+from locomo.episodes import seated_posture, standing_posture, standing_trunk_z, world_for
+from locomo.lake import DatasetWriter
+from locomo.learn import Guidepost, guideposts_from_records
+from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with_held
+from locomo.parallel import parallel_map
+from locomo.robots.spec import RobotSpec
+from locomo.search.config import DfsConfig
+from locomo.search.dfs import SearchResult, SearchSettings, search
+from locomo.search.simulator import WorldSegments
+from locomo.sim.config import EnvConfig
+from locomo.stages.base import Stage, StageContext
+from locomo.stages.slice import column_for
+
+UNGUIDED = "unguided"
+
+
+def reads(cfg: DictConfig) -> dict[str, Any]:
+    return {
+        "robot": OmegaConf.to_container(cfg.robot, resolve=True),
+        "env": OmegaConf.to_container(cfg.env, resolve=True),
+        "motion": OmegaConf.to_container(cfg.motion, resolve=True),
+        "search": OmegaConf.to_container(cfg.search, resolve=True),
+        "seed": cfg.seed,
+    }
+
+
+@dataclass(frozen=True)
+class SearchTask:
+    label: str  # "all", a subset such as "GP_1+GP_2", or "unguided"
+    robot: RobotSpec
+    env: EnvConfig
+    library: StandupLibraryConfig
+    settings: DfsConfig
+    seed: int
+    guideposts: tuple[dict, ...]  # records
+    target: dict  # GP_F record: the COM of the standing target
+    hints: tuple = ()  # see library_hints
+
+
+def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
+    if label == UNGUIDED:
+        return []
+    if label == "all":
+        return guideposts
+    names = label.split("+")
+    known = {g.name for g in guideposts}
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        raise ValueError(f"search.ablation: {label!r} names unknown guideposts {unknown}; "
+                         f"known: {sorted(known)}")
+    return [g for g in guideposts if g.name in names]
+
+
+def leg_joint_indices(robot: RobotSpec) -> np.ndarray:
+    names = robot.joint_names
+    return np.array([[names.index(f"{side}_{j}") for side in SIDES] for j in LEG_JOINTS])
+
+
+def run_search(task: SearchTask) -> SearchResult:
+    robot, env, library, dfs = task.robot, task.env, task.library, task.settings
+    names = robot.joint_names
+    world = world_for(robot, env, task.seed)
+    sim = WorldSegments(world, robot, env.slope_deg, library.success,
+                        standing_trunk_z(robot, env, task.seed), library.settle_ms / 1000)
+    joints = leg_joint_indices(robot)
+    limits = [robot.joint(names[j[0]]) for j in joints]
+    lower = np.radians([j.lower_deg for j in limits])
+    upper = np.radians([j.upper_deg for j in limits])
+    start = with_held(seated_posture(robot, env, task.seed), names, library.hold_deg)
+    target = with_held(standing_posture(robot), names, library.hold_deg)
+    settings = SearchSettings(dfs.step_ms, dfs.step_deg, dfs.reach, dfs.max_children,
+                              dfs.refine_steps, dfs.node_budget, dfs.skip_unmet,
+                              dfs.tries_per_node)
+    guideposts = subset(guideposts_from_records(list(task.guideposts)), task.label)
+    attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
+    hints = {t: (np.array(legs), np.array(com)) for t, legs, com in task.hints}
+    target_com = np.array([c["value"] for c in task.target["conditions"]])
+    return search(sim, settings, start, target, joints, lower, upper, library.duration_ms,
+                  guideposts, attrs, target_com, hints)
+
+
+def library_hints(ticks: pl.DataFrame, times_ms: list[int]) -> tuple:
+    """The training motions' commanded leg angles (rad) at each level time and the COM_x/COM_z
+    each reached then."""
+    columns = [f"q_cmd_l_{j}_rad" for j in LEG_JOINTS]
+    out = []
+    for t in times_ms:
+        at = ticks.filter(pl.col("t_ms") == t)
+        out.append((int(t), tuple(map(tuple, at.select(columns).rows())),
+                    tuple(map(tuple, at.select("com_x_m", "com_z_m").rows()))))
+    return tuple(out)
+
+
+def labels(dfs: DfsConfig) -> list[str]:
+    runs = list(dict.fromkeys(["all", *dfs.ablation]))
+    return runs + [UNGUIDED] if dfs.run_unguided else runs
+
+
+def chosen(results: dict[str, SearchResult]) -> str:
+    """The environment's motion: the all-guidepost search, else the successful subset that
+    tracks the most guideposts (the mistracking recovery)."""
+    if results["all"].success:
+        return "all"
+    ok = [k for k, r in results.items() if r.success and k != UNGUIDED]
+    return max(ok, key=lambda k: (len(results[k].tracked), -results[k].nodes_expanded),
+               default="all")
+
+
+def build(ctx: StageContext, out: DatasetWriter) -> None:
+    cfg = ctx.cfg
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
+    library, dfs = OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search)
+    records = tuple(ctx.inputs["learn"].json("guideposts"))
+    levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
+    hints = library_hints(ctx.inputs["generate"].lazy("ticks").filter(
+        pl.col("t_ms").is_in(levels)).collect(), levels) if dfs.library_moves else ()
+    runs = labels(dfs)
+    target = ctx.inputs["learn"].json("target")
+    tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints)
+             for label in runs]
+    results = dict(zip(runs, parallel_map(run_search, tasks, ctx.workers,
+                                          desc=f"search {ctx.environment}"), strict=True))
+    out.write_table("searches", pl.DataFrame([_row(k, r) for k, r in results.items()]))
+    pick = chosen(results)
+    best = results[pick]
+    out.write_table("motion", pl.DataFrame({
+        "t_ms": [round(t * 1000) for t, _ in best.keyframes],
+        **{f"{name}_rad": [float(q[j]) for _, q in best.keyframes]
+           for j, name in enumerate(robot.joint_names)},
+    }) if best.success else pl.DataFrame({"t_ms": pl.Series([], dtype=pl.Int64)}))
+    out.write_json("search", {"environment": ctx.environment, "run": pick, **_row(pick, best)})
+
+
+def _row(label: str, r: SearchResult) -> dict[str, Any]:
+    return {"label": label, "success": r.success, "nodes_expanded": r.nodes_expanded,
+            "depth": r.depth, "search_s": round(r.search_s, 3),
+            "tracked": "+".join(r.tracked), "skipped": "+".join(r.skipped),
+            "budget_exhausted": r.budget_exhausted}
+
+
+STAGE = Stage(name="search", schema_version=1, inputs=("generate", "learn"), reads=reads, build=build,
+              per_environment=True)

@@ -1,0 +1,82 @@
+"""slice: one training set per time instant (paper 1 Fig. 2).
+
+Each example is a training motion; its attributes are stability values at that instant (by
+default COM_x and COM_z, the paper's), its class the motion's label. Output table `slices`:
+t_ms, episode, label ("success"/"failure"), one column per attribute (named as configured).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import polars as pl
+from omegaconf import DictConfig, OmegaConf
+
+from locomo.config import CROSS_CHECKS, ConfigError
+from locomo.lake import DatasetWriter
+from locomo.stages.base import Stage, StageContext
+
+# The paper's names for the recorded stability values; any other `ticks` column may be named too.
+ATTRIBUTE_COLUMNS = {
+    "COM_x": "com_x_m",
+    "COM_y": "com_y_m",
+    "COM_z": "com_z_m",
+    "ZMP_x": "zmp_x_m",
+    "ZMP_y": "zmp_y_m",
+    "body_pitch": "body_pitch_rad",
+    "body_roll": "body_roll_rad",
+}
+
+
+def column_for(attribute: str) -> str:
+    return ATTRIBUTE_COLUMNS.get(attribute, attribute)
+
+
+def reads(cfg: DictConfig) -> dict[str, Any]:
+    return {"slices": OmegaConf.to_container(cfg.learner.slices, resolve=True)}
+
+
+def slice_table(ticks: pl.DataFrame, motions: pl.DataFrame, times_ms: list[int],
+                attributes: list[str]) -> pl.DataFrame:
+    missing = [a for a in attributes if column_for(a) not in ticks.columns]
+    if missing:
+        raise ValueError(f"learner.slices.attributes: {missing} not recorded; known: "
+                         f"{sorted(ATTRIBUTE_COLUMNS) + ticks.columns}")
+    labels = motions.select(
+        "episode", pl.when(pl.col("success")).then(pl.lit("success"))
+        .otherwise(pl.lit("failure")).alias("label"))
+    picked = ticks.filter(pl.col("t_ms").is_in(times_ms)).select(
+        "t_ms", "episode", *[pl.col(column_for(a)).alias(a) for a in attributes])
+    absent = set(times_ms) - set(picked["t_ms"].unique().to_list())
+    if absent:
+        raise ValueError(f"learner.slices.times_ms: no control tick at {sorted(absent)} ms")
+    return picked.join(labels, on="episode").sort("t_ms", "episode").select(
+        "t_ms", "episode", "label", *attributes)
+
+
+def build(ctx: StageContext, out: DatasetWriter) -> None:
+    generated = ctx.inputs["generate"]
+    slices = ctx.cfg.learner.slices
+    out.write_table("slices", slice_table(generated.table("ticks"), generated.table("motions"),
+                                          list(slices.times_ms), list(slices.attributes)))
+
+
+def check_slice_times(cfg: DictConfig) -> None:
+    """Slice instants must lie inside the motion (0 < t <= motion.duration_ms), increasing."""
+    times = OmegaConf.select(cfg, "learner.slices.times_ms", default=None)
+    duration = OmegaConf.select(cfg, "motion.duration_ms", default=None)
+    if times is None or duration is None:
+        return
+    if not times:
+        raise ConfigError("learner.slices.times_ms is empty; give at least one instant in ms")
+    for t in times:
+        if not 0 < t <= duration:
+            raise ConfigError(f"learner.slices.times_ms: {t} is outside the motion; allowed: "
+                              f"1..{duration} ms (motion.duration_ms)")
+    if list(times) != sorted(set(times)):
+        raise ConfigError(f"learner.slices.times_ms={list(times)} must be strictly increasing")
+
+
+CROSS_CHECKS.append(check_slice_times)
+
+STAGE = Stage(name="slice", schema_version=1, inputs=("generate",), reads=reads, build=build)
