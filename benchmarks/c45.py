@@ -9,7 +9,6 @@ both learners and the ratio C4.5 / CART.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 import time
@@ -19,6 +18,9 @@ from typing import Any
 
 import numpy as np
 from sklearn.tree import DecisionTreeClassifier
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
+from benchmarks import table  # noqa: E402
 
 
 def stand_up_like(n: int, n_attributes: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -82,22 +84,9 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
     return figures
 
 
-def _print_table(figures: Sequence[dict[str, Any]]) -> None:
-    width = max(len(f["figure"]) for f in figures)
-    print(f"{'figure':<{width}}  {'value':>8}  {'target':<8}  met   note")
-    for f in figures:
-        print(f"{f['figure']:<{width}}  {f['value']:>8.3f}  {f['target']:<8}  "
-              f"{'yes' if f['met'] else 'NO':<4}  {f['note']}")
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="fewer repeats (about 10 s)")
-    args = parser.parse_args(argv)
-    _print_table(run(quick=args.quick))
-    return 0
+    return table.main(run, __doc__, argv, "fewer repeats (about 10 s)")
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     sys.exit(main())

@@ -16,7 +16,6 @@ from __future__ import annotations
 import argparse
 import functools
 import importlib
-import math
 import os
 import statistics
 import sys
@@ -30,6 +29,9 @@ import polars as pl
 
 from locomo.lake import DatasetWriter, Lake, McapEpisodeWriter
 from locomo.parallel import parallel_map
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
+from benchmarks import table  # noqa: E402
 
 EpisodeFn = Callable[[Any], "pl.DataFrame | dict[str, list[float]]"]
 
@@ -250,15 +252,6 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
     return figures
 
 
-def _print_table(figures: list[dict[str, Any]]) -> None:
-    width = max(len(f["figure"]) for f in figures)
-    print(f"{'figure':<{width}}  {'value':>8}  {'target':<8}  met   note")
-    for f in figures:
-        value = f"{f['value']:.3f}" if math.isfinite(f["value"]) else "n/a"
-        print(f"{f['figure']:<{width}}  {value:>8}  {f['target']:<8}  "
-              f"{'yes' if f['met'] else 'NO':<4}  {f['note']}")
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer episodes (about 20 s)")
@@ -268,10 +261,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     # Other processes on the machine lower the speed-up; the load average shows if they ran.
     print(f"cores: {len(os.sched_getaffinity(0))}; load average before/after: "
           f"{load_before:.2f}/{os.getloadavg()[0]:.2f}; episodes from: {figures[0]['source']}")
-    _print_table(figures)
+    table.print_table(figures)
     return 0
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     sys.exit(main())

@@ -11,7 +11,6 @@ slowed down by other processes on the machine drop out for both alike.
 
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import time
@@ -20,6 +19,9 @@ from typing import Any
 
 import numpy as np
 import pybullet as p
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
+from benchmarks import table  # noqa: E402
 
 TARGET_RATIO = 0.8
 SWAY_DEG = 10.0  # the arms swing this much so every tick sends new servo targets
@@ -78,22 +80,9 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
     return figures
 
 
-def _print_table(figures: list[dict[str, Any]]) -> None:
-    width = max(len(f["figure"]) for f in figures)
-    print(f"{'figure':<{width}}  {'value':>8}  {'target':<8}  met   note")
-    for f in figures:
-        print(f"{f['figure']:<{width}}  {f['value']:>8.3f}  {f['target']:<8}  "
-              f"{'yes' if f['met'] else 'NO':<4}  {f['note']}")
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="fewer rounds (a few seconds)")
-    args = parser.parse_args(argv)
-    _print_table(run(quick=args.quick))
-    return 0
+    return table.main(run, __doc__, argv, "fewer rounds (a few seconds)")
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     sys.exit(main())

@@ -38,7 +38,7 @@ class StandupTask:
     robot: RobotSpec
     env: EnvConfig
     seed: int
-    keyframes: tuple[tuple[float, tuple[float, ...]], ...]
+    keyframes: tuple[tuple[float, tuple[float, ...]], ...]  # see freeze()
     duration_s: float
     success: StandupSuccessConfig
     standing_trunk_z_m: float
@@ -83,7 +83,10 @@ def standing_posture(robot: RobotSpec) -> np.ndarray:
     return q_from_deg(robot, postures_for(robot.name).standing_deg)
 
 
-def freeze(keyframes: list[tuple[float, np.ndarray]]) -> tuple[tuple[float, tuple[float, ...]], ...]:
+Keyframes = tuple[tuple[float, tuple[float, ...]], ...]
+
+
+def freeze(keyframes: list[tuple[float, np.ndarray]]) -> Keyframes:
     """Keyframes as nested tuples: hashable, and cheap to send to worker processes."""
     return tuple((float(t), tuple(q.tolist())) for t, q in keyframes)
 

@@ -1,4 +1,5 @@
-"""Run an experiment's pipeline: each named stage materialises its dataset in the lake (or reuses it).
+"""Run an experiment's pipeline: each named stage materialises its dataset in the lake, or
+reuses it.
 
 The pipeline is data (`cfg.pipeline`, a list of stage names); this module only wires inputs to
 outputs, loops per-environment stages over the experiment's environments and records, per stage,
@@ -59,6 +60,7 @@ class PipelineResult:
                 metrics[key] = {
                     "dataset_id": m.dataset.id,
                     "reused": m.reused,
+                    "verified_determinism": m.verified_determinism,
                     "wall_s": round(m.wall_s, 3),
                 }
         return metrics

@@ -35,7 +35,7 @@ from locomo.lake.ids import (
     dataset_id,
 )
 from locomo.lake.locks import locked, remove_if_unlocked
-from locomo.lake.writer import CARD_FILE, DatasetWriter, stable_json
+from locomo.lake.writer import CARD_FILE, TIMING_FILE, DatasetWriter, stable_json
 
 DEFAULT_ROOT = "data/lake"
 ROOT_ENV = "LOCOMO_LAKE"
@@ -188,7 +188,7 @@ class Lake:
 
     def _check_determinism(self, existing: Dataset, built: _Built) -> None:
         try:
-            old, new = existing.card["files"], built.card["files"]
+            old, new = (_reproducible(existing.card["files"]), _reproducible(built.card["files"]))
             if old != new:
                 changed = sorted(
                     rel for rel in set(old) | set(new) if old.get(rel) != new.get(rel)
@@ -427,3 +427,9 @@ def _has_table(ds: Dataset, table: str) -> bool:
 
 def _size(path: Path) -> int:
     return folder_size(path) if path.is_dir() else path.stat().st_size
+
+
+def _reproducible(files: dict[str, Any]) -> dict[str, Any]:
+    """The files a determinism check compares: all but measured timings (`timing.json`), which
+    differ from run to run by nature; verify still checks them against the card."""
+    return {rel: f for rel, f in files.items() if rel != TIMING_FILE}

@@ -17,6 +17,10 @@ from locomo.lake.mcap_episode import McapEpisodeWriter
 CARD_FILE = "dataset.json"
 INFO_FILE = "info.json"
 EPISODES_DIR = "episodes"
+ROW_GROUP_ROWS = 131_072
+# Measured timings (e.g. per-search wall time): kept and verified, but left out of the
+# determinism check of lake.reuse=false, since no two runs take the same time.
+TIMING_FILE = "timing.json"
 _RESERVED_JSON = {"dataset", "info"}
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 
@@ -61,7 +65,10 @@ class DatasetWriter:
         if name in self.rows:
             raise LakeError(f"table {name!r} written twice in dataset {self.id}")
         path = self.path / f"{name}.parquet"
-        df.write_parquet(path, compression="zstd", statistics=True)
+        # One chunk and a fixed row-group size: the file's bytes then depend only on the data,
+        # not on how the frame happened to be chunked in memory (reuse=false compares bytes).
+        df.rechunk().write_parquet(path, compression="zstd", compression_level=3,
+                                   statistics=True, row_group_size=ROW_GROUP_ROWS)
         fsync_file(path)
         self.rows[name] = df.height
         self._schemas[name] = df.schema

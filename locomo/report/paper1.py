@@ -4,7 +4,6 @@ ablation, COM trajectories (Fig. 8), body gradient (Fig. 10) and snapshot strips
 from __future__ import annotations
 
 import io
-
 from pathlib import Path
 from typing import Any
 
@@ -51,7 +50,7 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
         "nodes_expanded": int(chosen["nodes_expanded"]),
         "unguided_nodes_expanded": int(unguided.get("nodes_expanded", 0)),
         "unguided_success": bool(unguided.get("success", False)),
-        "search_s": float(chosen["search_s"]),
+        "search_s": float(search.json("timing")[chosen["run"]]),
         "final_body_pitch_deg": outcome["final_body_pitch_deg"],
         "guidepost_dataset_id": learn.id, "search_dataset_id": search.id,
         "evaluate_dataset_id": evaluate.id,

@@ -12,7 +12,10 @@ import dataclasses
 import functools
 import types
 import typing
+from pathlib import Path
 from typing import Any, TypeVar
+
+import yaml
 
 T = TypeVar("T")
 HYDRA_DEFAULTS_KEY = "defaults"  # a conf/ file's Hydra defaults list, dropped when read directly
@@ -20,6 +23,25 @@ HYDRA_DEFAULTS_KEY = "defaults"  # a conf/ file's Hydra defaults list, dropped w
 
 class SchemaError(ValueError):
     """A config dict does not match its dataclass schema."""
+
+
+def load_yaml_config(cls: type[T], name_or_path: str | Path, conf_dir: Path, kind: str) -> T:
+    """Load `<conf_dir>/<name>.yaml` (or a YAML file at the given path) into `cls` via its
+    `from_dict`, dropping the Hydra defaults list; errors name the file."""
+    path = Path(name_or_path)
+    if path.suffix not in (".yaml", ".yml"):
+        path = conf_dir / f"{name_or_path}.yaml"
+    if not path.is_file():
+        known = sorted(p.stem for p in conf_dir.glob("*.yaml"))
+        raise FileNotFoundError(f"{kind} config {path} not found (known {kind}s: {known})")
+    with path.open() as f:
+        data = yaml.safe_load(f)
+    if isinstance(data, dict):
+        data.pop(HYDRA_DEFAULTS_KEY, None)  # Hydra composition metadata, not a config field
+    try:
+        return cls.from_dict(data)
+    except SchemaError as e:
+        raise SchemaError(f"{path}: {e}") from None
 
 
 def from_dict(cls: type[T], data: Any, path: str = "") -> T:

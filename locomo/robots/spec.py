@@ -17,9 +17,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from locomo.robots.schema import HYDRA_DEFAULTS_KEY, SchemaError, from_dict, to_dict
+from locomo.robots.schema import SchemaError, from_dict, load_yaml_config, to_dict
 
 GEOM_SHAPES = ("box", "sphere", "cylinder")
 SERVO_CENTRE = 2048
@@ -185,21 +183,7 @@ class RobotSpec:
 
 def load_robot_spec(name_or_path: str | Path) -> RobotSpec:
     """Load `conf/robot/<name>.yaml`, or a YAML file at the given path."""
-    path = Path(name_or_path)
-    if path.suffix not in (".yaml", ".yml"):
-        path = CONF_ROBOT_DIR / f"{name_or_path}.yaml"
-    if not path.is_file():
-        known = sorted(p.stem for p in CONF_ROBOT_DIR.glob("*.yaml"))
-        raise FileNotFoundError(f"robot config {path} not found (known robots: {known})")
-    with path.open() as f:
-        data = yaml.safe_load(f)
-    data.pop(HYDRA_DEFAULTS_KEY, None)  # Hydra composition metadata, not a config field
-    if isinstance(data, dict):
-        data.pop("defaults", None)  # Hydra's schema link (conf/ files extend the schemas)
-    try:
-        return RobotSpec.from_dict(data)
-    except SchemaError as e:
-        raise SchemaError(f"{path}: {e}") from None
+    return load_yaml_config(RobotSpec, name_or_path, CONF_ROBOT_DIR, "robot")
 
 
 def _check_positive(key: str, value: float) -> None:

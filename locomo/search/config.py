@@ -23,7 +23,7 @@ class DfsConfig:
     # Simulated children tried per node before it is given up (or its guidepost skipped).
     tries_per_node: int = 12
     # Simulated segments (expanded nodes) allowed per search; the unguided baseline gets the same.
-    node_budget: int = 600
+    node_budget: int = 400
     # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted.
     check: str = "simulate"
     # Mistracking recovery: a guidepost that no child can meet is skipped (and recorded).
@@ -31,8 +31,7 @@ class DfsConfig:
     # Guidepost subsets searched per environment for the ablation table ("all" = every one).
     ablation: list[str] = field(
         default_factory=lambda: [
-            "all", "GP_1", "GP_2", "GP_3", "GP_4", "GP_5",
-            "GP_1+GP_3+GP_4", "GP_1+GP_2", "GP_3+GP_4",
+            "all", "GP_1", "GP_2", "GP_3", "GP_4", "GP_5", "GP_1+GP_3+GP_4", "GP_1+GP_2",
         ]
     )
     run_unguided: bool = True

@@ -254,7 +254,8 @@ def _unsupported(run: _Run, predicted: np.ndarray) -> np.ndarray:
     pelvis has left the seat; a candidate predicted to lift off with the COM outside falls."""
     heel, toe = run.sim.predict_com.support_x
     lifted = predicted[:, 2] > run.seated_trunk_z_m + LIFT_OFF_M
-    outside = (predicted[:, 0] < heel + SUPPORT_MARGIN_M) | (predicted[:, 0] > toe - SUPPORT_MARGIN_M)
+    x = predicted[:, 0]
+    outside = (x < heel + SUPPORT_MARGIN_M) | (x > toe - SUPPORT_MARGIN_M)
     return np.where(lifted & outside, UNSUPPORTED_PENALTY, 0.0)
 
 

@@ -10,9 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from locomo.robots.schema import HYDRA_DEFAULTS_KEY, SchemaError, from_dict, to_dict
+from locomo.robots.schema import SchemaError, from_dict, load_yaml_config, to_dict
 
 CONF_ENV_DIR = Path(__file__).resolve().parents[2] / "conf" / "env"
 
@@ -93,18 +91,4 @@ class EnvConfig:
 
 def load_env_config(name_or_path: str | Path) -> EnvConfig:
     """Load `conf/env/<name>.yaml`, or a YAML file at the given path."""
-    path = Path(name_or_path)
-    if path.suffix not in (".yaml", ".yml"):
-        path = CONF_ENV_DIR / f"{name_or_path}.yaml"
-    if not path.is_file():
-        known = sorted(p.stem for p in CONF_ENV_DIR.glob("*.yaml"))
-        raise FileNotFoundError(f"env config {path} not found (known envs: {known})")
-    with path.open() as f:
-        data = yaml.safe_load(f)
-    data.pop(HYDRA_DEFAULTS_KEY, None)  # Hydra composition metadata, not a config field
-    if isinstance(data, dict):
-        data.pop("defaults", None)  # Hydra's schema link (conf/ files extend the schemas)
-    try:
-        return EnvConfig.from_dict(data)
-    except SchemaError as e:
-        raise SchemaError(f"{path}: {e}") from None
+    return load_yaml_config(EnvConfig, name_or_path, CONF_ENV_DIR, "env")

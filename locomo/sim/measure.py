@@ -138,27 +138,35 @@ class Meter:
         """The contact fields of StabilityValues, in their order: contact_<part>,
         force_<part>_n, floor_<part>, pelvis_on_chair, force_pelvis_chair_n, force_floor_n,
         force_chair_n. Also keeps the foot-floor contact points for the support polygon."""
-        force = [0.0] * len(PARTS)
+        # Normal forces are summed with math.fsum: pybullet lists contact points in an order
+        # that depends on its contact cache, and fsum's exact sum makes the totals independent
+        # of that order, so the recorded values are bit-reproducible.
+        force: list[list[float]] = [[] for _ in PARTS]
         on_floor = [False] * len(PARTS)
-        floor_force = chair_force = pelvis_chair_force = 0.0
+        floor_force: list[float] = []
+        chair_force: list[float] = []
+        pelvis_chair_force: list[float] = []
         self.foot_points = []
         for contact in p.getContactPoints(bodyA=self._body, physicsClientId=self._client):
             normal = contact[9]
             if normal <= 0.0:
                 continue
             part = self._part.get(contact[3], OTHER)
-            force[part] += normal
+            force[part].append(normal)
             if contact[2] == self.floor_id:
                 on_floor[part] = True
-                floor_force += normal
+                floor_force.append(normal)
                 if part in FOOT:
                     self.foot_points.append(contact[6])
             elif contact[2] == self.chair_id:
-                chair_force += normal
+                chair_force.append(normal)
                 if part == PELVIS:
-                    pelvis_chair_force += normal
-        return (*(f > 0.0 for f in force), *force, *on_floor, pelvis_chair_force > 0.0,
-                pelvis_chair_force, floor_force, chair_force)
+                    pelvis_chair_force.append(normal)
+        self.foot_points.sort()
+        totals = [math.fsum(f) for f in force]
+        pelvis_chair = math.fsum(pelvis_chair_force)
+        return (*(f > 0.0 for f in totals), *totals, *on_floor, pelvis_chair > 0.0,
+                pelvis_chair, math.fsum(floor_force), math.fsum(chair_force))
 
     @staticmethod
     def _part_table(spec: RobotSpec, link_ids: dict[str, int]) -> dict[int, int]:

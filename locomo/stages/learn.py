@@ -8,6 +8,7 @@ text).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -26,6 +27,7 @@ from locomo.learn import (
     tree_to_frame,
 )
 from locomo.learn.c45 import C45Classifier, export_text
+from locomo.learn.guideposts import success_paths
 from locomo.stages.base import Stage, StageContext
 
 
@@ -54,8 +56,14 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     labels = per_slice[0]["label"].to_numpy()
     trees = fit_slice_trees(slices_X, labels, learner, feature_names=attributes)
     options = GuidepostOptions.from_mapping(learner["guideposts"])
-    guideposts = extract_guideposts(trees, times, options, slices_X, labels, attributes)
-    consistency = guidepost_consistency(guideposts, slices_X, labels, attributes)
+    # A slice whose tree has no success leaf (with enough support) gives no guidepost; the
+    # others keep the name of their slice (GP_<k> for the k-th instant).
+    useful = [k for k, tree in enumerate(trees) if success_paths(as_learned_tree(tree), options)]
+    found = extract_guideposts([trees[k] for k in useful], [times[k] for k in useful], options,
+                               [slices_X[k] for k in useful], labels, attributes) if useful else []
+    guideposts = [replace(g, name=f"GP_{k + 1}") for k, g in zip(useful, found, strict=True)]
+    consistency = guidepost_consistency(guideposts, [slices_X[k] for k in useful], labels,
+                                        attributes) if guideposts else 0
     out.write_json("guideposts", guideposts_to_records(guideposts))
     out.write_json("target", final_guidepost(ctx.inputs["generate"].table("target")))
     out.write_table("guideposts", guideposts_to_frame(guideposts))
@@ -67,6 +75,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         "guidepost_consistency": consistency,
         "n_success": int((labels == "success").sum()),
         "n_motions": len(labels),
+        "slices_without_guidepost": [times[k] for k in range(len(times)) if k not in useful],
         "trees_text": {str(t): _tree_text(tree, attributes) for tree, t in zip(trees, times,
                                                                                 strict=True)},
         "tree_leaves": {str(t): len(as_learned_tree(tree).leaves()) for tree, t in

@@ -16,6 +16,7 @@ import numpy as np
 import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
+from locomo.config import CROSS_CHECKS, ConfigError
 from locomo.episodes import seated_posture, standing_posture, standing_trunk_z, world_for
 from locomo.lake import DatasetWriter
 from locomo.learn import Guidepost, guideposts_from_records
@@ -61,12 +62,16 @@ def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
     if label == "all":
         return guideposts
     names = label.split("+")
-    known = {g.name for g in guideposts}
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        raise ValueError(f"search.ablation: {label!r} names unknown guideposts {unknown}; "
-                         f"known: {sorted(known)}")
     return [g for g in guideposts if g.name in names]
+
+
+def unlearned(guideposts: list[Guidepost], label: str) -> list[str]:
+    """Guideposts an ablation subset names that learning did not produce (a slice whose tree
+    had no success leaf): such a subset is not searched."""
+    if label in ("all", UNGUIDED):
+        return []
+    known = {g.name for g in guideposts}
+    return [name for name in label.split("+") if name not in known]
 
 
 def leg_joint_indices(robot: RobotSpec) -> np.ndarray:
@@ -75,6 +80,10 @@ def leg_joint_indices(robot: RobotSpec) -> np.ndarray:
 
 
 def run_search(task: SearchTask) -> SearchResult:
+    learned = guideposts_from_records(list(task.guideposts))
+    missing = unlearned(learned, task.label)
+    if missing:
+        return SearchResult(False, 0, 0, 0.0, skipped=missing)
     robot, env, library, dfs = task.robot, task.env, task.library, task.settings
     names = robot.joint_names
     world = world_for(robot, env, task.seed)
@@ -89,7 +98,7 @@ def run_search(task: SearchTask) -> SearchResult:
     settings = SearchSettings(dfs.step_ms, dfs.step_deg, dfs.reach, dfs.max_children,
                               dfs.refine_steps, dfs.node_budget, dfs.skip_unmet,
                               dfs.tries_per_node)
-    guideposts = subset(guideposts_from_records(list(task.guideposts)), task.label)
+    guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     hints = {t: (np.array(legs), np.array(com)) for t, legs, com in task.hints}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -139,6 +148,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     results = dict(zip(runs, parallel_map(run_search, tasks, ctx.workers,
                                           desc=f"search {ctx.environment}"), strict=True))
     out.write_table("searches", pl.DataFrame([_row(k, r) for k, r in results.items()]))
+    out.write_json("timing", {k: round(r.search_s, 3) for k, r in results.items()})
     pick = chosen(results)
     best = results[pick]
     out.write_table("motion", pl.DataFrame({
@@ -151,10 +161,27 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
     return {"label": label, "success": r.success, "nodes_expanded": r.nodes_expanded,
-            "depth": r.depth, "search_s": round(r.search_s, 3),
+            "depth": r.depth,
             "tracked": "+".join(r.tracked), "skipped": "+".join(r.skipped),
             "budget_exhausted": r.budget_exhausted}
 
 
-STAGE = Stage(name="search", schema_version=1, inputs=("generate", "learn"), reads=reads, build=build,
-              per_environment=True)
+def check_ablation(cfg: DictConfig) -> None:
+    """Ablation labels are `all` or `+`-joined guidepost names GP_1..GP_<number of slices>."""
+    labels = OmegaConf.select(cfg, "search.ablation", default=None)
+    times = OmegaConf.select(cfg, "learner.slices.times_ms", default=None)
+    if labels is None or times is None:
+        return
+    allowed = {f"GP_{k + 1}" for k in range(len(times))}
+    for label in labels:
+        names = [] if label == "all" else str(label).split("+")
+        bad = [n for n in names if n not in allowed]
+        if bad:
+            raise ConfigError(f"search.ablation: {label!r} names {bad}; allowed: 'all' or "
+                              f"'+'-joined names from {sorted(allowed)}")
+
+
+CROSS_CHECKS.append(check_ablation)
+
+STAGE = Stage(name="search", schema_version=1, inputs=("generate", "learn"), reads=reads,
+              build=build, per_environment=True)

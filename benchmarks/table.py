@@ -1,0 +1,33 @@
+"""One table format for every benchmark: figure, value, target, met, note."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from collections.abc import Callable, Sequence
+from typing import Any
+
+
+def format_value(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.3f}" if math.isfinite(value) else "n/a"
+    return str(value)
+
+
+def print_table(figures: Sequence[dict[str, Any]]) -> None:
+    width = max(len(f["figure"]) for f in figures)
+    target_width = max(6, *(len(str(f["target"])) for f in figures))
+    print(f"{'figure':<{width}}  {'value':>9}  {'target':<{target_width}}  met   note")
+    for f in figures:
+        print(f"{f['figure']:<{width}}  {format_value(f['value']):>9}  "
+              f"{str(f['target']):<{target_width}}  {'yes' if f['met'] else 'NO':<4}  "
+              f"{f.get('note', '')}")
+
+
+def main(run: Callable[[bool], list[dict[str, Any]]], doc: str,
+         argv: Sequence[str] | None = None, quick_help: str = "a shorter run") -> int:
+    """The command line every benchmark script shares: `[--quick]`, then the table."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help=quick_help)
+    print_table(run(parser.parse_args(argv).quick))
+    return 0

@@ -1,0 +1,137 @@
+"""Paper 1's pipeline end to end on a tiny library: datasets, metrics layout, reuse."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+
+from locomo.config import register_schemas, validate
+from locomo.lake import Lake
+from locomo.pipeline import environment_name, run_pipeline
+from locomo.report import write_run_report
+from locomo.sim.world import World
+
+REPO = Path(__file__).resolve().parents[2]
+CONF = REPO / "conf"
+TINY = [
+    "+experiment=standup",
+    "motion.n_motions=24",
+    "learner.guideposts.min_support=1",
+    "search.node_budget=40",
+    "search.ablation=[all,GP_1]",
+    "workers=1",
+]
+
+
+def compose_cfg(overrides: list[str]):
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(config_name="config", overrides=overrides)
+
+
+@pytest.fixture(scope="module")
+def first_run(tmp_path_factory):
+    lake_root = tmp_path_factory.mktemp("lake")
+    run_dir = tmp_path_factory.mktemp("run")
+    cfg = compose_cfg(TINY + [f"lake.root={lake_root}"])
+    validate(cfg)
+    lake = Lake(cfg.lake.root)
+    result = run_pipeline(cfg, lake)
+    metrics = write_run_report(cfg, result, lake, run_dir)
+    return cfg, lake, result, metrics, run_dir
+
+
+def test_every_stage_writes_a_dataset(first_run):
+    _, lake, result, _, _ = first_run
+    keys = set(result.stage_metrics())
+    assert keys == {"generate", "slice", "learn", "search[chair_120]", "evaluate[chair_120]"}
+    generated = result.single("generate").dataset
+    motions = generated.table("motions")
+    assert motions.height == 24
+    assert set(motions["reason"]) <= {"success", "fell_backward", "fell_forward",
+                                      "stayed_seated", "slipped", "not_upright", "sim_unstable"}
+    assert generated.table("ticks")["episode"].n_unique() == 24
+    slices = result.single("slice").dataset.table("slices")
+    assert sorted(slices["t_ms"].unique().to_list()) == [400, 800, 1200, 1600, 2000]
+    assert slices.height == 5 * 24
+    assert lake.verify() == []
+
+
+def test_metrics_layout(first_run):
+    _, _, _, metrics, run_dir = first_run
+    assert metrics["experiment"] == "standup"
+    assert metrics["training"]["n_motions"] == 24
+    names = [g["name"] for g in metrics["guideposts"]]
+    assert names[-1] == "GP_F"
+    assert set(names[:-1]) <= {"GP_1", "GP_2", "GP_3", "GP_4", "GP_5"}
+    env = metrics["environments"]["chair_120"]
+    for key in ("chair_height_mm", "slope_deg", "success", "nodes_expanded",
+                "unguided_nodes_expanded", "unguided_success", "search_s",
+                "final_body_pitch_deg", "guidepost_dataset_id"):
+        assert key in env
+    assert env["guidepost_dataset_id"] == metrics["guidepost_dataset_id"]
+    assert env["nodes_expanded"] <= 40 and env["unguided_nodes_expanded"] <= 40
+    assert set(metrics["ablation"]["chair_120"]) == {"GP_1"}
+    assert (run_dir / "report.md").read_text().count("Table 1") >= 1
+    assert (run_dir / "report.html").exists() and (run_dir / "metrics.json").exists()
+
+
+def test_second_run_reuses_every_dataset(first_run, monkeypatch):
+    cfg, lake, first, _, _ = first_run
+
+    def no_simulation(*args, **kwargs):
+        raise AssertionError("a reused pipeline must not simulate")
+
+    monkeypatch.setattr(World, "step", no_simulation)
+    monkeypatch.setattr(World, "__init__", no_simulation)
+    again = run_pipeline(cfg, lake)
+    stages = again.stage_metrics()
+    assert all(m["reused"] for m in stages.values())
+    assert {k: m["dataset_id"] for k, m in stages.items()} == {
+        k: m["dataset_id"] for k, m in first.stage_metrics().items()}
+
+
+def test_changing_env_keeps_the_training_ids(first_run):
+    cfg, lake, first, _, _ = first_run
+    sloped = compose_cfg(TINY + [f"lake.root={lake.root}", "env.slope_deg=7",
+                                 "pipeline=[generate,slice,learn]"])
+    result = run_pipeline(sloped, lake)
+    for stage in ("generate", "slice", "learn"):
+        assert result.single(stage).reused
+        assert result.single(stage).dataset.id == first.single(stage).dataset.id
+
+
+def test_environment_names():
+    assert environment_name(100, 0) == "chair_100"
+    assert environment_name(120, 7) == "slope_+7"
+    assert environment_name(120, -10) == "slope_-10"
+    assert environment_name(97.5, 0) == "chair_97.5"
+
+
+def test_recomputing_confirms_the_checksums(first_run, tmp_path):
+    """lake.reuse=false in a new run (as a user would) rebuilds and finds identical files."""
+    _, lake, _, _, _ = first_run
+    overrides = [*TINY, f"lake.root={lake.root}", "lake.reuse=false",
+                 "pipeline=[generate,slice,learn,search]", "report=none",
+                 f"hydra.run.dir={tmp_path}"]
+    done = subprocess.run([sys.executable, "-m", "locomo", *overrides], cwd=REPO,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]
+    stages = json.loads((tmp_path / "metrics.json").read_text())["stages"]
+    assert set(stages) == {"generate", "slice", "learn", "search[chair_120]"}
+    assert not any(m["reused"] for m in stages.values())
+    assert all(m["verified_determinism"] is True for m in stages.values())
+
+
+def test_two_workers_give_the_same_training_data(first_run, tmp_path):
+    cfg, _, first, _, _ = first_run
+    parallel = compose_cfg(TINY + [f"lake.root={tmp_path}", "workers=2", "pipeline=[generate]"])
+    result = run_pipeline(parallel, Lake(tmp_path))
+    ours = result.single("generate").dataset
+    assert ours.id == first.single("generate").dataset.id
+    assert ours.card["files"] == first.single("generate").dataset.card["files"]
