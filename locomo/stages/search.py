@@ -9,6 +9,7 @@ Outputs: `searches` table (one row per run), `motion` table (keyframes of the ch
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -167,18 +168,14 @@ def _row(label: str, r: SearchResult) -> dict[str, Any]:
 
 
 def check_ablation(cfg: DictConfig) -> None:
-    """Ablation labels are `all` or `+`-joined guidepost names GP_1..GP_<number of slices>."""
-    labels = OmegaConf.select(cfg, "search.ablation", default=None)
-    times = OmegaConf.select(cfg, "learner.slices.times_ms", default=None)
-    if labels is None or times is None:
-        return
-    allowed = {f"GP_{k + 1}" for k in range(len(times))}
-    for label in labels:
+    """Ablation labels are `all` or `+`-joined guidepost names GP_<k> (a subset naming a
+    guidepost that learning did not produce is reported as not searched)."""
+    for label in OmegaConf.select(cfg, "search.ablation", default=None) or []:
         names = [] if label == "all" else str(label).split("+")
-        bad = [n for n in names if n not in allowed]
+        bad = [n for n in names if not re.fullmatch(r"GP_[1-9][0-9]*", n)]
         if bad:
             raise ConfigError(f"search.ablation: {label!r} names {bad}; allowed: 'all' or "
-                              f"'+'-joined names from {sorted(allowed)}")
+                              "'+'-joined guidepost names such as GP_1+GP_3")
 
 
 CROSS_CHECKS.append(check_ablation)
