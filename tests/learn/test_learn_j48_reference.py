@@ -17,7 +17,11 @@ from locomo.learn.arff import read_arff
 from locomo.learn.c45 import C45Classifier, export_text, j48_text
 
 REPO = Path(__file__).resolve().parents[2]
-SHARED_REFERENCE = REPO.parent / "shared" / "reference" / "c45"
+# The workplace's shared reference beside the repository when present (it may gain data sets),
+# else the copy kept in the repository so a fresh clone tests the same files.
+SHARED_REFERENCE = next(
+    (p for p in (REPO.parent / "shared" / "reference" / "c45",
+                 Path(__file__).resolve().parent / "data" / "reference") if p.is_dir()))
 FIXTURES = Path(__file__).resolve().parent / "data" / "j48"
 
 
