@@ -15,8 +15,10 @@ z_offset_mm: 20                  # feet raised: knees bent by this much leg shor
 hip_pitch_offset_deg: 13         # trunk forward lean added as hip flexion after IK
 arm_swing_gain_deg_per_mm: 1.5   # shoulder-pitch swing amplitude per mm of stride amplitude
 # Eq. 3/4: commands are normalised to [-1, 1] of these maxima (x_max of Eq. 4 is 1).
-x_max_mm: 20                     # foot stride amplitude (each foot swings +-x_max)
-y_max_mm: 20                     # sideways step (foot lateral excursion)
+# Strides are larger than the first draft's 20 mm: with the gyro feedback below, 24 mm walks
+# 0.126 m/s for 20 s (25 mm open loop fell); 25 mm sideways strafes 0.036 m/s.
+x_max_mm: 24                     # foot stride amplitude (each foot swings +-x_max)
+y_max_mm: 25                     # sideways step (foot lateral excursion)
 a_max_deg: 15                    # turn per step (foot yaw excursion)
 alpha: 0.25                      # Eq. 4 acceleration step per half cycle
 beta: 0.5                        # Eq. 4 decay factor per half cycle
@@ -43,3 +45,13 @@ pose_deg:                        # non-leg joints (legs come from IK); arms slig
   l_elbow: -30
   head_pan: 0
   head_tilt: 0
+# Gyro balance feedback (rad of joint offset per rad/s of trunk rate, both legs): roll rate ->
+# hip and ankle roll, pitch rate -> knee and ankle pitch. The paper's motion control uses the
+# gyroscope; the Robotis engine does the same. 0 = open loop.
+balance_hip_roll_s: 0.0
+# Chosen by a small sweep (docs/paper2.md): ankle-pitch feedback alone lifts the forward speed
+# from 0.082 to 0.105 m/s and cuts the heading drift from 85 to 23 deg in 20 s; a little
+# ankle-roll feedback cuts it further; hip-roll feedback (either sign) makes it fall.
+balance_ankle_roll_s: 0.05
+balance_knee_s: 0.0
+balance_ankle_pitch_s: 0.1

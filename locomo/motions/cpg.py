@@ -155,6 +155,13 @@ class CpgWalkParams:
     )
     bob_phase_offset_rad: float = -math.pi / 2.0
     pose_rad: Mapping[str, float] = field(default_factory=dict)
+    # Gyro balance feedback (Robotis walking engine style): joint offset = gain * body rate,
+    # on both legs; gains in rad per rad/s (s). Roll rate -> hip and ankle roll, pitch rate ->
+    # knee and ankle pitch. 0 = open loop.
+    balance_hip_roll_s: float = 0.0
+    balance_ankle_roll_s: float = 0.0
+    balance_knee_s: float = 0.0
+    balance_ankle_pitch_s: float = 0.0
 
     def __post_init__(self) -> None:
         _check_params(self)
@@ -207,6 +214,10 @@ _CONFIG_KEYS: dict[str, tuple[str, Any]] = {
     "phase_offsets_deg": ("phase_offsets_rad", _deg_map),
     "bob_phase_offset_deg": ("bob_phase_offset_rad", lambda v: math.radians(float(v))),
     "pose_deg": ("pose_rad", _deg_map),
+    "balance_hip_roll_s": ("balance_hip_roll_s", float),
+    "balance_ankle_roll_s": ("balance_ankle_roll_s", float),
+    "balance_knee_s": ("balance_knee_s", float),
+    "balance_ankle_pitch_s": ("balance_ankle_pitch_s", float),
 }  # fmt: skip
 
 
@@ -324,8 +335,12 @@ class CpgWalker:
         return row
 
     # --- stepping
-    def step(self, dt_s: float | None = None) -> dict[str, float]:
-        """Advance the CPG by dt_s (default: the control tick); joint targets for all joints."""
+    def step(self, dt_s: float | None = None,
+             gyro_rad_s: tuple[float, float] | None = None) -> dict[str, float]:
+        """Advance the CPG by dt_s (default: the control tick); joint targets for all joints.
+
+        gyro_rad_s: the trunk's (roll, pitch) rates for the balance feedback (None = none).
+        """
         dt = self.params.tick_s if dt_s is None else float(dt_s)
         if not (math.isfinite(dt) and dt > 0.0):
             raise ValueError(f"step: dt_s = {dt_s!r} must be a positive time")
@@ -334,7 +349,23 @@ class CpgWalker:
         self._update_amplitudes()
         self._update_envelope(dt)
         self.foot_poses = {side: self._foot_pose(side, self.envelope) for side in ("l", "r")}
-        return self._joint_targets(self.foot_poses, self.envelope)
+        targets = self._joint_targets(self.foot_poses, self.envelope)
+        if gyro_rad_s is not None:
+            self._add_balance(targets, *gyro_rad_s)
+        return targets
+
+    def _add_balance(self, targets: dict[str, float], roll_rate: float, pitch_rate: float
+                     ) -> None:
+        """Counter the body's rotation rates with both legs (a positive roll joint offset
+        rolls the trunk back against a positive roll rate, likewise for pitch)."""
+        p = self.params
+        offsets = {"hip_roll": p.balance_hip_roll_s * roll_rate,
+                   "ankle_roll": p.balance_ankle_roll_s * roll_rate,
+                   "knee": p.balance_knee_s * pitch_rate,
+                   "ankle_pitch": p.balance_ankle_pitch_s * pitch_rate}
+        for side in ("l", "r"):
+            for joint, offset in offsets.items():
+                targets[f"{side}_{joint}"] += offset
 
     def standing_pose(self) -> dict[str, float]:
         """Joint targets with the gait envelope at zero (the pose walking starts from)."""

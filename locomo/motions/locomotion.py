@@ -47,8 +47,7 @@ class PageRunConfig:
     posture: str = "stand"
     direction: float = 1.0
     hold_s: float = 1.0  # targets held after the last page before the end is judged
-    zmp_action: str = "log"
-    end_standing: bool = True  # whether the run should end standing (checked, reported)
+    zmp_action: str = "log"  # what a ZMP violation does (MotionManager: log | stop | exit)
 
 
 @dataclass
@@ -65,6 +64,8 @@ class FallConfig:
     side_roll_deg: float = 60.0
     # a posture lost for longer than this during the cycles is a fall
     lost_posture_s: float = 0.3
+    # COM this low over a flat floor = lying on it (crawling keeps it ~0.15 m up)
+    lying_com_height_m: float = 0.08
     # standing at the end: trunk within this of upright and trunk height above this fraction
     end_upright_deg: float = 25.0
     end_height_fraction: float = 0.75
@@ -75,9 +76,9 @@ class SnapshotConfig:
     frames: int = 8
     width_px: int = 240
     height_px: int = 200
-    distance_m: float = 1.0
-    yaw_deg: float = 90.0  # camera azimuth: 90 = looking at the robot's left side
-    pitch_deg: float = -15.0
+    distance_m: float = 0.9
+    yaw_deg: float = 0.0  # camera azimuth (pybullet): 0 = side view, the robot walking right
+    pitch_deg: float = -8.0
 
 
 @dataclass

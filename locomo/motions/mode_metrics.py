@@ -47,12 +47,35 @@ def on_floor(columns: Columns, parts: tuple[str, ...] = FLOOR_PARTS) -> np.ndarr
 
 
 def flipped(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
-    """Per tick: rolled onto a side, or (unless inverted on purpose) lying on the back."""
+    """Per tick: rolled onto a side, lying on the floor, or (unless inverted on purpose) on
+    the back. Ticks before the robot first stands upright (a get-up from lying) are not
+    judged."""
     side = np.abs(_col(columns, "trunk_left_z")) > math.sin(math.radians(fall.side_roll_deg))
-    if posture == "inverted":
-        return side
-    on_back = _col(columns, "trunk_front_z") > math.sin(math.radians(45.0))
-    return side | on_back
+    lying = _col(columns, "com_world_z_m") < fall.lying_com_height_m
+    down = side | lying
+    if posture != "inverted":
+        down |= _col(columns, "trunk_front_z") > math.sin(math.radians(45.0))
+    upright = in_posture(columns, "stand", fall)
+    judged = np.cumsum(upright) > 0
+    return down & judged
+
+
+def blown_up(columns: Columns, max_speed_mps: float = 1.5, window_s: float = 0.1,
+             max_com_z_m: float = 1.0) -> bool:
+    """The physics left its valid range: the COM moved horizontally faster than max_speed_mps
+    averaged over window_s (the MX-28 limbs' tips reach ~1.2 m/s; a fall is mostly vertical),
+    rose above max_com_z_m, or is not finite. Counted as a fall."""
+    x, y, z = (_col(columns, f"com_world_{a}_m") for a in "xyz")
+    t = _col(columns, "t_s")
+    if not np.all(np.isfinite(z)) or np.any(z > max_com_z_m):
+        return True
+    if len(t) < 2:
+        return False
+    lag = max(1, int(round(window_s / float(np.median(np.diff(t))))))
+    if len(t) <= lag:
+        return False
+    speed = np.hypot(x[lag:] - x[:-lag], y[lag:] - y[:-lag]) / (t[lag:] - t[:-lag])
+    return bool(np.any(speed > max_speed_mps))
 
 
 def in_posture(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
@@ -87,6 +110,24 @@ def flight_per_cycle_s(columns: Columns, dt_s: float) -> np.ndarray:
     return np.asarray([longest_true_s(airborne[cycle == k], dt_s) for k in cycles], dtype=float)
 
 
+def com_rise_per_cycle_m(columns: Columns) -> np.ndarray:
+    """Highest COM within each cycle above the COM at the cycle's start (m): the hop height."""
+    cycle, z = _col(columns, "cycle"), _col(columns, "com_world_z_m")
+    cycles = sorted(set(cycle[cycle >= 0].tolist()))
+    out = []
+    for k in cycles:
+        ticks = np.flatnonzero(cycle == k)
+        out.append(z[ticks].max() - z[ticks[0]])
+    return np.asarray(out, dtype=float)
+
+
+def peak_speed_rad_s(columns: Columns, joints: tuple[str, ...], mask: np.ndarray) -> float:
+    """Fastest measured speed of the joints over the masked ticks (finite differences)."""
+    t = _col(columns, "t_s")
+    speeds = [np.abs(np.gradient(_col(columns, f"q_{j}_rad"), t))[mask] for j in joints]
+    return float(max((s.max() for s in speeds if len(s)), default=0.0))
+
+
 def ended_standing(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> bool:
     up = float(_col(columns, "trunk_up_z")[-1])
     height = float(_col(columns, "com_z_m")[-1])
@@ -105,6 +146,7 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
     posture_ok = in_posture(columns, run.posture, fall)
     lost_s = longest_true_s(in_cycles & ~posture_ok, dt_s)
     any_flip = bool(np.any(flipped(columns, run.posture, fall)))
+    exploded = blown_up(columns)
     summary: dict[str, Any] = {
         "cycles": int(len(per_cycle)),
         "displacement_m_per_cycle": _mean(per_cycle),
@@ -115,8 +157,14 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
         "lateral_m": float(left[in_cycles][-1] - left[in_cycles][0]) if in_cycles.any() else 0.0,
         "flipped": any_flip,
         "lost_posture_s": lost_s,
-        "fell": any_flip or lost_s > fall.lost_posture_s,
+        "blown_up": exploded,
+        "fell": any_flip or exploded or lost_s > fall.lost_posture_s,
         "ended_standing": ended_standing(columns, fall, standing_com_z_m),
+        "final_trunk_up_z": float(_col(columns, "trunk_up_z")[-1]),
+        "final_com_height_fraction": float(_col(columns, "com_z_m")[-1]) / standing_com_z_m,
+        "peak_upright_height_fraction": float(np.max(
+            _col(columns, "com_world_z_m") * np.clip(_col(columns, "trunk_up_z"), 0.0, 1.0)))
+        / standing_com_z_m,
         "zmp_in_support_fraction": float(np.mean(_col(columns, "zmp_inside"))),
     }
     if run.posture == "hop":
@@ -124,8 +172,13 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
         summary["flight_s_per_cycle"] = _mean(flights)
         summary["flight_s_min"] = float(flights.min()) if len(flights) else 0.0
         summary["flight_every_cycle"] = bool(len(flights) and flights.min() >= min_flight_s)
+        summary["com_rise_m_per_cycle"] = _mean(com_rise_per_cycle_m(columns))
+        summary["peak_knee_speed_rad_s"] = peak_speed_rad_s(columns, ("l_knee", "r_knee"),
+                                                            in_cycles)
     if run.posture == "inverted":
         summary["held_s"] = longest_true_s(posture_ok, dt_s)
+        head_down = -_col(columns, "trunk_up_z")
+        summary["head_down_mean"] = float(head_down[in_cycles].mean()) if in_cycles.any() else -1.0
         summary["reached"] = summary["held_s"] > 0.0
         head = on_floor(columns, ("other",)) & posture_ok
         summary["head_on_floor_fraction"] = (
@@ -150,7 +203,9 @@ def walk_summary(columns: Columns, duration_s: float, fall: FallConfig) -> dict[
         "lateral_drift_m": float(left[end] - left[start]),
         "heading_change_deg": math.degrees(float(yaw[end] - yaw[start])),
         "zmp_in_support_fraction": float(np.mean(_col(columns, "zmp_inside")[gait])),
-        "fell": bool(np.any(~tilt_ok) or np.any(flipped(columns, "stand", fall))),
+        "blown_up": blown_up(columns),
+        "fell": bool(np.any(~tilt_ok) or np.any(flipped(columns, "stand", fall))
+                     or blown_up(columns)),
     }
 
 

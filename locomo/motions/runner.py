@@ -1,9 +1,10 @@
 """Drive a simulated world with the motion manager or the CPG walker and trace every tick.
 
 This is the bridge between the pure motion code of this package and a `locomo.sim.World`:
-it reads the world's public API, plus one pybullet contact query (`floor_contacts_xy`) because
-the world's own support polygon holds only the feet, while crawling and handstands stand on
-hands, knees and head too. The trace is plain columns (numpy-ready) for tables and metrics.
+it reads the world's public API, plus pybullet contact and link queries (`support_points_xy`)
+because the world's own support polygon holds only the feet's contact points, while crawling
+and handstands stand on hands and head too. The trace is plain columns (numpy-ready) for
+tables and metrics.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from locomo.robots.kinematics import matrix_to_quaternion
 
 class RunWorld(Protocol):
     control_dt_s: float
+    robot: Any
     body: int
     client_id: int
     scene: Any
@@ -38,11 +40,48 @@ class RunWorld(Protocol):
     def base_pose(self) -> np.ndarray: ...
 
 
-def floor_contacts_xy(world: RunWorld) -> list[tuple[float, float]]:
-    """World (x, y) of every robot-floor contact point of the last physics step."""
+def support_points_xy(world: RunWorld) -> list[tuple[float, float]]:
+    """What the robot stands on, in world (x, y): the four sole corners of each foot that
+    touches the floor (a rigid box foot touches at one corner when tilted by a fraction of a
+    degree, so its contact points alone understate the support), plus every other contact
+    point (hands, knees, head)."""
+    feet = _foot_soles(world)
     contacts = p.getContactPoints(bodyA=world.body, bodyB=world.scene.floor_id,
                                   physicsClientId=world.client_id)
-    return [(c[5][0], c[5][1]) for c in contacts if c[9] > 0.0]
+    points: list[tuple[float, float]] = []
+    touching: set[int] = set()
+    for c in contacts:
+        if c[9] <= 0.0:
+            continue
+        if c[3] in feet:
+            touching.add(c[3])
+        else:
+            points.append((c[5][0], c[5][1]))
+    for link in touching:
+        position, orientation = p.getLinkState(world.body, link,
+                                               physicsClientId=world.client_id)[4:6]
+        rot = np.asarray(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        corners = np.asarray(position) + feet[link] @ rot.T
+        points.extend((float(x), float(y)) for x, y, _ in corners)
+    return points
+
+
+_SOLES: dict[tuple[int, int], dict[int, np.ndarray]] = {}
+
+
+def _foot_soles(world: RunWorld) -> dict[int, np.ndarray]:
+    """pybullet link index -> the 4 bottom corners of its sole box (link frame), per world."""
+    key = (world.client_id, world.body)
+    if key not in _SOLES:
+        links = {p.getJointInfo(world.body, i, physicsClientId=world.client_id)[12].decode(): i
+                 for i in range(p.getNumJoints(world.body, physicsClientId=world.client_id))}
+        soles = {}
+        for foot in world.robot.feet:
+            (cx, cy, cz), (sx, sy, sz) = foot.sole_xyz_m, foot.sole_size_m
+            soles[links[foot.link]] = np.array([[cx + dx * sx / 2, cy + dy * sy / 2, cz - sz / 2]
+                                                for dx in (-1, 1) for dy in (-1, 1)])
+        _SOLES[key] = soles
+    return _SOLES[key]
 
 
 def zmp_world_xy(values: Any) -> tuple[float, float]:
@@ -81,16 +120,10 @@ class Trace:
         if self.on_tick is not None:
             self.on_tick(world, values.t_s)
 
-    def array(self, name: str) -> np.ndarray:
-        return np.asarray(self.columns[name])
-
-    def __len__(self) -> int:
-        return len(self.columns.get("t_s", []))
-
 
 def support_check(world: RunWorld, values: Any) -> tuple[bool, float]:
-    """(ZMP inside the hull of all floor contacts, signed margin in m; -inf without contact)."""
-    margin = support_margin_m(zmp_world_xy(values), floor_contacts_xy(world))
+    """(ZMP inside the support polygon, signed margin in m; -inf without floor contact)."""
+    margin = support_margin_m(zmp_world_xy(values), support_points_xy(world))
     return margin >= 0.0, margin
 
 
@@ -111,7 +144,7 @@ def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], tr
                cycle_page: str | None = None, hold_s: float = 0.0,
                q_cmd: dict[str, float] | None = None) -> dict[str, float]:
     """Play each page to the end of its next-chain (Algorithm 1, one manager tick per control
-    tick, ZMP checked against all floor contacts), then hold the last targets for hold_s.
+    tick, the ZMP checked against the support polygon), then hold the last targets for hold_s.
     Returns the last targets. A page starts from the last targets (commands stay continuous)."""
     names = trace.joint_names
     q_cmd = dict(q_cmd) if q_cmd is not None else _current_q(world, names)
@@ -125,7 +158,7 @@ def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], tr
             if name == cycle_page:
                 cycle = manager.library[name].repeat - manager.repeat_left
             stability = {"zmp_x_m": values.zmp_x_m, "zmp_y_m": values.zmp_y_m,
-                         "support_polygon": [], "inside": inside}
+                         "inside": inside}
             targets = manager.tick(q_cmd, stability)
             if targets is None:
                 break
@@ -137,8 +170,8 @@ def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], tr
 
 
 def inside_flag(stability: dict[str, Any]) -> bool:
-    """ZMP check for the manager: the runner computes it after each tick (all floor contacts)
-    and hands the flag of the previous tick in `inside`."""
+    """ZMP check for the manager: the runner computes it after each tick (support_check) and
+    hands the manager the flag of the previous tick as `inside`."""
     return bool(stability["inside"])
 
 
@@ -147,13 +180,13 @@ def walk(world: RunWorld, walker: CpgWalker, command: tuple[float, float, float]
     """Command (x_amp, y_amp, a_amp) for duration_s, then stop() and run stop_s more."""
     walker.command(*command)
     q_cmd: dict[str, float] = {}
-    for _ in range(round(duration_s / world.control_dt_s)):
-        q_cmd = walker.step(world.control_dt_s)
-        _tick(world, trace, q_cmd, "walk", 0, -1)
-    walker.stop()
-    for _ in range(round(stop_s / world.control_dt_s)):
-        q_cmd = walker.step(world.control_dt_s)
-        _tick(world, trace, q_cmd, "stop", 0, -1)
+    for segment, seconds in (("walk", duration_s), ("stop", stop_s)):
+        if segment == "stop":
+            walker.stop()
+        for _ in range(round(seconds / world.control_dt_s)):
+            gyro = (world.last.gyro_x_rad_s, world.last.gyro_y_rad_s)
+            q_cmd = walker.step(world.control_dt_s, gyro)
+            _tick(world, trace, q_cmd, segment, 0, -1)
     return q_cmd
 
 

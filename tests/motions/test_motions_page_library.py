@@ -195,15 +195,26 @@ def _chain(library: PageLibrary, entry: str) -> list[str]:
         page = library[page.next]
 
 
-def test_every_mode_and_get_up_ends_standing_in_walk_ready(darwin: PageLibrary) -> None:
+def _end_pose(library: PageLibrary, entry: str) -> dict[str, float]:
+    pose = {joint: 99.0 for joint in DARWIN_OP_JOINT_NAMES}
+    for name in _chain(library, entry):
+        for step in library[name].steps:
+            pose |= step.targets_rad
+    return pose
+
+
+def test_hops_and_get_ups_end_in_walk_ready_the_others_in_the_crawl_pose(
+    darwin: PageLibrary,
+) -> None:
+    # The crawls and the handstand end resting on hands and feet: the way back up from there
+    # was not found in pybullet (docs/paper2.md). Every joint must be set by the end.
     walk_ready = darwin["walk_ready"].steps[0].targets_rad
-    entries = [*darwin.modes.values(), "get_up_prone", "get_up_supine", "stand"]
-    for entry in entries:
-        pose = {joint: 99.0 for joint in DARWIN_OP_JOINT_NAMES}
-        for name in _chain(darwin, entry):
-            for step in darwin[name].steps:
-                pose |= step.targets_rad
-        assert pose == pytest.approx(walk_ready), entry
+    crawl_pose = darwin["from_crawl"].steps[-1].targets_rad
+    assert set(crawl_pose) == set(DARWIN_OP_JOINT_NAMES)
+    for entry in ["in_place_hop", "forward_hop", "get_up_prone", "get_up_supine", "stand"]:
+        assert _end_pose(darwin, entry) == pytest.approx(walk_ready), entry
+    for entry in ["to_crawl", "to_back_crawl", "to_handstand"]:
+        assert _end_pose(darwin, entry) == pytest.approx(crawl_pose), entry
 
 
 def test_walk_ready_is_the_walkers_standing_pose(darwin: PageLibrary) -> None:

@@ -5,12 +5,12 @@
 # hanging down. A step lists only the joints it moves; the others keep their targets.
 # move_s: time to reach the step's targets (linear interpolation), pause_s: hold afterwards.
 # robotis_page: the slot in motion_4096.bin (Robotis standard numbers where one exists).
-# These keyframes are a physically reasoned first draft; a later stage tunes them in pybullet.
-# First pybullet check (flat floor): init, walk_ready, sit, stand hold; to_crawl reaches hands
-# and knees and the crawl cycles move ~0.05 m (forward) / ~0.06 m (backward) per cycle;
-# from_crawl, the get-ups, the handstand and the hops still end on the floor.
+# Pages marked "tuned by conf/tuning/<name>.yaml" were derived by a cross-entropy search in
+# pybullet (python -m locomo.tuning.pages, docs/paper2.md) from a physically reasoned first
+# draft; the others are hand-made. Measured results of every page: docs/paper2.md.
 # Alternative locomotion modes (paper 2, Table I) start at the entry page named under `modes`
-# and run to the end of their next-chain; each ends standing in walk_ready.
+# and run to the end of their next-chain. The hops end standing in walk_ready; the crawls and
+# the handstand end resting on hands and feet (the way back up was not found).
 
 modes:
   forward_crawl: to_crawl
@@ -235,14 +235,14 @@ pages:
       - move_s: 1.2  # stand up (through the half squat in one slower move)
         joints_deg: *walk_ready_pose
 
-  # --- Crawling on hands and knees (Table I: forward ~0.5, backward ~0.25 body lengths/cycle)
+  # --- Crawling on hands and feet (Table I: forward ~0.5, backward ~0.25 body lengths/cycle)
   # The arms (hand 0.205 m from the shoulder) cannot reach the floor while the COM is over
   # the feet, so the entry is a controlled tip-over: a forward-leaning squat (COM ~43 mm ahead
   # of the ankles, hands ~40 mm above the floor), then full ankle dorsiflexion tips the trunk
-  # onto straight arms (hands ~140 mm ahead of the ankles, COM between hands and feet), then
-  # the knees come down. Crawl pose: trunk ~10 deg short of horizontal (head up), arms down
-  # (shoulder pitch -90) with elbows bent 60, thighs down (hip -90), shanks rising behind the
-  # knees (knee 115), feet plantar-flexed: hands and knees touch the floor, the feet do not.
+  # onto straight arms (hands ~140 mm ahead of the ankles), then the legs straighten into the
+  # crawl pose: a "bear crawl" on straight arms and flat feet, trunk about horizontal
+  # (hip -90 puts the thighs under the hips; knee + ankle = 0 keeps the soles flat). On hands
+  # and feet the limbs are twice as long as on hands and knees, so each stance sweeps further.
   to_crawl:
     next: forward_crawl
     steps: &to_crawl_steps
@@ -270,34 +270,24 @@ pages:
           l_knee: 120
           r_ankle_pitch: -72
           l_ankle_pitch: -72
-      - move_s: 0.6  # knees down while the hands hold the trunk
-        joints_deg:
-          r_shoulder_pitch: -80
-          l_shoulder_pitch: -80
-          r_hip_pitch: -95
-          l_hip_pitch: -95
-          r_knee: 130
-          l_knee: 130
-          r_ankle_pitch: 0
-          l_ankle_pitch: 0
-      - move_s: 0.5  # crawl pose
+      - move_s: 0.6  # legs straighten: the hips rise to shoulder height (crawl pose)
         joints_deg: &crawl_pose
           r_shoulder_pitch: -90
           l_shoulder_pitch: -90
           r_shoulder_roll: -10
           l_shoulder_roll: 10
-          r_elbow: -60
-          l_elbow: -60
+          r_elbow: 0
+          l_elbow: 0
           r_hip_yaw: 0
           l_hip_yaw: 0
-          r_hip_roll: -5
-          l_hip_roll: 5
+          r_hip_roll: 0
+          l_hip_roll: 0
           r_hip_pitch: -90
           l_hip_pitch: -90
-          r_knee: 115
-          l_knee: 115
-          r_ankle_pitch: 60
-          l_ankle_pitch: 60
+          r_knee: 30
+          l_knee: 30
+          r_ankle_pitch: -30
+          l_ankle_pitch: -30
           r_ankle_roll: 0
           l_ankle_roll: 0
           head_pan: 0
@@ -308,268 +298,288 @@ pages:
     next: backward_crawl
     steps: *to_crawl_steps
 
-  # One crawl cycle = a diagonal trot: left hand + right knee swing forward (lifted by bending
-  # the elbow / flexing the hip and knee more) while right hand + left knee push back, plant,
-  # mirror.
+  # One crawl cycle = a diagonal trot: the left hand and right foot swing forward (lifted by
+  # bending the elbow / the knee) while the right hand and left foot push back, plant; mirror.
+  # Steps 2-3 mirror steps 0-1. Keyframes tuned by conf/tuning/forward_crawl.yaml.
   forward_crawl:
-    repeat: 4
+    repeat: 6
     next: from_crawl
     exit: from_crawl
     steps:
-      - move_s: 0.3  # swing L hand + R knee forward, push with R hand + L knee
-        joints_deg:
-          l_shoulder_pitch: -115
-          l_elbow: -85
-          r_shoulder_pitch: -70
-          r_elbow: -50
-          r_hip_pitch: -100
-          r_knee: 125
-          l_hip_pitch: -70
-          l_knee: 105
-      - move_s: 0.15  # plant L hand and R knee
-        joints_deg:
-          l_elbow: -60
-          r_knee: 115
-      - move_s: 0.3  # mirror: swing R hand + L knee, push with L hand + R knee
-        joints_deg:
-          r_shoulder_pitch: -115
-          r_elbow: -85
-          l_shoulder_pitch: -70
-          l_elbow: -50
-          l_hip_pitch: -100
-          l_knee: 125
-          r_hip_pitch: -70
-          r_knee: 105
-      - move_s: 0.15  # plant R hand and L knee
-        joints_deg:
-          r_elbow: -60
-          l_knee: 115
+    - move_s: 0.262
+      joints_deg:
+        l_shoulder_pitch: -80.0
+        l_elbow: -46.4
+        r_shoulder_pitch: -89.5
+        r_elbow: 0.0
+        r_hip_pitch: -98.2
+        r_knee: 109.5
+        r_ankle_pitch: -54.7
+        l_hip_pitch: -44.0
+        l_knee: 36.5
+        l_ankle_pitch: -1.1
+    - move_s: 0.139
+      joints_deg:
+        l_elbow: -13.2
+        r_knee: 46.1
+        r_ankle_pitch: -64.2
+    - move_s: 0.262
+      joints_deg:
+        r_shoulder_pitch: -80.0
+        r_elbow: -46.4
+        l_shoulder_pitch: -89.5
+        l_elbow: 0.0
+        l_hip_pitch: -98.2
+        l_knee: 109.5
+        l_ankle_pitch: -54.7
+        r_hip_pitch: -44.0
+        r_knee: 36.5
+        r_ankle_pitch: -1.1
+    - move_s: 0.139
+      joints_deg:
+        r_elbow: -13.2
+        l_knee: 46.1
+        l_ankle_pitch: -64.2
 
-  # The forward cycle reversed: the lifted limbs swing back towards the feet while the planted
-  # ones push the body backwards (the paper found too little reverse momentum).
+  # The forward cycle reversed: the lifted limbs swing back while the planted ones push the
+  # body backwards. Keyframes tuned by conf/tuning/backward_crawl.yaml.
   backward_crawl:
-    repeat: 4
+    repeat: 6
     next: from_crawl
     exit: from_crawl
     steps:
-      - move_s: 0.3  # swing L hand + R knee back, push with R hand + L knee
-        joints_deg:
-          l_shoulder_pitch: -70
-          l_elbow: -85
-          r_shoulder_pitch: -115
-          r_elbow: -60
-          r_hip_pitch: -70
-          r_knee: 125
-          l_hip_pitch: -100
-          l_knee: 115
-      - move_s: 0.15  # plant L hand and R knee
-        joints_deg:
-          l_elbow: -50
-          r_knee: 105
-      - move_s: 0.3  # mirror
-        joints_deg:
-          r_shoulder_pitch: -70
-          r_elbow: -85
-          l_shoulder_pitch: -115
-          l_elbow: -60
-          l_hip_pitch: -70
-          l_knee: 125
-          r_hip_pitch: -100
-          r_knee: 115
-      - move_s: 0.15
-        joints_deg:
-          r_elbow: -50
-          l_knee: 105
+    - move_s: 0.349
+      joints_deg:
+        l_shoulder_pitch: -86.5
+        l_elbow: -38.0
+        r_shoulder_pitch: -131.3
+        r_elbow: 0.0
+        r_hip_pitch: -65.9
+        r_knee: 111.4
+        r_ankle_pitch: -32.0
+        l_hip_pitch: -97.6
+        l_knee: 15.0
+        l_ankle_pitch: -35.7
+    - move_s: 0.134
+      joints_deg:
+        l_elbow: -3.5
+        r_knee: 27.5
+        r_ankle_pitch: -4.5
+    - move_s: 0.349
+      joints_deg:
+        r_shoulder_pitch: -86.5
+        r_elbow: -38.0
+        l_shoulder_pitch: -131.3
+        l_elbow: 0.0
+        l_hip_pitch: -65.9
+        l_knee: 111.4
+        l_ankle_pitch: -32.0
+        r_hip_pitch: -97.6
+        r_knee: 15.0
+        r_ankle_pitch: -35.7
+    - move_s: 0.134
+      joints_deg:
+        r_elbow: -3.5
+        l_knee: 27.5
+        l_ankle_pitch: -4.5
 
-  # Back from hands and knees, the entry reversed: knees up onto the feet (hands and feet),
-  # straight arms push the trunk back until the COM is over the feet, squat, stand.
+  # The end of a crawl: settle in the crawl pose on hands and feet. The way back to standing
+  # was not found: from hands and feet the COM has to come back over the feet, which the hip
+  # flexion limit (-100 deg) only allows with the hands sliding back under load; every
+  # sequence tried (reversing the entry, slow and fast arm pushes, deeper squats) tipped the
+  # robot onto its face. So the crawls end resting on hands and feet (docs/paper2.md).
   from_crawl:
     steps:
-      - move_s: 0.5
-        joints_deg: *crawl_pose
-      - move_s: 0.6  # feet under the hips, knees lift
-        joints_deg:
-          r_shoulder_pitch: -80
-          l_shoulder_pitch: -80
-          r_elbow: 0
-          l_elbow: 0
-          r_hip_pitch: -95
-          l_hip_pitch: -95
-          r_knee: 130
-          l_knee: 130
-          r_ankle_pitch: 0
-          l_ankle_pitch: 0
       - move_s: 0.6
-        joints_deg: *hands_and_feet
-      - move_s: 0.8  # arms push the trunk back over the feet
-        joints_deg:
-          r_shoulder_pitch: -20
-          l_shoulder_pitch: -20
-          r_hip_pitch: -100
-          l_hip_pitch: -100
-          r_knee: 120
-          l_knee: 120
-          r_ankle_pitch: -56
-          l_ankle_pitch: -56
-      - move_s: 0.8
-        joints_deg: *squat_pose
-      - move_s: 0.8
-        joints_deg: *half_squat
-      - move_s: 0.8
-        joints_deg: *walk_ready_pose
+        pause_s: 0.4
+        joints_deg: *crawl_pose
 
   # --- Handstand (Table I: ~0.1 body lengths, small adjustments only)
-  # Standing -> forward-leaning squat -> tip onto the hands (as in to_crawl).
+  # The model's hands are 15 mm spheres: two points cannot hold an inverted body still without
+  # active balance, so the handstand is a tripod on both hands and the head (the first stage
+  # of a gymnast's handstand). Standing -> leaning squat -> hands on the floor (as to_crawl)
+  # -> pike: elbows bend and the head tilts down onto the floor ahead of the hands while the
+  # hips rise -> the legs lift over the trunk. Steps 2-3 tuned by conf/tuning/handstand.yaml.
   to_handstand:
     next: handstand
     steps:
-      - move_s: 0.8
-        joints_deg: *leaning_squat
-      - move_s: 0.6
-        joints_deg: *hands_and_feet
+    - move_s: 0.8
+      joints_deg:
+        r_shoulder_pitch: -60.0
+        l_shoulder_pitch: -60.0
+        r_elbow: -20.0
+        l_elbow: -20.0
+        r_hip_pitch: -100.0
+        l_hip_pitch: -100.0
+        r_knee: 120.0
+        l_knee: 120.0
+        r_ankle_pitch: -56.0
+        l_ankle_pitch: -56.0
+    - move_s: 0.6
+      joints_deg:
+        r_shoulder_pitch: -60.0
+        l_shoulder_pitch: -60.0
+        r_elbow: 0.0
+        l_elbow: 0.0
+        r_hip_pitch: -100.0
+        l_hip_pitch: -100.0
+        r_knee: 120.0
+        l_knee: 120.0
+        r_ankle_pitch: -72.0
+        l_ankle_pitch: -72.0
+    - move_s: 1.2
+      joints_deg:
+        r_shoulder_pitch: -60.0
+        l_shoulder_pitch: -60.0
+        r_elbow: -46.9
+        l_elbow: -46.9
+        head_tilt: -8.0
+        r_hip_pitch: -89.8
+        l_hip_pitch: -89.8
+        r_knee: 77.8
+        l_knee: 77.8
+        r_ankle_pitch: 26.5
+        l_ankle_pitch: 26.5
+    - move_s: 0.919
+      pause_s: 0.2
+      joints_deg:
+        r_shoulder_pitch: -60.0
+        l_shoulder_pitch: -60.0
+        r_elbow: -62.1
+        l_elbow: -62.1
+        head_tilt: -25
+        r_hip_pitch: -100.0
+        l_hip_pitch: -100.0
+        r_knee: 0.0
+        l_knee: 0.0
+        r_ankle_pitch: 29.9
+        l_ankle_pitch: 29.9
 
-  # Straighten the knees so the hips rise over the hands (pike), kick the legs up while the
-  # arms rotate overhead (the trunk turns head-down), hold, shuffle the hands a little, then
-  # fold back down into the pike.
+  # One handstand cycle: a small weight shift between the hands (the paper's "small
+  # positional adjustments") while inverted.
   handstand:
+    repeat: 5
     next: from_handstand
     exit: from_handstand
     steps:
-      - move_s: 0.5  # pike: hips over the hands
+      - move_s: 0.3
+        pause_s: 0.2
         joints_deg:
-          r_shoulder_pitch: -120
-          l_shoulder_pitch: -120
-          r_knee: 40
-          l_knee: 40
-          r_ankle_pitch: -20
-          l_ankle_pitch: -20
-      - move_s: 0.4  # kick up
+          r_shoulder_pitch: -64
+          l_shoulder_pitch: -56
+      - move_s: 0.3
+        pause_s: 0.2
         joints_deg:
-          r_shoulder_pitch: -160
-          l_shoulder_pitch: -160
-          r_hip_pitch: -40
-          l_hip_pitch: -40
-          r_knee: 0
-          l_knee: 0
-          r_ankle_pitch: 30
-          l_ankle_pitch: 30
-      - move_s: 0.6  # inverted, legs over the trunk
-        pause_s: 0.5
-        joints_deg:
-          r_shoulder_pitch: -175
-          l_shoulder_pitch: -175
-          r_hip_pitch: -10
-          l_hip_pitch: -10
-      - move_s: 0.3  # shift the right hand
-        joints_deg:
-          r_shoulder_pitch: -165
-      - move_s: 0.3  # shift the left hand
-        joints_deg:
-          r_shoulder_pitch: -175
-          l_shoulder_pitch: -165
-      - move_s: 0.6  # fold down into the pike
-        joints_deg:
-          r_shoulder_pitch: -120
-          l_shoulder_pitch: -120
-          r_hip_pitch: -100
-          l_hip_pitch: -100
-          r_knee: 60
-          l_knee: 60
-          r_ankle_pitch: -20
-          l_ankle_pitch: -20
+          r_shoulder_pitch: -56
+          l_shoulder_pitch: -64
 
-  # Feet back under the hips, squat, stand.
+  # Down the way up (to_handstand's steps in reverse): back into the pike until the feet touch
+  # the floor, hands and feet, then rest in the crawl pose (as the crawls end: the way from
+  # hands and feet back to standing was not found).
   from_handstand:
     steps:
-      - move_s: 0.6
-        joints_deg: *hands_and_feet
+      - move_s: 1.2  # pike (to_handstand step 2)
+        joints_deg:
+          r_shoulder_pitch: -60
+          l_shoulder_pitch: -60
+          r_elbow: -46.9
+          l_elbow: -46.9
+          head_tilt: -8
+          r_hip_pitch: -89.8
+          l_hip_pitch: -89.8
+          r_knee: 77.8
+          l_knee: 77.8
+          r_ankle_pitch: 26.5
+          l_ankle_pitch: 26.5
+      - move_s: 1.0
+        joints_deg:
+          <<: *hands_and_feet
+          head_tilt: 0
       - move_s: 0.8
-        joints_deg: *squat_pose
-      - move_s: 0.8
-        joints_deg: *half_squat
-      - move_s: 0.8
-        joints_deg: *walk_ready_pose
+        pause_s: 0.4
+        joints_deg: *crawl_pose
 
   # --- Hopping (Table I: in place, no displacement)
-  # From walk_ready: crouch with the arms back, extend the legs as fast as the servos allow
-  # with the feet kept flat under the trunk (hip + knee + ankle unchanged, so the push is along
-  # the trunk and does not tip it) while the arms swing forward, tuck, land in the walk_ready
-  # crouch. Repeats; the exit page lands safely. (In pybullet with the MX-28 speed limit the
-  # feet barely leave the floor, like the paper's "insufficient torque".)
+  # From walk_ready: crouch with the arms back, extend the legs in one 31 ms command (the
+  # servos then run at their speed limit) while the arms swing forward, then tuck the legs
+  # hard (knees to 122 deg): the extension gives the body a little upward speed and the tuck
+  # pulls the feet off the floor faster than the body falls, so the robot is airborne for
+  # ~0.1 s each cycle; land in the walk_ready crouch. Tuned by conf/tuning/in_place_hop.yaml.
   in_place_hop:
     repeat: 3
     exit: walk_ready
     steps:
-      - move_s: 0.4  # crouch, trunk upright, arms back
-        joints_deg:
-          r_shoulder_pitch: 30
-          l_shoulder_pitch: 30
-          r_hip_pitch: -60
-          l_hip_pitch: -60
-          r_knee: 110
-          l_knee: 110
-          r_ankle_pitch: -50
-          l_ankle_pitch: -50
-      - move_s: 0.08  # push off: legs extend, feet flat, arms swing forward
-        joints_deg:
-          r_shoulder_pitch: -30
-          l_shoulder_pitch: -30
-          r_hip_pitch: -10
-          l_hip_pitch: -10
-          r_knee: 20
-          l_knee: 20
-          r_ankle_pitch: -10
-          l_ankle_pitch: -10
-      - move_s: 0.1  # tuck the legs for landing
-        joints_deg:
-          r_shoulder_pitch: 0
-          l_shoulder_pitch: 0
-          r_hip_pitch: -40
-          l_hip_pitch: -40
-          r_knee: 80
-          l_knee: 80
-          r_ankle_pitch: -40
-          l_ankle_pitch: -40
-      - move_s: 0.4  # absorb the landing in the walk_ready crouch
-        pause_s: 0.2
-        joints_deg: *walk_ready_pose
+    - move_s: 0.232
+      joints_deg:
+        r_shoulder_pitch: 25.4
+        l_shoulder_pitch: 25.4
+        r_hip_pitch: -66.1
+        l_hip_pitch: -66.1
+        r_knee: 85.3
+        l_knee: 85.3
+        r_ankle_pitch: -43.7
+        l_ankle_pitch: -43.7
+    - move_s: 0.031
+      joints_deg:
+        r_shoulder_pitch: -46.7
+        l_shoulder_pitch: -46.7
+        r_hip_pitch: 6.7
+        l_hip_pitch: 6.7
+        r_knee: 27.3
+        l_knee: 27.3
+        r_ankle_pitch: 4.9
+        l_ankle_pitch: 4.9
+    - move_s: 0.043
+      joints_deg:
+        r_shoulder_pitch: 0.0
+        l_shoulder_pitch: 0.0
+        r_hip_pitch: -40.2
+        l_hip_pitch: -40.2
+        r_knee: 122.2
+        l_knee: 122.2
+        r_ankle_pitch: -72
+        l_ankle_pitch: -72
+    - move_s: 0.229
+      pause_s: 0.08
+      joints_deg: *walk_ready_pose
 
-  # Like in_place_hop with the trunk leaning 15 deg forward throughout, so the leg extension
-  # pushes forward and up.
+  # Like in_place_hop, but crouched with the hips flexed further (trunk leaning forward) so
+  # the extension pushes forward as well as up; the tuck swings the feet forward under the
+  # body for the landing. Tuned by conf/tuning/forward_hop.yaml (from the in-place hop).
   forward_hop:
-    repeat: 3
+    repeat: 6
     exit: walk_ready
     steps:
-      - move_s: 0.4  # crouch leaning 15 deg forward, arms back
-        joints_deg:
-          r_shoulder_pitch: 40
-          l_shoulder_pitch: 40
-          r_hip_pitch: -75
-          l_hip_pitch: -75
-          r_knee: 110
-          l_knee: 110
-          r_ankle_pitch: -50
-          l_ankle_pitch: -50
-      - move_s: 0.08  # push off along the lean, arms swing forward
-        joints_deg:
-          r_shoulder_pitch: -40
-          l_shoulder_pitch: -40
-          r_hip_pitch: -25
-          l_hip_pitch: -25
-          r_knee: 20
-          l_knee: 20
-          r_ankle_pitch: -10
-          l_ankle_pitch: -10
-      - move_s: 0.1  # swing the feet forward under the body for landing
-        joints_deg:
-          r_shoulder_pitch: -20
-          l_shoulder_pitch: -20
-          r_hip_pitch: -55
-          l_hip_pitch: -55
-          r_knee: 80
-          l_knee: 80
-          r_ankle_pitch: -35
-          l_ankle_pitch: -35
-      - move_s: 0.4
-        pause_s: 0.2
-        joints_deg: *walk_ready_pose
+    - move_s: 0.2
+      joints_deg:
+        r_shoulder_pitch: 13.8
+        l_shoulder_pitch: 13.8
+        r_hip_pitch: -70.7
+        l_hip_pitch: -70.7
+        r_knee: 63.3
+        l_knee: 63.3
+        r_ankle_pitch: -36.3
+        l_ankle_pitch: -36.3
+    - move_s: 0.037
+      joints_deg:
+        r_shoulder_pitch: -68.4
+        l_shoulder_pitch: -68.4
+        r_hip_pitch: -2.8
+        l_hip_pitch: -2.8
+        r_knee: 61.2
+        l_knee: 61.2
+        r_ankle_pitch: -0.1
+        l_ankle_pitch: -0.1
+    - move_s: 0.053
+      joints_deg:
+        r_shoulder_pitch: 0.0
+        l_shoulder_pitch: 0.0
+        r_hip_pitch: -70.9
+        l_hip_pitch: -70.9
+        r_knee: 123.3
+        l_knee: 123.3
+        r_ankle_pitch: -64.1
+        l_ankle_pitch: -64.1
+    - move_s: 0.215
+      pause_s: 0.09
+      joints_deg: *walk_ready_pose

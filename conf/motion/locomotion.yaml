@@ -1,0 +1,65 @@
+# Paper 2 (DARwIn-OP multi-modal locomotion): the CPG walk, the motion-page library, and the
+# runs the `locomote` stage executes and measures (schema: locomo.motions.locomotion).
+defaults:
+  - /schema/motion/locomotion@_here_
+  - cpg_walk@walk
+  - pages/darwin_op@pages
+  - _self_
+
+name: locomotion
+# Body length = the model's standing height (Table I's unit).
+body_length_m: ${robot.standing_height_m}
+
+# Walks from walk_ready at one Eq. 3 command each (normalised amplitudes, full = 1).
+walk_runs:
+  forward: {x_amp: 1.0, y_amp: 0.0, a_amp: 0.0, duration_s: 20.0, stop_s: 2.0}
+  turn: {x_amp: 0.0, y_amp: 0.0, a_amp: 1.0, duration_s: 10.0, stop_s: 2.0}
+  strafe: {x_amp: 0.0, y_amp: 1.0, a_amp: 0.0, duration_s: 10.0, stop_s: 2.0}
+
+# Table I's modes (+ the forward hop): pages played in order from the standing posture; each
+# page runs to the end of its next-chain. `cycle_page` passes are the measured cycles.
+modes:
+  forward_crawl:
+    pages: [walk_ready, to_crawl]
+    cycle_page: forward_crawl
+    cycles: 6
+    posture: crawl
+    direction: 1
+  backward_crawl:
+    pages: [walk_ready, to_back_crawl]
+    cycle_page: backward_crawl
+    cycles: 6
+    posture: crawl
+    direction: -1
+  handstand:
+    pages: [walk_ready, to_handstand]
+    cycle_page: handstand
+    cycles: 5
+    posture: inverted
+    direction: 1
+  in_place_hop:
+    pages: [walk_ready, in_place_hop]
+    cycle_page: in_place_hop
+    cycles: 6
+    posture: hop
+    direction: 1
+  forward_hop:
+    pages: [walk_ready, forward_hop]
+    cycle_page: forward_hop
+    cycles: 6
+    posture: hop
+    direction: 1
+
+# The other pages of the library, each judged by whether it ends standing.
+basics:
+  sit_stand:
+    pages: [walk_ready, sit, stand]
+  get_up_prone:
+    pages: [get_up_prone]
+    start_posture: prone
+  get_up_supine:
+    pages: [get_up_supine]
+    start_posture: supine
+
+# Snapshot strips (report): side view, following the COM.
+snapshots: {frames: 8, width_px: 240, height_px: 200, distance_m: 0.8, yaw_deg: 0.0, pitch_deg: -3.0}

@@ -1,0 +1,266 @@
+"""Paper 2 report: Table I beside the paper's, the walking table, the basic pages, the
+motor-position plots of forward and backward crawling (paper Figs. 5 and 7) and a snapshot
+strip per run. Reads only the `locomote` dataset."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import polars as pl
+from omegaconf import DictConfig
+from PIL import Image
+
+from locomo.lake import Dataset
+from locomo.report.document import Document, Figure, Heading, Table, Text
+from locomo.report.style import label, new_figure, save
+
+REFERENCE = Path(__file__).parent / "reference" / "paper2_table1.csv"
+MODES = ("forward_crawl", "backward_crawl", "handstand", "in_place_hop", "forward_hop")
+HOPS = ("in_place_hop", "forward_hop")
+FLOOR_PARTS = ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other")
+MODE_KEYS = ("cycles", "displacement_m_per_cycle", "displacement_bl_per_cycle", "std_bl", "fell")
+WALK_KEYS = ("forward_speed_mps", "turn_rate_deg_s", "strafe_speed_mps", "lateral_drift_m",
+             "zmp_in_support_fraction", "fell")
+# Issue 6's targets (what "met" means in the tables; not tunable on purpose).
+WALK_TARGETS = {"forward_speed_mps": 0.1, "turn_rate_deg_s": 20.0, "strafe_speed_mps": 0.03}
+CRAWL_TARGETS_BL = {"forward_crawl": 0.5, "backward_crawl": 0.25}
+HANDSTAND_HELD_S = 1.0
+HOP_DISPLACEMENT_BL = 0.05
+
+
+MODE_NOTES = (
+    "Crawls are diagonal trots on hands and feet. The handstand is a tripod on the head and "
+    "both hands (the model's point hands cannot balance a two-hand handstand without active "
+    "control): 'held' counts ticks with the trunk head-down and the feet off the floor. Hop "
+    "flight = no contact at all; the flight comes from tucking the legs after a push at the "
+    "servos' speed limit, the COM hardly rises above its standing height. The crawls and the "
+    "handstand end resting on hands and feet or inverted: the way back to standing was not "
+    "found (docs/paper2.md).")
+
+
+def reference_table(path: Path = REFERENCE) -> dict[str, dict[str, str]]:
+    with path.open() as f:
+        return {row["mode"]: row for row in csv.DictReader(f)}
+
+
+def mode_target_met(name: str, mode: dict[str, Any]) -> bool:
+    """Issue 6's target for one mode, and no fall."""
+    if mode["fell"]:
+        return False
+    bl = mode["displacement_bl_per_cycle"]
+    if name in CRAWL_TARGETS_BL:
+        return bl >= CRAWL_TARGETS_BL[name]
+    if name == "handstand":
+        return bool(mode.get("reached")) and mode.get("held_s", 0.0) >= HANDSTAND_HELD_S
+    if name == "in_place_hop":
+        return bool(mode.get("flight_every_cycle")) and abs(bl) < HOP_DISPLACEMENT_BL
+    if name == "forward_hop":
+        return bool(mode.get("flight_every_cycle")) and bl > HOP_DISPLACEMENT_BL
+    raise KeyError(f"no target for mode '{name}'")
+
+
+def walk_metrics(walks: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    forward, turn, strafe = walks["forward"], walks["turn"], walks["strafe"]
+    gait_share = [w["zmp_in_support_fraction"] for w in walks.values()]
+    return {
+        "forward_speed_mps": forward["forward_speed_mps"],
+        "turn_rate_deg_s": turn["turn_rate_deg_s"],
+        "strafe_speed_mps": strafe["strafe_speed_mps"],
+        "lateral_drift_m": forward["lateral_drift_m"],
+        "heading_drift_deg": forward["heading_change_deg"],
+        "zmp_in_support_fraction": forward["zmp_in_support_fraction"],
+        "zmp_in_support_fraction_all_walks": float(np.mean(gait_share)),
+        "fell": any(w["fell"] for w in walks.values()),
+        "runs": walks,
+    }
+
+
+def metrics_from(summaries: dict[str, Any], body_length_m: float) -> dict[str, Any]:
+    modes = {name: dict(summaries["mode"][name]) for name in MODES if name in summaries["mode"]}
+    for name, mode in modes.items():
+        mode["target_met"] = mode_target_met(name, mode)
+    walk = walk_metrics(summaries["walk"])
+    walk["targets_met"] = {k: walk[k] >= v for k, v in WALK_TARGETS.items()} | {
+        "no_fall": not walk["fell"]}
+    basics = {name: {"ended_standing": s["ended_standing"], "fell": s["fell"]}
+              for name, s in summaries["basic"].items()}
+    return {"body_length_m": body_length_m, "modes": modes, "walk": walk, "basics": basics}
+
+
+# ----------------------------------------------------------------------------- tables
+
+
+def _fmt(value: float, digits: int = 3) -> str:
+    return f"{value:.{digits}f}"
+
+
+def _mode_detail(mode: dict[str, Any]) -> str:
+    if "held_s" in mode:
+        return (f"held inverted {mode['held_s']:.2f} s; head on the floor "
+                f"{100 * mode.get('head_on_floor_fraction', 0.0):.0f} % of it")
+    if "flight_s_per_cycle" in mode:
+        return (f"flight {1000 * mode['flight_s_per_cycle']:.0f} ms/cycle "
+                f"(min {1000 * mode['flight_s_min']:.0f} ms), COM rise "
+                f"{1000 * mode.get('com_rise_m_per_cycle', 0.0):.0f} mm, peak knee speed "
+                f"{mode.get('peak_knee_speed_rad_s', 0.0):.2f} rad/s")
+    return f"sideways drift {mode.get('lateral_m', 0.0):+.3f} m over the cycles"
+
+
+def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, str]]) -> Table:
+    rows = []
+    for name, mode in modes.items():
+        ref = reference.get(name)
+        rows.append([
+            name.replace("_", " "),
+            f"~{ref['displacement_body_lengths_per_cycle']}" if ref else "not achieved",
+            f"{mode['displacement_bl_per_cycle']:.3f} ± {mode['std_bl']:.3f}",
+            _fmt(mode["displacement_m_per_cycle"]),
+            mode["cycles"], mode["fell"], mode["ended_standing"], _mode_detail(mode),
+            mode["target_met"],
+        ])
+    return Table("Table I: displacement per motion cycle (body length 0.4545 m); backward "
+                 "crawl counts distance travelled backwards",
+                 ["mode", "paper (BL/cycle)", "ours (BL/cycle, mean ± sd)", "ours (m/cycle)",
+                  "cycles", "fell", "ended standing", "details", "target met"], rows)
+
+
+def walk_table(walk: dict[str, Any]) -> Table:
+    met = walk["targets_met"]
+    rows = [
+        ["forward speed at full x_amp", _fmt(walk["forward_speed_mps"]), "m/s", "≥ 0.1",
+         met["forward_speed_mps"]],
+        ["turn rate at full a_amp", f"{walk['turn_rate_deg_s']:.1f}", "deg/s", "≥ 20",
+         met["turn_rate_deg_s"]],
+        ["strafe speed at full y_amp", _fmt(walk["strafe_speed_mps"]), "m/s", "≥ 0.03",
+         met["strafe_speed_mps"]],
+        ["lateral drift (forward walk)", _fmt(walk["lateral_drift_m"]), "m", "", ""],
+        ["heading drift (forward walk)", f"{walk['heading_drift_deg']:.1f}", "deg", "", ""],
+        ["ZMP inside the support polygon (forward walk)",
+         _fmt(walk["zmp_in_support_fraction"]), "fraction of ticks", "", ""],
+        ["fell in any walk", walk["fell"], "", "no", met["no_fall"]],
+    ]
+    return Table("Walking (CPG, Eq. 1-4), each command held 20 s (forward) / 10 s (turn, "
+                 "strafe)", ["quantity", "ours", "unit", "target", "met"], rows)
+
+
+def basics_table(basics: dict[str, dict[str, Any]]) -> Table:
+    rows = [[name.replace("_", " "), b["ended_standing"], b["fell"]]
+            for name, b in basics.items()]
+    return Table("Basic pages", ["pages", "ended standing", "fell on the way"], rows)
+
+
+# ----------------------------------------------------------------------------- figures
+
+
+def motor_figure(ticks: pl.DataFrame, run: str, joint_names: list[str], run_dir: Path,
+                 name: str, title: str) -> Path:
+    """Every joint's commanded and measured angle (deg) over the run; cycles shaded."""
+    rows = ticks.filter(pl.col("run") == run)
+    t = rows["t_s"].to_numpy()
+    cycle = rows["cycle"].to_numpy()
+    cols = 4
+    fig, axes = new_figure(math.ceil(len(joint_names) / cols), cols, width_in=11,
+                           height_in=1.5 * math.ceil(len(joint_names) / cols), sharex=True)
+    for ax, joint in zip(np.ravel(axes), joint_names, strict=False):
+        ax.plot(t, np.degrees(rows[f"q_cmd_{joint}_rad"].to_numpy()), "--", label="commanded")
+        ax.plot(t, np.degrees(rows[f"q_{joint}_rad"].to_numpy()), label="measured")
+        if (cycle >= 0).any():
+            ax.axvspan(t[cycle >= 0][0], t[cycle >= 0][-1], color="0.9", zorder=0)
+        ax.set_title(joint, fontsize=8)
+        ax.tick_params(labelsize=7)
+    for ax in np.ravel(axes)[len(joint_names):]:
+        ax.axis("off")
+    for ax in np.ravel(axes)[-cols:]:
+        label(ax, "time", "s", "", None)
+    for ax in np.ravel(axes)[::cols]:
+        ax.set_ylabel("angle (deg)", fontsize=7)
+    np.ravel(axes)[0].legend(loc="best", fontsize=6)
+    fig.suptitle(title, fontsize=10)
+    return save(fig, run_dir, name)
+
+
+def hop_figure(ticks: pl.DataFrame, runs: list[str], run_dir: Path) -> Path:
+    """Height of the lower sole above the floor over the hop cycles; airborne ticks marked."""
+    fig, axes = new_figure(len(runs), 1, height_in=1.9 * len(runs), sharex=True, squeeze=False)
+    for ax, run in zip(axes[:, 0], runs, strict=True):
+        rows = ticks.filter((pl.col("run") == run) & (pl.col("cycle") >= 0))
+        t = rows["t_s"].to_numpy()
+        airborne = ~np.logical_or.reduce([rows[f"floor_{p}"].to_numpy() for p in FLOOR_PARTS])
+        ax.plot(t, 1000 * rows["feet_z_m"].to_numpy(), label="lower sole above the floor")
+        ax.fill_between(t, 0, 1, where=airborne, transform=ax.get_xaxis_transform(),
+                        color="0.85", label="airborne (no contact)")
+        ax.legend(loc="upper right")
+        label(ax, "", None, "height", "mm", run.replace("_", " "))
+    label(axes[-1, 0], "time", "s", "height", "mm")
+    fig.tight_layout()
+    return save(fig, run_dir, "hop_flight")
+
+
+def snapshot_strip(snapshots: pl.DataFrame, run: str, run_dir: Path) -> Path | None:
+    rows = snapshots.filter(pl.col("run") == run).sort("t_s")
+    if rows.height == 0:
+        return None
+    images = [np.asarray(Image.open(io.BytesIO(png)).convert("RGB")) for png in rows["png"]]
+    fig, axes = new_figure(1, len(images), width_in=1.45 * len(images), height_in=1.6)
+    for ax, image, t_s in zip(np.atleast_1d(axes), images, rows["t_s"], strict=True):
+        ax.imshow(image)
+        ax.set_title(f"t = {t_s:.1f} s", fontsize=7)
+        ax.axis("off")
+    return save(fig, run_dir, f"snapshots_{run}")
+
+
+def walk_paths_figure(ticks: pl.DataFrame, run_dir: Path) -> Path:
+    fig, ax = new_figure(width_in=5.0, height_in=4.0)
+    for run in ("forward", "turn", "strafe"):
+        rows = ticks.filter((pl.col("kind") == "walk") & (pl.col("run") == run))
+        ax.plot(rows["com_world_x_m"], rows["com_world_y_m"], label=run)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend()
+    label(ax, "COM x", "m", "COM y", "m", "Walk paths seen from above (start at the origin)")
+    return save(fig, run_dir, "walk_paths")
+
+
+# ----------------------------------------------------------------------------- build
+
+
+def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
+          ) -> tuple[dict[str, Any], Document]:
+    data = datasets["locomote"]
+    summaries = data.json("summaries")
+    body_length_m = float(cfg.motion.body_length_m)
+    metrics = {"robot": cfg.robot.name, **metrics_from(summaries, body_length_m)}
+    ticks = data.table("ticks")
+    snapshots = data.table("snapshots")
+    joint_names = [j.name for j in cfg.robot.joints]
+    doc = Document("Paper 2: multi-modal locomotion of the DARwIn-OP (pybullet)")
+    doc.add(Text(f"Dataset {data.id}. Servo model: MX-28, 2.5 N·m stall torque, 5.76 rad/s "
+                 "no-load speed (Webots' model allows 12.26 rad/s)."),
+            Heading("Table I: alternative locomotion modes"),
+            table_one(metrics["modes"], reference_table()),
+            Text(MODE_NOTES),
+            Heading("Walking"), walk_table(metrics["walk"]),
+            Figure("COM paths of the three walks", walk_paths_figure(ticks, run_dir)),
+            Heading("Basic pages"), basics_table(metrics["basics"]),
+            Heading("Motor positions while crawling (paper Figs. 5 and 7)"))
+    for run, fig_name in (("forward_crawl", "Fig. 5"), ("backward_crawl", "Fig. 7")):
+        if run in metrics["modes"]:
+            path = motor_figure(ticks, run, joint_names, run_dir, f"motors_{run}",
+                                f"{run.replace('_', ' ')}: commanded (dashed) and measured "
+                                "joint angles; grey = measured cycles")
+            doc.add(Figure(f"{fig_name}: {run.replace('_', ' ')} motor positions", path))
+    hops = [run for run in HOPS if run in metrics["modes"]]
+    if hops:
+        doc.add(Heading("Hop flights"),
+                Figure("Hops: the lower sole's height over the cycles; grey = airborne",
+                       hop_figure(ticks, hops, run_dir)))
+    doc.add(Heading("Snapshots"))
+    for run in snapshots["run"].unique(maintain_order=True).to_list():
+        path = snapshot_strip(snapshots, run, run_dir)
+        if path is not None:
+            doc.add(Figure(f"{run.replace('_', ' ')}", path))
+    return metrics, doc

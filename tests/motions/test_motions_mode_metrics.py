@@ -1,0 +1,109 @@
+"""Paper 2's measurements on hand-made per-tick columns (no physics)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from locomo.motions.locomotion import FallConfig, PageRunConfig
+from locomo.motions.mode_metrics import (
+    blown_up,
+    cycle_displacements_m,
+    facing_components,
+    flight_per_cycle_s,
+    longest_true_s,
+    mode_summary,
+    walk_summary,
+)
+
+DT = 0.008
+PARTS = ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other")
+
+
+def columns(n: int, heading_rad: float = 0.0, speed_mps: float = 0.0) -> dict[str, np.ndarray]:
+    """A robot moving straight along `heading_rad`, upright, feet on the floor."""
+    t = np.arange(1, n + 1) * DT
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    cols = {
+        "t_s": t, "com_world_x_m": speed_mps * t * c, "com_world_y_m": speed_mps * t * s,
+        "com_world_z_m": np.full(n, 0.2), "com_z_m": np.full(n, 0.2),
+        "feet_yaw_rad": np.full(n, heading_rad), "trunk_yaw_rad": np.full(n, heading_rad),
+        "trunk_up_z": np.ones(n), "trunk_front_z": np.zeros(n), "trunk_left_z": np.zeros(n),
+        "cycle": np.full(n, -1), "zmp_inside": np.ones(n, dtype=bool),
+        "segment": np.array(["walk"] * n),
+    }
+    for joint in ("l_knee", "r_knee"):
+        cols[f"q_{joint}_rad"] = np.zeros(n)
+    for part in PARTS:
+        cols[f"floor_{part}"] = np.zeros(n, dtype=bool)
+    cols["floor_l_foot"] = np.ones(n, dtype=bool)
+    return cols
+
+
+def test_displacement_is_along_the_initial_facing() -> None:
+    cols = columns(101, heading_rad=math.radians(30), speed_mps=0.5)
+    forward, left = facing_components(cols)
+    assert forward[-1] == pytest.approx(0.5 * 100 * DT)
+    assert np.allclose(left, 0.0, atol=1e-12)
+
+
+def test_cycle_displacement_counts_each_pass_from_the_tick_before_it() -> None:
+    cols = columns(40, speed_mps=1.0)
+    cols["cycle"][10:20] = 0
+    cols["cycle"][20:30] = 1
+    forward, _ = facing_components(cols)
+    assert cycle_displacements_m(cols, forward) == pytest.approx([10 * DT, 10 * DT])
+
+
+def test_longest_run_and_flight_per_cycle() -> None:
+    assert longest_true_s(np.array([1, 1, 0, 1, 1, 1, 0], dtype=bool), 0.5) == 1.5
+    cols = columns(30)
+    cols["cycle"][:15], cols["cycle"][15:] = 0, 1
+    cols["floor_l_foot"][3:6] = False  # 3 ticks airborne in cycle 0, none in cycle 1
+    assert flight_per_cycle_s(cols, DT) == pytest.approx([3 * DT, 0.0])
+
+
+def test_backward_mode_reports_distance_travelled_backwards_as_positive() -> None:
+    cols = columns(60, speed_mps=-0.5)
+    cols["cycle"][:30], cols["cycle"][30:] = 0, 1
+    cols["trunk_front_z"][:] = -1.0  # chest down: crawling
+    run = PageRunConfig(pages=["x"], cycle_page="x", posture="crawl", direction=-1.0)
+    summary = mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert summary["cycles"] == 2
+    assert summary["displacement_m_per_cycle"] == pytest.approx(0.5 * 30 * DT, rel=0.05)
+    assert summary["displacement_bl_per_cycle"] == pytest.approx(
+        summary["displacement_m_per_cycle"] / 0.5)
+    assert not summary["fell"]
+
+
+def test_losing_the_posture_or_rolling_over_is_a_fall() -> None:
+    run = PageRunConfig(pages=["x"], cycle_page="x", posture="crawl")
+    cols = columns(100)
+    cols["cycle"][:] = 0
+    cols["trunk_front_z"][:] = -1.0
+    cols["trunk_front_z"][20:80] = 0.0  # chest horizontal for 0.48 s > lost_posture_s
+    assert mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)["fell"]
+    cols["trunk_front_z"][:] = -1.0
+    cols["trunk_left_z"][50] = 0.95  # on its side for one tick
+    summary = mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert summary["flipped"] and summary["fell"]
+
+
+def test_a_physics_blow_up_is_caught() -> None:
+    cols = columns(50)
+    assert not blown_up(cols)
+    cols["com_world_x_m"][30:] += 0.3  # 0.3 m in one tick: 3.75 m/s over 0.08 s
+    assert blown_up(cols)
+
+
+def test_walk_summary_speeds_turn_rate_and_zmp_share() -> None:
+    cols = columns(251, speed_mps=0.1)
+    cols["trunk_yaw_rad"] = np.linspace(0.0, math.radians(40), 251)
+    cols["zmp_inside"][:50] = False
+    summary = walk_summary(cols, 250 * DT, FallConfig())
+    assert summary["forward_speed_mps"] == pytest.approx(0.1, rel=1e-6)
+    assert summary["turn_rate_deg_s"] == pytest.approx(40 / (250 * DT))
+    assert summary["zmp_in_support_fraction"] == pytest.approx(201 / 251)
+    assert not summary["fell"]

@@ -1,0 +1,122 @@
+"""The paper 2 report on a small hand-made locomote dataset: metrics layout, tables, figures."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+import pytest
+from hydra import compose, initialize_config_dir
+from PIL import Image
+
+from locomo.config import register_schemas
+from locomo.lake import DatasetWriter, Lake
+from locomo.report import write_report
+from locomo.report.paper2 import MODES, mode_target_met
+
+CONF = Path(__file__).resolve().parents[2] / "conf"
+
+
+def mode(d_bl: float, **extra: object) -> dict:
+    return {"cycles": 5, "displacement_m_per_cycle": d_bl * 0.4545,
+            "displacement_bl_per_cycle": d_bl, "std_bl": 0.01, "std_m": 0.0045, "fell": False,
+            "ended_standing": True, "lateral_m": 0.0, "lost_posture_s": 0.0, **extra}
+
+
+SUMMARIES = {
+    "mode": {
+        "forward_crawl": mode(0.6), "backward_crawl": mode(0.2),
+        "handstand": mode(0.0, held_s=1.5, reached=True),
+        "in_place_hop": mode(0.01, flight_s_per_cycle=0.03, flight_s_min=0.02,
+                             flight_every_cycle=True),
+        "forward_hop": mode(0.02, flight_s_per_cycle=0.02, flight_s_min=0.0,
+                            flight_every_cycle=False),
+    },
+    "walk": {name: {"forward_speed_mps": 0.12, "strafe_speed_mps": 0.04, "turn_rate_deg_s": 30.0,
+                    "forward_m": 2.4, "lateral_drift_m": 0.1, "heading_change_deg": 5.0,
+                    "zmp_in_support_fraction": 0.5, "fell": False}
+             for name in ("forward", "turn", "strafe")},
+    "basic": {"sit_stand": {"ended_standing": True, "fell": False}},
+}
+
+
+def fake_dataset(tmp_path: Path, joint_names: list[str]):
+    n = 50
+    rows = []
+    for kind, run in [("walk", w) for w in ("forward", "turn", "strafe")] + [
+            ("mode", m) for m in MODES]:
+        cols = {"kind": [kind] * n, "run": [run] * n, "t_s": np.arange(n) * 0.008,
+                "cycle": np.r_[np.full(10, -1), np.zeros(30, int), np.full(10, -1)],
+                "com_world_x_m": np.linspace(0, 0.2, n), "com_world_y_m": np.zeros(n),
+                "feet_z_m": np.abs(np.sin(np.arange(n) / 4)) * 0.01}
+        for part in ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other"):
+            cols[f"floor_{part}"] = cols["feet_z_m"] < 0.005
+        for j in joint_names:
+            cols[f"q_cmd_{j}_rad"] = np.sin(np.arange(n) / 5)
+            cols[f"q_{j}_rad"] = np.sin(np.arange(n) / 5 - 0.2)
+        rows.append(pl.DataFrame(cols))
+    png = io.BytesIO()
+    Image.fromarray(np.zeros((8, 8, 3), np.uint8)).save(png, format="png")
+
+    def build(out: DatasetWriter) -> None:
+        out.write_table("ticks", pl.concat(rows))
+        out.write_table("snapshots", pl.DataFrame(
+            {"kind": ["mode"] * 2, "run": ["forward_crawl"] * 2, "t_s": [0.0, 1.0],
+             "png": [png.getvalue()] * 2}))
+        out.write_json("summaries", SUMMARIES)
+
+    return Lake(tmp_path / "lake").materialize("locomote", 1, {"test": 1}, {}, build).dataset
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory: pytest.TempPathFactory):
+    tmp_path = tmp_path_factory.mktemp("paper2_report")
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=["+experiment=paper2"])
+    data = fake_dataset(tmp_path, [j.name for j in cfg.robot.joints])
+    run_dir = tmp_path / "run"
+    metrics = write_report(cfg, {"locomote": data}, {"locomote": {"dataset_id": data.id}},
+                           run_dir)
+    return metrics, run_dir
+
+
+def test_metrics_have_the_issue_layout(report) -> None:
+    metrics, run_dir = report
+    assert json.loads((run_dir / "metrics.json").read_text()) == metrics
+    assert (metrics["experiment"], metrics["robot"]) == ("paper2", "darwin_op")
+    assert metrics["body_length_m"] == pytest.approx(0.4545)
+    assert set(metrics["modes"]) == set(MODES)
+    for body in metrics["modes"].values():
+        for key in ("cycles", "displacement_m_per_cycle", "displacement_bl_per_cycle",
+                    "std_bl", "fell"):
+            assert key in body
+    assert metrics["modes"]["handstand"]["held_s"] == 1.5
+    assert metrics["modes"]["in_place_hop"]["flight_s_per_cycle"] == 0.03
+    for key in ("forward_speed_mps", "turn_rate_deg_s", "strafe_speed_mps", "lateral_drift_m",
+                "zmp_in_support_fraction", "fell"):
+        assert key in metrics["walk"]
+    assert "stages" in metrics
+
+
+def test_targets_follow_the_issue(report) -> None:
+    metrics, _ = report
+    met = {name: body["target_met"] for name, body in metrics["modes"].items()}
+    assert met == {"forward_crawl": True, "backward_crawl": False, "handstand": True,
+                   "in_place_hop": True, "forward_hop": False}
+    assert not mode_target_met("forward_crawl", {**mode(0.9), "fell": True})
+
+
+def test_report_shows_table_one_the_walk_table_and_figures(report) -> None:
+    _, run_dir = report
+    md = (run_dir / "report.md").read_text()
+    assert "Table I" in md and "~0.5" in md and "not achieved" in md  # paper column
+    assert "forward speed at full x_amp" in md
+    for name in ("motors_forward_crawl", "motors_backward_crawl", "snapshots_forward_crawl",
+                 "walk_paths", "hop_flight"):
+        assert (run_dir / "figures" / f"{name}.png").is_file()
+        assert f"figures/{name}.png" in md
+    assert "data:image/png;base64" in (run_dir / "report.html").read_text()

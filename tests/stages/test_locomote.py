@@ -1,0 +1,98 @@
+"""The locomote stage on a short config: every run kind once, tables, summaries and MCAP."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import polars as pl
+import pytest
+from hydra import compose, initialize_config_dir
+from mcap.reader import make_reader
+
+from locomo.config import register_schemas
+from locomo.lake import Lake
+from locomo.pipeline import run_pipeline
+
+CONF = Path(__file__).resolve().parents[2] / "conf"
+SHORT = [
+    "+experiment=paper2",
+    "workers=2",
+    "motion.walk_runs.forward.duration_s=0.8",
+    "motion.walk_runs.forward.stop_s=0.4",
+    "~motion.walk_runs.turn",
+    "~motion.walk_runs.strafe",
+    "motion.modes.in_place_hop.cycles=1",
+    "~motion.modes.forward_crawl",
+    "~motion.modes.backward_crawl",
+    "~motion.modes.handstand",
+    "~motion.modes.forward_hop",
+    "~motion.basics.get_up_prone",
+    "~motion.basics.get_up_supine",
+    "~motion.basics.sit_stand",
+    "motion.snapshots.frames=3",
+]
+
+
+def short_config(tmp_path: Path, extra: list[str] = ()) -> object:
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose("config", overrides=[*SHORT, f"lake.root={tmp_path / 'lake'}", *extra])
+
+
+@pytest.fixture(scope="module")
+def locomote(tmp_path_factory: pytest.TempPathFactory):
+    tmp = tmp_path_factory.mktemp("locomote")
+    cfg = short_config(tmp)
+    lake = Lake(cfg.lake.root)
+    return cfg, run_pipeline(cfg, lake).single("locomote")
+
+
+def test_stage_writes_ticks_snapshots_summaries_and_one_mcap_per_run(locomote) -> None:
+    cfg, result = locomote
+    data = result.dataset
+    ticks = data.table("ticks")
+    assert set(ticks["run"].unique()) == {"forward", "in_place_hop"}
+    for column in ("t_s", "cycle", "segment", "zmp_inside", "trunk_up_z",
+                   "q_cmd_r_knee_rad", "q_r_knee_rad", "com_world_x_m"):
+        assert column in ticks.columns
+    hop = ticks.filter(ticks["run"] == "in_place_hop")
+    assert set(hop["cycle"].unique()) == {-1, 0}  # one cycle, and the pages around it
+    assert set(hop["segment"].unique()) >= {"walk_ready", "in_place_hop", "hold"}
+    summaries = data.json("summaries")
+    assert set(summaries["walk"]) == {"forward"}
+    assert summaries["mode"]["in_place_hop"]["cycles"] == 1
+    assert "flight_s_per_cycle" in summaries["mode"]["in_place_hop"]
+    snapshots = data.table("snapshots")
+    assert snapshots.height == 3 + 3 and snapshots["png"][0][:4] == b"\x89PNG"
+    names = sorted(p.stem for p in data.episodes())
+    assert names == ["mode_in_place_hop", "walk_forward"]
+
+
+def test_mcap_episode_holds_joint_states_stability_and_the_trunk_frame(locomote) -> None:
+    _, result = locomote
+    path = next(p for p in result.dataset.episodes() if p.stem == "walk_forward")
+    counts: dict[str, int] = {}
+    with path.open("rb") as f:
+        for _, channel, message in make_reader(f).iter_messages():
+            counts[channel.topic] = counts.get(channel.topic, 0) + 1
+            if channel.topic == "/tf":
+                frame = json.loads(message.data)["transforms"][0]
+                assert (frame["parent_frame_id"], frame["child_frame_id"]) == ("world", "body")
+    ticks = result.dataset.table("ticks").filter(pl.col("run") == "forward")
+    assert counts == {"/joint_states": ticks.height, "/joint_commands": ticks.height,
+                      "/stability": ticks.height, "/tf": ticks.height}
+
+
+def test_walk_is_measured_along_the_initial_facing(locomote) -> None:
+    _, result = locomote
+    walk = result.dataset.json("summaries")["walk"]["forward"]
+    assert walk["forward_speed_mps"] > 0.0  # a short forward walk moves forward
+    assert not walk["fell"]
+    assert 0.0 <= walk["zmp_in_support_fraction"] <= 1.0
+
+
+def test_same_config_reuses_the_dataset(locomote) -> None:
+    cfg, result = locomote
+    again = run_pipeline(cfg, Lake(cfg.lake.root)).single("locomote")
+    assert again.reused and again.dataset.id == result.dataset.id

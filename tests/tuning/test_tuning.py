@@ -1,0 +1,80 @@
+"""The tuning package without physics: CEM on a known function, parameter slots and mirrors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from locomo.motions.pages import Page, PageLibrary, Step
+from locomo.tuning.cem import CemConfig, cem_maximise
+from locomo.tuning.params import (
+    PageTuningConfig,
+    ParamConfig,
+    SlotConfig,
+    apply,
+    current_values,
+    mirror_joint,
+)
+
+JOINTS = ("l_hip_pitch", "r_hip_pitch", "l_hip_roll", "r_hip_roll")
+
+
+def test_cem_finds_the_maximum_of_a_quadratic_inside_the_box() -> None:
+    target = np.array([0.3, -0.7])
+    result = cem_maximise(lambda x: -float(np.sum((x - target) ** 2)), np.zeros(2),
+                          np.full(2, -1.0), np.full(2, 1.0),
+                          CemConfig(population=24, elite=6, iterations=15, seed=1))
+    assert result.best_x == pytest.approx(target, abs=0.05)
+    assert result.history[-1]["best"] >= result.history[0]["best"]
+
+
+def test_cem_is_deterministic_for_a_seed() -> None:
+    def run() -> np.ndarray:
+        return cem_maximise(lambda x: -abs(x[0] - 0.2), np.zeros(1), -np.ones(1), np.ones(1),
+                            CemConfig(population=6, elite=2, iterations=3, seed=4)).best_x
+    assert np.array_equal(run(), run())
+
+
+def test_mirror_swaps_sides_and_flips_roll_and_yaw() -> None:
+    assert mirror_joint("l_hip_pitch") == ("r_hip_pitch", 1.0)
+    assert mirror_joint("r_ankle_roll") == ("l_ankle_roll", -1.0)
+    assert mirror_joint("l_hip_yaw") == ("r_hip_yaw", -1.0)
+    assert mirror_joint("head_pan") == ("head_pan", -1.0)
+
+
+def test_apply_sets_slots_then_mirrors_steps() -> None:
+    page = Page("gait", (Step({"l_hip_pitch": 0.0}, 0.2), Step({}, 0.2)))
+    library = PageLibrary({"gait": page}, JOINTS)
+    tuning = PageTuningConfig(page="gait", mirror_steps={1: 0}, params=[
+        ParamConfig("hip", -90, 0, [SlotConfig(step=0, joint="l_hip_pitch")]),
+        ParamConfig("roll", -20, 20, [SlotConfig(step=0, joint="l_hip_roll")]),
+        ParamConfig("time", 0.1, 1.0, [SlotConfig(step=0, time="move_s")]),
+    ])
+    tuned = apply(tuning, library, np.array([-40.0, 10.0, 0.35]))["gait"]
+    assert tuned.steps[0].targets_rad["l_hip_pitch"] == pytest.approx(math.radians(-40))
+    assert tuned.steps[0].move_s == pytest.approx(0.35)
+    assert tuned.steps[1].targets_rad == pytest.approx(
+        {"r_hip_pitch": math.radians(-40), "r_hip_roll": math.radians(-10)})
+    assert current_values(tuning, PageLibrary({"gait": tuned}, JOINTS)) == pytest.approx(
+        [-40.0, 10.0, 0.35])
+
+
+def test_replace_page_block_swaps_one_page_and_keeps_the_rest() -> None:
+    from locomo.tuning.pages import replace_page_block
+
+    library = ("pages:\n  # about a\n  a:\n    steps:\n      - move_s: 1.0\n\n"
+               "  # about b\n  b:\n    steps:\n      - move_s: 2.0\n")
+    out = replace_page_block(library, "a", "a:\n  steps:\n  - move_s: 0.5\n")
+    assert out == ("pages:\n  # about a\n  a:\n    steps:\n    - move_s: 0.5\n\n"
+                   "  # about b\n  b:\n    steps:\n      - move_s: 2.0\n")
+    with pytest.raises(ValueError, match="page 'c' not found"):
+        replace_page_block(library, "c", "c: {}\n")
+
+
+def test_a_blown_up_candidate_never_wins() -> None:
+    from locomo.tuning.pages import BLOWN_UP_SCORE, ObjectiveConfig, score
+
+    summary = {"blown_up": True, "displacement_m_per_cycle": 5.0, "cycles": 3}
+    assert score(ObjectiveConfig(displacement=1.0), 1.0, summary) == BLOWN_UP_SCORE
