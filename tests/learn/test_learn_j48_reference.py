@@ -20,8 +20,8 @@ REPO = Path(__file__).resolve().parents[2]
 # The workplace's shared reference beside the repository when present (it may gain data sets),
 # else the copy kept in the repository so a fresh clone tests the same files.
 SHARED_REFERENCE = next(
-    (p for p in (REPO.parent / "shared" / "reference" / "c45",
-                 Path(__file__).resolve().parent / "data" / "reference") if p.is_dir()))
+    p for p in (REPO.parent / "shared" / "reference" / "c45",
+                 Path(__file__).resolve().parent / "data" / "reference") if p.is_dir())
 FIXTURES = Path(__file__).resolve().parent / "data" / "j48"
 
 
