@@ -14,19 +14,18 @@ from typing import Any
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.exceptions import NotFittedError
 
 from locomo.learn.c45_grow import Grower, GrowNode
 from locomo.learn.c45_prune import Pruner, collapse, depth_of, recursion_room
 from locomo.learn.c45_stats import as_java_float
 from locomo.learn.data import Feature, encode_features, is_frame, label_vector
 from locomo.learn.j48_text import export_text, j48_text
-from locomo.learn.tree import LearnedTree, TreeNode
+from locomo.learn.tree import FittedTreeMixin, LearnedTree, TreeNode
 
 __all__ = ["C45Classifier", "export_text", "j48_text"]
 
 
-class C45Classifier(ClassifierMixin, BaseEstimator):
+class C45Classifier(FittedTreeMixin, ClassifierMixin, BaseEstimator):
     """C4.5 decision tree (J48 semantics).
 
     confidence_factor: pruning confidence, in (0, 0.5] (J48 `-C`).
@@ -84,15 +83,6 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         tree = self._fitted_tree()
         return tree.probabilities(tree.apply(X))
 
-    def predict(self, X: Any) -> np.ndarray:
-        proba = self.predict_proba(X)
-        return self.classes_[np.argmax(proba, axis=1)]
-
-    def _fitted_tree(self) -> LearnedTree:
-        tree = getattr(self, "learned_tree_", None)
-        if tree is None:
-            raise NotFittedError("this C45Classifier is not fitted yet; call fit first")
-        return tree
 
     @classmethod
     def from_learned_tree(cls, tree: LearnedTree) -> C45Classifier:

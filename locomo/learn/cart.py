@@ -12,16 +12,15 @@ from typing import Any
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.exceptions import NotFittedError
 from sklearn.tree import DecisionTreeClassifier
 
 from locomo.learn.data import Feature, encode_features, encode_like, is_frame, label_vector
-from locomo.learn.tree import LearnedTree, TreeNode
+from locomo.learn.tree import FittedTreeMixin, LearnedTree, TreeNode
 
 SKLEARN_LEAF = -1
 
 
-class CartClassifier(ClassifierMixin, BaseEstimator):
+class CartClassifier(FittedTreeMixin, ClassifierMixin, BaseEstimator):
     """CART with the entropy criterion; the settings are DecisionTreeClassifier's."""
 
     def __init__(
@@ -70,15 +69,6 @@ class CartClassifier(ClassifierMixin, BaseEstimator):
         fractions[:, self.estimator_.classes_] = self.estimator_.predict_proba(matrix)
         return fractions
 
-    def predict(self, X: Any) -> np.ndarray:
-        proba = self.predict_proba(X)
-        return self.classes_[np.argmax(proba, axis=1)]
-
-    def _fitted_tree(self) -> LearnedTree:
-        tree = getattr(self, "learned_tree_", None)
-        if tree is None:
-            raise NotFittedError("this CartClassifier is not fitted yet; call fit first")
-        return tree
 
 
 def _plain(value: Any) -> Any:

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 import polars as pl
+from sklearn.exceptions import NotFittedError
 
 from locomo.learn.c45_stats import max_class
 from locomo.learn.data import Feature, encode_like
@@ -271,3 +272,17 @@ def as_learned_tree(model: Any) -> LearnedTree:
 
         return learned_tree_from_sklearn(model)
     raise ValueError(f"{type(model).__name__} is not a fitted tree learner")
+
+
+class FittedTreeMixin:
+    """predict and the fitted-tree guard shared by the estimators that hold a LearnedTree."""
+
+    def predict(self, X: Any) -> np.ndarray:
+        proba = self.predict_proba(X)
+        return self.classes_[np.argmax(proba, axis=1)]
+
+    def _fitted_tree(self) -> LearnedTree:
+        tree = getattr(self, "learned_tree_", None)
+        if tree is None:
+            raise NotFittedError(f"this {type(self).__name__} is not fitted yet; call fit first")
+        return tree
