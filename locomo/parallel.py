@@ -8,10 +8,12 @@ also guarantees every worker builds its own pybullet client.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import multiprocessing
 import os
 import pickle
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_EXCEPTION, Future, ProcessPoolExecutor, wait
@@ -112,6 +114,16 @@ def _run_pool(
     return [result for start in starts for result in chunk_results[start]]
 
 
+PR_SET_PDEATHSIG = 1  # prctl option: signal to receive when the parent process dies
+
+
+def _die_with_parent() -> None:
+    """Worker start-up: ask Linux to end this worker when the run that started it dies (a
+    killed run must not leave workers simulating on); elsewhere there is no such call."""
+    if sys.platform.startswith("linux"):
+        ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
 def _collect_chunks(
     fn: Callable[[T], R],
     tasks: list[T],
@@ -123,7 +135,8 @@ def _collect_chunks(
 ) -> dict[int, list[R]]:
     context = multiprocessing.get_context("spawn")
     chunk_results: dict[int, list[R]] = {}
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                             initializer=_die_with_parent) as pool:
         pending: dict[Future[list[R]], int] = {
             pool.submit(_run_chunk, fn, start, tasks[start : start + size], desc): start
             for start in starts

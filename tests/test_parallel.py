@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pybullet
 import pybullet_data
@@ -100,3 +104,28 @@ def test_progress_bar_can_be_forced(capsys: pytest.CaptureFixture) -> None:
                  progress=True)
     err = capsys.readouterr().err
     assert "episodes" in err and "5/5" in err and "episode/s" in err
+
+
+def test_killing_the_run_ends_its_workers(tmp_path: Path) -> None:
+    """A run killed mid-stage (SIGKILL) must not leave pool workers simulating on."""
+    script = Path(__file__).with_name("_sleepy_pool.py")
+    run = subprocess.Popen([sys.executable, str(script), str(tmp_path)])
+    deadline = time.monotonic() + 60
+    while len(list(tmp_path.iterdir())) < 2 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    workers = [int(p.name) for p in tmp_path.iterdir()]
+    assert len(workers) == 2, "the workers never started"
+    run.kill()
+    run.wait()
+    deadline = time.monotonic() + 10
+    while any(_running(pid) for pid in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_running(pid) for pid in workers)
+
+
+def _running(pid: int) -> bool:
+    """Alive and not a zombie waiting to be reaped."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
