@@ -8,6 +8,7 @@ independent of the order they run in and of the number of workers.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import polars as pl
@@ -106,3 +107,18 @@ def ticks_frame(episode_id: int, recording: Recording, joint_names: list[str]) -
         columns[f"q_cmd_{name}_rad"] = recording.q_cmd[:, j]
         columns[f"q_{name}_rad"] = recording.q[:, j]
     return pl.DataFrame(columns)
+
+
+def write_episode(episode: Any, rec: Any, joint_names: list[str]) -> None:
+    """Joint states, stability values and the trunk frame for every tick."""
+    stability_keys = ("com_x_m", "com_z_m", "com_world_x_m", "com_world_y_m", "com_world_z_m",
+                      "zmp_x_m", "zmp_y_m", "body_pitch_rad", "body_roll_rad")
+    for i, t in enumerate(rec.t_s):
+        episode.joint_state(float(t), joint_names, rec.q[i].tolist(), None, None)
+        episode.stability(float(t), {k: float(rec.values[k][i]) for k in stability_keys})
+        v = rec.values
+        episode.frame_transforms(float(t), [(
+            "world", "trunk", (float(v["trunk_x_m"][i]), float(v["trunk_y_m"][i]),
+                               float(v["trunk_world_z_m"][i])),
+            (float(v["trunk_qx"][i]), float(v["trunk_qy"][i]), float(v["trunk_qz"][i]),
+             float(v["trunk_qw"][i])))])

@@ -16,7 +16,14 @@ import polars as pl
 from omegaconf import DictConfig, OmegaConf
 from PIL import Image
 
-from locomo.episodes import StandupTask, run_standup, standing_trunk_z, ticks_frame, world_for
+from locomo.episodes import (
+    StandupTask,
+    run_standup,
+    standing_trunk_z,
+    ticks_frame,
+    world_for,
+    write_episode,
+)
 from locomo.lake import DatasetWriter
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.sim.world import Camera
@@ -86,21 +93,6 @@ def _png(rgb: np.ndarray) -> bytes:
     buffer = io.BytesIO()
     Image.fromarray(rgb).save(buffer, format="PNG")
     return buffer.getvalue()
-
-
-def write_episode(episode: Any, rec: Any, joint_names: list[str]) -> None:
-    """Joint states, stability values and the trunk frame for every tick."""
-    stability_keys = ("com_x_m", "com_z_m", "com_world_x_m", "com_world_y_m", "com_world_z_m",
-                      "zmp_x_m", "zmp_y_m", "body_pitch_rad", "body_roll_rad")
-    for i, t in enumerate(rec.t_s):
-        episode.joint_state(float(t), joint_names, rec.q[i].tolist(), None, None)
-        episode.stability(float(t), {k: float(rec.values[k][i]) for k in stability_keys})
-        v = rec.values
-        episode.frame_transforms(float(t), [(
-            "world", "trunk", (float(v["trunk_x_m"][i]), float(v["trunk_y_m"][i]),
-                               float(v["trunk_world_z_m"][i])),
-            (float(v["trunk_qx"][i]), float(v["trunk_qy"][i]), float(v["trunk_qz"][i]),
-             float(v["trunk_qw"][i])))])
 
 
 STAGE = Stage(name="evaluate", schema_version=1, inputs=("search",), reads=reads, build=build,

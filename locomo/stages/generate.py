@@ -21,6 +21,7 @@ from locomo.episodes import (
     standing_trunk_z,
     standing_values,
     ticks_frame,
+    write_episode,
 )
 from locomo.lake import DatasetWriter
 from locomo.motions.standup import (
@@ -42,6 +43,7 @@ def reads(cfg: DictConfig) -> dict[str, Any]:
         "train_env": OmegaConf.to_container(cfg.train_env, resolve=True),
         "motion": OmegaConf.to_container(cfg.motion, resolve=True),
         "seed": cfg.seed,
+        "mcap": cfg.lake.mcap,
     }
 
 
@@ -96,6 +98,10 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     out.write_table("ticks", pl.concat([
         ticks_frame(i, r.recording, robot.joint_names) for i, r in enumerate(results)
     ]))
+    if ctx.cfg.lake.mcap:  # optional for bulk training episodes: one MCAP file per motion
+        for i, r in enumerate(results):
+            with out.mcap_episode(f"motion_{i:04d}") as episode:
+                write_episode(episode, r.recording, robot.joint_names)
 
 
 STAGE = Stage(name="generate", schema_version=1, inputs=(), reads=reads, build=build)

@@ -135,3 +135,16 @@ def test_two_workers_give_the_same_training_data(first_run, tmp_path):
     ours = result.single("generate").dataset
     assert ours.id == first.single("generate").dataset.id
     assert ours.card["files"] == first.single("generate").dataset.card["files"]
+
+
+def test_training_episodes_go_to_mcap_when_asked(tmp_path):
+    from mcap.reader import make_reader
+
+    cfg = compose_cfg([*TINY, f"lake.root={tmp_path}", "motion.n_motions=2", "lake.mcap=true",
+                       "pipeline=[generate]"])
+    dataset = run_pipeline(cfg, Lake(tmp_path)).single("generate").dataset
+    episodes = dataset.episodes()
+    assert [p.name for p in episodes] == ["motion_0000.mcap", "motion_0001.mcap"]
+    with episodes[0].open("rb") as f:
+        topics = {channel.topic for _, channel, _ in make_reader(f).iter_messages()}
+    assert len(topics) == 3
