@@ -6,9 +6,9 @@ module needs no physics of its own. The record is plain numpy arrays, ready for 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -48,7 +48,7 @@ def play(
     world: PlaybackWorld,
     keyframes: Sequence[tuple[float, np.ndarray]],
     duration_s: float,
-    stop_early: callable | None = None,
+    stop_early: Callable[[Any], bool] | None = None,
 ) -> Recording:
     """Command the interpolated keyframes tick by tick for duration_s and record each tick.
 

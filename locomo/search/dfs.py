@@ -29,6 +29,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from locomo.learn import Guidepost
+from locomo.search.config import DfsConfig
 
 
 class SegmentSimulator(Protocol):
@@ -40,19 +41,6 @@ class SegmentSimulator(Protocol):
     def predict_com(self, q: np.ndarray) -> np.ndarray: ...
     def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool: ...
     def release(self, state: Any) -> None: ...
-
-
-@dataclass(frozen=True)
-class SearchSettings:
-    step_ms: int
-    step_deg: float
-    reach: int
-    max_children: int
-    refine_steps: int
-    node_budget: int
-    skip_unmet: bool
-    # Simulated children tried per node before the node is given up (or its guidepost skipped).
-    tries_per_node: int = 12
 
 
 @dataclass
@@ -101,7 +89,7 @@ class _Run:
     """Mutable bookkeeping of one search."""
 
     sim: SegmentSimulator
-    settings: SearchSettings
+    settings: DfsConfig
     joints: np.ndarray  # (3, 2) indices: hip, knee, ankle pitch of both legs
     lower: np.ndarray
     upper: np.ndarray
@@ -121,7 +109,7 @@ class _Run:
         self.nodes += 1
 
 
-def search(sim: SegmentSimulator, settings: SearchSettings, start_q: np.ndarray,
+def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
            target_q: np.ndarray, leg_joints: np.ndarray, lower: np.ndarray, upper: np.ndarray,
            duration_ms: int, guideposts: Sequence[Guidepost],
            attribute_columns: dict[str, str], target_com: np.ndarray,
@@ -212,9 +200,8 @@ def _candidates(run: _Run, node: Node, t_next: int, steps_left: int,
     reach = run.settings.reach
     offsets = np.array(list(itertools.product(range(-reach, reach + 1), repeat=3))) * step
     grid = np.clip(node.q[run.joints[:, 0]] + offsets, run.lower, run.upper)
-    grid_full = _full(run, node, grid)
-    grid_scores = _gaps(run, subgoal, _predicted(run, node, grid_full)) + GRID_PENALTY_M
-    grid_scores += _unsupported(run, _predicted(run, node, grid_full))
+    predicted = _predicted(run, node, _full(run, node, grid))
+    grid_scores = _gaps(run, subgoal, predicted) + GRID_PENALTY_M + _unsupported(run, predicted)
     legs, scores = [grid], [grid_scores]
     if t_next in run.hints:
         hint_legs, hint_com = run.hints[t_next]

@@ -25,7 +25,7 @@ from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import SearchResult, SearchSettings, search
+from locomo.search.dfs import SearchResult, search
 from locomo.search.simulator import WorldSegments
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext
@@ -96,14 +96,11 @@ def run_search(task: SearchTask) -> SearchResult:
     upper = np.radians([j.upper_deg for j in limits])
     start = with_held(seated_posture(robot, env, task.seed), names, library.hold_deg)
     target = with_held(standing_posture(robot), names, library.hold_deg)
-    settings = SearchSettings(dfs.step_ms, dfs.step_deg, dfs.reach, dfs.max_children,
-                              dfs.refine_steps, dfs.node_budget, dfs.skip_unmet,
-                              dfs.tries_per_node)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     hints = {t: (np.array(legs), np.array(com)) for t, legs, com in task.hints}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
-    return search(sim, settings, start, target, joints, lower, upper, library.duration_ms,
+    return search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
                   guideposts, attrs, target_com, hints)
 
 
