@@ -1,0 +1,139 @@
+"""The guidepost-tracking depth-first search on a toy physics whose COM is a known function of
+the leg angles: pruning, subgoal ordering, mistracking recovery, budget and the final test."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from locomo.learn import Condition, Guidepost
+from locomo.search.config import DfsConfig
+from locomo.search.dfs import search
+
+LEGS = np.array([[0, 1], [2, 3], [4, 5]])  # hip, knee, ankle pitch of both legs
+START = np.radians([-70.0, -70.0, 90.0, 90.0, -20.0, -20.0])
+TARGET = np.zeros(6)
+ATTRS = {"COM_x": "com_x_m", "COM_z": "com_z_m"}
+
+
+def toy_com(q: np.ndarray) -> np.ndarray:
+    """(COM_x, COM_z, trunk_z): COM_z rises as the knee extends, COM_x follows the sum of the
+    pitch angles (the shin's and trunk's lean)."""
+    q = np.atleast_2d(q)
+    com_x = 0.02 * (q[:, 0] + q[:, 2] + q[:, 4])
+    com_z = 0.25 - 0.04 * q[:, 2]
+    return np.stack([com_x, com_z, com_z], axis=1)
+
+
+class ToyPredictor:
+    support_x = (-0.05, 0.05)
+
+    def __call__(self, q: np.ndarray) -> np.ndarray:
+        return toy_com(q)
+
+
+class ToySim:
+    """Segments end exactly at the commanded posture; a whole motion is accepted by `accept_if`."""
+
+    def __init__(self, accept_if=lambda keyframes: True):
+        self.predict_com = ToyPredictor()
+        self.accept_if = accept_if
+        self.segments: list[np.ndarray] = []
+
+    def _values(self, q: np.ndarray) -> dict[str, float]:
+        com_x, com_z, trunk_z = toy_com(q)[0]
+        return {"com_x_m": com_x, "com_z_m": com_z, "trunk_z_m": trunk_z}
+
+    def root(self):
+        return START.copy(), self._values(START), START.copy()
+
+    def segment(self, state, q_from, q_to, duration_s):
+        self.segments.append(q_to.copy())
+        return q_to.copy(), self._values(q_to), False, q_to.copy()
+
+    def accept(self, keyframes):
+        return self.accept_if(keyframes)
+
+    def release(self, state):
+        pass
+
+
+def box(name: str, t_ms: int, *conditions: tuple[str, str, float]) -> Guidepost:
+    return Guidepost(name, t_ms, tuple(Condition(a, op, v) for a, op, v in conditions),
+                     accuracy=1.0, support=10, successes=10)
+
+
+def run(sim: ToySim, guideposts: list[Guidepost], **settings):
+    config = DfsConfig(library_moves=False, **settings)
+    lower, upper = np.radians([-120.0, 0.0, -60.0]), np.radians([0.0, 130.0, 30.0])
+    return search(sim, config, START, TARGET, LEGS, lower, upper, 2000, guideposts, ATTRS,
+                  target_com=toy_com(TARGET)[0, :2])
+
+
+def com_at(keyframes, t_s: float) -> np.ndarray:
+    return next(toy_com(q)[0] for t, q in keyframes if math.isclose(t, t_s))
+
+
+def test_found_motion_passes_every_guidepost_at_its_time():
+    guideposts = [box("GP_1", 400, ("COM_z", ">", 0.20)), box("GP_2", 800, ("COM_z", ">", 0.22)),
+                  box("GP_3", 1200, ("COM_x", ">", -0.01), ("COM_z", ">", 0.235))]
+    result = run(ToySim(), guideposts)
+    assert result.success and result.tracked == ["GP_1", "GP_2", "GP_3"] and not result.skipped
+    assert [round(t * 1000) for t, _ in result.keyframes] == [0, 400, 800, 1200, 1600, 2000]
+    for g in guideposts:
+        com_x, com_z, _ = com_at(result.keyframes, g.t_ms / 1000)
+        assert g.satisfied({"COM_x": com_x, "COM_z": com_z})
+    np.testing.assert_array_equal(result.keyframes[-1][1], TARGET)
+
+
+def test_children_are_tried_nearest_to_the_subgoal_first():
+    sim = ToySim()
+    run(sim, [box("GP_1", 400, ("COM_z", ">", 0.205))])
+    first = toy_com(sim.segments[0])[0]
+    # From knee 90 deg, reaching COM_z > 0.22 needs the knee extended by both grid steps (30 deg).
+    assert first[1] > 0.205
+    assert math.isclose(sim.segments[0][2], math.radians(60.0))
+
+
+def test_a_guidepost_no_child_can_meet_is_skipped_and_recorded():
+    impossible = box("GP_2", 800, ("COM_z", ">", 10.0))
+    result = run(ToySim(), [box("GP_1", 400, ("COM_z", ">", 0.20)), impossible])
+    assert result.success
+    assert result.tracked == ["GP_1"] and result.skipped == ["GP_2"]
+
+
+def test_without_recovery_an_unmet_guidepost_fails_the_search():
+    impossible = box("GP_2", 800, ("COM_z", ">", 10.0))
+    result = run(ToySim(), [impossible], skip_unmet=False)
+    assert not result.success and not result.budget_exhausted
+    assert result.nodes_expanded > 0
+
+
+def test_the_budget_bounds_simulated_segments():
+    sim = ToySim(accept_if=lambda keyframes: False)  # no motion passes the final test
+    result = run(sim, [], node_budget=25)
+    assert not result.success and result.budget_exhausted
+    assert result.nodes_expanded == 25
+    assert len(sim.segments) <= 25
+
+
+def test_a_motion_failing_the_final_test_makes_the_search_backtrack():
+    offered = []
+
+    def third_complete_motion(keyframes):  # the whole-motion success test rejects two motions
+        offered.append([q.copy() for _, q in keyframes])
+        return len(offered) == 3
+
+    result = run(ToySim(accept_if=third_complete_motion), [])
+    assert result.success and len(offered) == 3
+    assert not np.array_equal(np.stack(offered[0]), np.stack(offered[2]))
+    np.testing.assert_array_equal(np.stack([q for _, q in result.keyframes]), np.stack(offered[2]))
+
+
+@pytest.mark.parametrize("budget", [1, 5])
+def test_budget_exhaustion_is_reported_not_raised(budget):
+    result = run(ToySim(), [box("GP_1", 400, ("COM_z", ">", 10.0))], node_budget=budget,
+                 skip_unmet=False)
+    assert result.budget_exhausted and result.nodes_expanded == budget
