@@ -10,7 +10,7 @@ if it still misses, and the search backtracks. The last level is the standing ta
 a complete path is accepted only if the whole motion passes the stand-up success test.
 
 Mistracking recovery: when no child of a node can meet a guidepost, the guidepost is skipped
-(recorded in `skipped`) and the search goes on towards the next one, as paper 1's search
+for the rest of the search and the search goes on towards the next one, as paper 1's search
 "recovers the mistracking of guideposts".
 
 The unguided baseline is the same search with no guideposts: children ordered by joint-space
@@ -41,6 +41,23 @@ class SegmentSimulator(Protocol):
     def predict_com(self, q: np.ndarray) -> np.ndarray: ...
     def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool: ...
     def release(self, state: Any) -> None: ...
+
+
+@dataclass(frozen=True)
+class LibraryMoves:
+    """The training motions as candidate keyframes: at each of `times_ms`, every motion's leg
+    angles (`legs`: (n_motions, n_times, 3) hip/knee/ankle pitch, rad) and the COM_x/COM_z it is
+    expected to reach then (`com`: (n_motions, n_times, 2), m)."""
+
+    times_ms: tuple[int, ...]
+    legs: np.ndarray
+    com: np.ndarray
+
+    def legs_at(self, t_ms: int) -> np.ndarray:
+        return self.legs[:, self.times_ms.index(t_ms)]
+
+    def com_at(self, t_ms: int) -> np.ndarray:
+        return self.com[:, self.times_ms.index(t_ms)]
 
 
 @dataclass
@@ -77,7 +94,9 @@ LIFT_OFF_M = 0.005  # trunk this much above its seated height: the pelvis has le
 SUPPORT_MARGIN_M = 0.005
 UNSUPPORTED_PENALTY = 1.0  # metres of guidepost distance: tried after every supported candidate
 GRID_PENALTY_M = 0.01  # kinematic guesses rank behind library postures of equal predicted gap
-DISTINCT_RAD = math.radians(2.0)  # candidates closer than this in every joint are one candidate
+DISTINCT_RAD = math.radians(2.0)
+DETOUR_M_PER_RAD = 0.05  # 1 cm of expected guidepost miss weighs like 11 deg off the motion
+REFINE_PROGRESS = 0.5  # a refinement must at least halve the distance to the box to go on
 
 
 class BudgetExhausted(Exception):
@@ -97,7 +116,7 @@ class _Run:
     level_ms: list[int]
     guideposts: dict[int, Guidepost]
     attrs: dict[str, str]
-    hints: dict[int, tuple[np.ndarray, np.ndarray]]
+    hints: LibraryMoves | None
     target_com: np.ndarray
     seated_trunk_z_m: float = 0.0
     nodes: int = 0
@@ -113,18 +132,17 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
            target_q: np.ndarray, leg_joints: np.ndarray, lower: np.ndarray, upper: np.ndarray,
            duration_ms: int, guideposts: Sequence[Guidepost],
            attribute_columns: dict[str, str], target_com: np.ndarray,
-           hints: dict[int, tuple[np.ndarray, np.ndarray]] | None = None) -> SearchResult:
+           hints: LibraryMoves | None = None) -> SearchResult:
     """Depth-first search from the start posture to target_q in duration_ms.
 
     `target_com` is GP_F (COM_x, COM_z): the subgoal of every level when no guidepost is left
-    (the unguided baseline). `hints` (t_ms -> ((n, 3) leg angles in rad, (n, 2) COM_x/COM_z
-    recorded then)) are candidate keyframes from the training library: the motion space the
-    guideposts were learned on, with the COM each reached in training (their predicted COM).
+    (the unguided baseline). `hints` are candidate keyframes from the training library: the
+    motion space the guideposts were learned on (see LibraryMoves).
     """
     started = time.perf_counter()
     levels = list(range(settings.step_ms, duration_ms + 1, settings.step_ms))
     run = _Run(sim, settings, leg_joints, lower, upper, target_q, levels,
-               {g.t_ms: g for g in guideposts}, attribute_columns, hints or {},
+               {g.t_ms: g for g in guideposts}, attribute_columns, hints,
                np.asarray(target_com, dtype=float))
     state, values, q_measured = sim.root()
     run.seated_trunk_z_m = values["trunk_z_m"]
@@ -138,9 +156,18 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     if found is None:
         return SearchResult(False, run.nodes, 0, elapsed, budget_exhausted=exhausted)
     path = found.path()
-    used = [g.name for g in guideposts if g.name not in run.skipped]
+    met = _met(run, path)
     return SearchResult(True, run.nodes, len(path) - 1, elapsed,
-                        [(n.t_ms / 1000, n.q) for n in path], used, list(run.skipped))
+                        [(n.t_ms / 1000, n.q) for n in path],
+                        [g.name for g in guideposts if g.name in met],
+                        [g.name for g in guideposts if g.name not in met])
+
+
+def _met(run: _Run, path: list[Node]) -> set[str]:
+    """The guideposts the found motion passes at their times (a skipped guidepost may still
+    be met by the path found after backtracking)."""
+    at = {n.t_ms: _attrs(run, n.values) for n in path}
+    return {g.name for t, g in run.guideposts.items() if t in at and g.satisfied(at[t])}
 
 
 def _expand(run: _Run, node: Node) -> Node | None:
@@ -152,11 +179,11 @@ def _expand(run: _Run, node: Node) -> Node | None:
     found = _try_children(run, node, t_next, guidepost)
     if found is not None or guidepost is None or not run.settings.skip_unmet:
         return found
-    run.skipped.append(guidepost.name)  # mistracking recovery: go on without this guidepost
-    found = _try_children(run, node, t_next, None)
-    if found is None:
-        run.skipped.pop()
-    return found
+    # Mistracking recovery: the guidepost is out of reach here; go on without it. The skip
+    # holds for the rest of the search (other branches reach the same level with the same
+    # guidepost and would pay the same failing tries again).
+    run.skipped.append(guidepost.name)
+    return _try_children(run, node, t_next, None)
 
 
 def _due(run: _Run, t_ms: int) -> Guidepost | None:
@@ -203,10 +230,9 @@ def _candidates(run: _Run, node: Node, t_next: int, steps_left: int,
     predicted = _predicted(run, node, _full(run, node, grid))
     grid_scores = _gaps(run, subgoal, predicted) + GRID_PENALTY_M + _unsupported(run, predicted)
     legs, scores = [grid], [grid_scores]
-    if t_next in run.hints:
-        hint_legs, hint_com = run.hints[t_next]
-        legs.append(np.clip(hint_legs, run.lower, run.upper))
-        scores.append(_gaps(run, subgoal, hint_com))
+    if run.hints is not None and t_next in run.hints.times_ms:
+        legs.append(np.clip(run.hints.legs_at(t_next), run.lower, run.upper))
+        scores.append(_lookahead(run, t_next) + _detour(run, node))
     legs_next, score = np.concatenate(legs), np.concatenate(scores)
     target = run.target_q[run.joints[:, 0]]
     # Standing must stay reachable: each joint moves at most reach * step per remaining level.
@@ -236,6 +262,27 @@ def _gaps(run: _Run, subgoal: Guidepost | None, com: np.ndarray) -> np.ndarray:
     return np.array([subgoal.distance({"COM_x": c[0], "COM_z": c[1]}) for c in com])
 
 
+def _lookahead(run: _Run, t_next: int) -> np.ndarray:
+    """How far each library motion's expected COM passes from every subgoal still ahead: the
+    guideposts due from t_next on (not skipped), each at its time, and the final target at the
+    end. A keyframe is as good as the rest of the motion it belongs to."""
+    total = np.linalg.norm(run.hints.com_at(run.level_ms[-1]) - run.target_com, axis=1)
+    for t_ms, guidepost in run.guideposts.items():
+        if t_ms >= t_next and guidepost.name not in run.skipped:
+            total = total + _gaps(run, guidepost, run.hints.com_at(t_ms))
+    return total
+
+
+def _detour(run: _Run, node: Node) -> np.ndarray:
+    """How far each library motion passes from this node's keyframe (metres of guidepost
+    distance per radian): the lookahead holds for a motion that is continued, not for a jump
+    from one motion's keyframe to another's."""
+    if node.t_ms not in run.hints.times_ms:  # the start: every library motion begins there
+        return np.zeros(len(run.hints.legs))
+    here = node.q[run.joints[:, 0]]
+    return DETOUR_M_PER_RAD * np.linalg.norm(run.hints.legs_at(node.t_ms) - here, axis=1)
+
+
 def _unsupported(run: _Run, predicted: np.ndarray) -> np.ndarray:
     """The planted-feet prediction holds only while the COM stays over the soles once the
     pelvis has left the seat; a candidate predicted to lift off with the COM outside falls."""
@@ -258,6 +305,7 @@ def _predicted(run: _Run, node: Node, full: np.ndarray) -> np.ndarray:
 def _simulate_child(run: _Run, node: Node, q: np.ndarray, t_next: int,
                     guidepost: Guidepost | None) -> Node | None:
     duration = (t_next - node.t_ms) / 1000
+    gap = math.inf
     for attempt in range(run.settings.refine_steps + 1):
         run.charge()
         state, values, fell, q_measured = run.sim.segment(node.state, node.q, q, duration)
@@ -268,7 +316,10 @@ def _simulate_child(run: _Run, node: Node, q: np.ndarray, t_next: int,
         if guidepost is None or guidepost.satisfied(attrs):
             return Node(t_next, q, state, values, q_measured, node)
         run.sim.release(state)
-        if attempt == run.settings.refine_steps:
+        # Refining pays only while it closes the gap: a box out of reach from here (a guidepost
+        # this environment cannot meet) must not eat the budget before it is skipped.
+        gap, previous = guidepost.distance(attrs), gap
+        if attempt == run.settings.refine_steps or gap > REFINE_PROGRESS * previous:
             return None
         q = _refine(run, q, attrs, guidepost)
     return None
@@ -330,7 +381,5 @@ def _finish(run: _Run, node: Node, t_end: int) -> Node | None:
     run.charge()
     if run.sim.accept([(n.t_ms / 1000, n.q) for n in end.path()]):
         return end
-    if guidepost is not None and run.skipped and run.skipped[-1] == guidepost.name:
-        run.skipped.pop()
     run.sim.release(state)
     return None

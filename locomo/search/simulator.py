@@ -62,7 +62,9 @@ class WorldSegments:
                 duration_s: float) -> tuple[int, dict[str, float], bool, np.ndarray]:
         self.world.restore_state(state)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
-        fell = fall_reason(recording.values, self.test) is not None
+        # A blown-up simulation (world.instability) ends the branch like a fall.
+        fell = fall_reason(recording.values, self.test) is not None \
+            or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
         return self.world.save_state(), end, fell, recording.q[-1]
 

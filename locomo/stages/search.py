@@ -25,7 +25,7 @@ from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import SearchResult, search
+from locomo.search.dfs import LibraryMoves, SearchResult, search
 from locomo.search.simulator import WorldSegments
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext
@@ -54,7 +54,7 @@ class SearchTask:
     seed: int
     guideposts: tuple[dict, ...]  # records
     target: dict  # GP_F record: the COM of the standing target
-    hints: tuple = ()  # see library_hints
+    hints: LibraryMoves | None = None  # see library_hints
 
 
 def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
@@ -98,22 +98,26 @@ def run_search(task: SearchTask) -> SearchResult:
     target = with_held(standing_posture(robot), names, library.hold_deg)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
-    hints = {t: (np.array(legs), np.array(com)) for t, legs, com in task.hints}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
     return search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
-                  guideposts, attrs, target_com, hints)
+                  guideposts, attrs, target_com, task.hints)
 
 
-def library_hints(ticks: pl.DataFrame, times_ms: list[int]) -> tuple:
-    """The training motions' commanded leg angles (rad) at each level time and the COM_x/COM_z
-    each reached then."""
-    columns = [f"q_cmd_l_{j}_rad" for j in LEG_JOINTS]
-    out = []
-    for t in times_ms:
-        at = ticks.filter(pl.col("t_ms") == t)
-        out.append((int(t), tuple(map(tuple, at.select(columns).rows())),
-                    tuple(map(tuple, at.select("com_x_m", "com_z_m").rows()))))
-    return tuple(out)
+def library_hints(ticks: pl.DataFrame, times_ms: list[int]) -> LibraryMoves:
+    """The training motions as candidate keyframes: at each time, every motion's commanded leg
+    angles (rad) and the COM_x/COM_z it reached then in training. Motions ended early by an
+    unstable simulation lack ticks and are left out."""
+    at = ticks.filter(pl.col("t_ms").is_in(times_ms))
+    complete = at.group_by("episode").len().filter(
+        pl.col("len") == len(times_ms))["episode"].to_list()
+    at = at.filter(pl.col("episode").is_in(complete)).sort("episode")
+    legs = [f"q_cmd_l_{j}_rad" for j in LEG_JOINTS]
+
+    def stacked(columns: list[str]) -> np.ndarray:
+        return np.stack([at.filter(pl.col("t_ms") == t).select(columns).to_numpy()
+                         for t in times_ms], axis=1)
+
+    return LibraryMoves(tuple(times_ms), stacked(legs), stacked(["com_x_m", "com_z_m"]))
 
 
 def labels(dfs: DfsConfig) -> list[str]:
@@ -137,8 +141,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     library, dfs = OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search)
     records = tuple(ctx.inputs["learn"].json("guideposts"))
     levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
-    hints = library_hints(ctx.inputs["generate"].lazy("ticks").filter(
-        pl.col("t_ms").is_in(levels)).collect(), levels) if dfs.library_moves else ()
+    hints = _hints(ctx, levels, records, library.duration_ms) if dfs.library_moves else None
     runs = labels(dfs)
     target = ctx.inputs["learn"].json("target")
     tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints)
@@ -155,6 +158,15 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
            for j, name in enumerate(robot.joint_names)},
     }) if best.success else pl.DataFrame({"t_ms": pl.Series([], dtype=pl.Int64)}))
     out.write_json("search", {"environment": ctx.environment, "run": pick, **_row(pick, best)})
+
+
+def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
+           duration_ms: int) -> LibraryMoves:
+    """Library moves at every level time, every guidepost's time and the motion's end (the
+    times the search orders candidates by)."""
+    times = sorted({*levels, duration_ms, *(int(g["t_ms"]) for g in guideposts)})
+    ticks = ctx.inputs["generate"].lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
+    return library_hints(ticks, times)
 
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
@@ -177,5 +189,5 @@ def check_ablation(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_ablation)
 
-STAGE = Stage(name="search", schema_version=1, inputs=("generate", "learn"), reads=reads,
+STAGE = Stage(name="search", schema_version=2, inputs=("generate", "learn"), reads=reads,
               build=build, per_environment=True)
