@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from hydra.core.config_store import ConfigStore
@@ -24,6 +25,14 @@ class LakeConfig:
     root: str = "data/lake"
     reuse: bool = True
     mcap: bool = False
+
+
+@dataclass
+class VizConfig:
+    """rerun replays written into the run directory (locomo.viz) for these stages' episodes."""
+
+    rerun: bool = True
+    stages: list[str] = field(default_factory=lambda: ["evaluate", "locomote"])
 
 
 @dataclass
@@ -43,6 +52,7 @@ class LocomoConfig:
     seed: int = 0
     workers: int | None = None
     lake: LakeConfig = field(default_factory=LakeConfig)
+    viz: VizConfig = field(default_factory=VizConfig)
 
 
 @dataclass(frozen=True)
@@ -59,6 +69,8 @@ class RangeRule:
         unit = f" {self.unit}" if self.unit else ""
         if self.high is None:
             return f"{'>' if self.low_open else '>='} {self.low:g}{unit}"
+        if self.low_open:
+            return f"> {self.low:g} and <= {self.high:g}{unit}"
         return f"{self.low:g}..{self.high:g}{unit}"
 
     def holds(self, value: float) -> bool:
@@ -77,11 +89,21 @@ def _env_rules(group: str) -> list[RangeRule]:
     ]
 
 
+# Keys absent from the composed config (e.g. motion.n_motions under motion=locomotion) are skipped.
 RANGE_RULES: list[RangeRule] = [
     *_env_rules("env"),
     *_env_rules("train_env"),
     RangeRule("workers", 1, None),
     RangeRule("seed", 0, None),
+    RangeRule("motion.n_motions", 1, 100_000),
+    RangeRule("motion.duration_ms", 0, None, low_open=True, unit="ms"),
+    RangeRule("motion.settle_ms", 0, None, unit="ms"),
+    RangeRule("learner.confidence_factor", 0, 0.5, low_open=True),
+    RangeRule("learner.min_objects", 1, None),
+    RangeRule("learner.min_samples_leaf", 1, None),
+    RangeRule("learner.max_depth", 1, None),
+    RangeRule("learner.ccp_alpha", 0, None),
+    RangeRule("learner.guideposts.min_support", 1, None),
 ]
 
 # Extra checks that need more than one value (e.g. slice times against the motion's duration);
@@ -123,6 +145,47 @@ def check_environments(cfg: DictConfig) -> None:
         check_ranges(cfg, rules)
 
 
+def check_lake_root(cfg: DictConfig) -> None:
+    """lake.root must be a writable folder (or creatable): checked before anything else runs."""
+    from locomo.lake import LakeError
+    from locomo.lake.lake import check_root
+
+    root = _lookup(cfg, "lake.root")
+    if root is None:
+        return
+    try:
+        check_root(Path(str(root)).expanduser().absolute())
+    except LakeError as error:
+        raise ConfigError(f"lake.root: {error}") from None
+
+
+def check_choices(cfg: DictConfig) -> None:
+    """String settings with a fixed set of values."""
+    from locomo.learn.guideposts import MEASURES, SELECTIONS
+
+    for key, allowed in (("learner.guideposts.accuracy", MEASURES),
+                         ("learner.guideposts.selection", SELECTIONS)):
+        value = _lookup(cfg, key)
+        if value is not None and value not in allowed:
+            raise ConfigError(f"{key}={value!r} is not allowed; allowed: {', '.join(allowed)}")
+
+
+def check_motion(cfg: DictConfig) -> None:
+    """The stand-up library's middle posture lies inside the motion; a locomotion library's
+    pages parse (joint names, times) and its runs name existing pages."""
+    from locomo.motions.locomotion import LocomotionConfig, check_locomotion
+
+    middle, duration = _lookup(cfg, "motion.middle_at_ms"), _lookup(cfg, "motion.duration_ms")
+    if middle is not None and duration is not None and not 0 < middle < duration:
+        raise ConfigError(f"motion.middle_at_ms={middle} is outside the motion; allowed: "
+                          f"1..{duration - 1} ms (below motion.duration_ms)")
+    if OmegaConf.get_type(cfg, "motion") is LocomotionConfig:
+        try:
+            check_locomotion(OmegaConf.to_object(cfg.motion))
+        except ValueError as error:  # PageLibraryError is one
+            raise ConfigError(str(error)) from None
+
+
 def import_stage_checks() -> None:
     """Import every stage module: each appends its CROSS_CHECKS at import time, and `validate`
     runs before the pipeline would import them, so without this their checks would be skipped."""
@@ -135,6 +198,9 @@ def import_stage_checks() -> None:
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError (one line, naming the key) on the first bad value."""
     check_ranges(cfg, RANGE_RULES)
+    check_lake_root(cfg)
+    check_choices(cfg)
+    check_motion(cfg)
     check_pipeline(cfg)
     check_environments(cfg)
     import_stage_checks()

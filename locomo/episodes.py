@@ -7,6 +7,7 @@ independent of the order they run in and of the number of workers.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from typing import Any
 
@@ -23,6 +24,10 @@ from locomo.sim.stability import StabilityValues
 from locomo.sim.world import World
 
 _WORLDS: dict[tuple[str, str, int], World] = {}
+# The failure reason of an episode whose physics blew up (see locomo.sim.stability.instability).
+SIM_UNSTABLE = "sim_unstable"
+
+log = logging.getLogger(__name__)
 
 
 def world_for(robot: RobotSpec, env: EnvConfig, seed: int) -> World:
@@ -52,12 +57,29 @@ class StandupResult:
 
 
 def run_standup(task: StandupTask) -> StandupResult:
+    """Play the task's motion from the seated posture and apply the stand-up success test. If
+    the physics blows up, the episode ends there as a failure, `sim_unstable`, and its record
+    keeps only the ticks before the first non-finite one (nothing corrupt becomes data)."""
     world = world_for(task.robot, task.env, task.seed)
     world.reset("seated")
     keyframes = [(t, np.array(q)) for t, q in task.keyframes]
-    recording = play(world, keyframes, task.duration_s, stop_early=_unstable)
-    outcome = classify(recording.values, task.success, task.standing_trunk_z_m)
-    return StandupResult(recording, outcome)
+    recording = play(world, keyframes, task.duration_s,
+                     stop_early=lambda _: world.instability is not None)
+    if world.instability is not None:
+        log.warning("episode ended as %s: %s", SIM_UNSTABLE, world.instability)
+        return StandupResult(finite_ticks(recording), Outcome(False, SIM_UNSTABLE))
+    return StandupResult(recording, classify(recording.values, task.success,
+                                             task.standing_trunk_z_m))
+
+
+def finite_ticks(recording: Recording) -> Recording:
+    """The recording up to (not including) its first tick with a non-finite number."""
+    rows = [np.asarray(v, dtype=float).reshape(len(recording.t_s), -1)
+            for v in (*recording.values.values(), recording.q, recording.q_cmd)]
+    finite = np.all(np.isfinite(np.hstack(rows)), axis=1) if rows else np.ones(0, bool)
+    n = len(finite) if finite.all() else int(np.argmin(finite))
+    return Recording(recording.t_s[:n], recording.q_cmd[:n], recording.q[:n],
+                     {k: v[:n] for k, v in recording.values.items()})
 
 
 def standing_values(robot: RobotSpec, env: EnvConfig, seed: int) -> StabilityValues:
@@ -90,10 +112,6 @@ Keyframes = tuple[tuple[float, tuple[float, ...]], ...]
 def freeze(keyframes: list[tuple[float, np.ndarray]]) -> Keyframes:
     """Keyframes as nested tuples: hashable, and cheap to send to worker processes."""
     return tuple((float(t), tuple(q.tolist())) for t, q in keyframes)
-
-
-def _unstable(values: object) -> bool:
-    return not np.isfinite(values.com_world_z_m) or abs(values.com_world_z_m) > 10.0
 
 
 def ticks_frame(episode_id: int, recording: Recording, joint_names: list[str]) -> pl.DataFrame:

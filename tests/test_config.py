@@ -65,7 +65,8 @@ def expected_type(group: str, option: str) -> type | None:
 
 
 GROUP_OPTIONS = [(g, o) for g in GROUPS for o in group_options(g)]
-EXPERIMENTS = group_options("experiment")
+# Every experiment file is selectable, also one that others build on (slope.yaml uses standup).
+EXPERIMENTS = sorted(f.stem for f in (CONF_DIR / "experiment").glob("*.yaml"))
 
 
 @pytest.fixture(scope="module")
@@ -89,9 +90,9 @@ def with_value(cfg: DictConfig, key: str, value: object) -> DictConfig:
 
 
 def test_every_group_has_options() -> None:
-    for group in (*GROUPS, "experiment"):
+    for group in GROUPS:
         assert group_options(group), f"conf/{group} has no options"
-    assert {"paper1", "standup"} <= set(EXPERIMENTS)
+    assert {"paper1", "paper2", "standup", "slope", "chair_height"} <= set(EXPERIMENTS)
 
 
 @pytest.mark.parametrize(("group", "option"), GROUP_OPTIONS,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 from datetime import UTC, datetime
 from pathlib import Path
@@ -11,10 +12,14 @@ from locomo.lake.errors import LakeError
 from locomo.lake.files import relative_files, sha256_file
 from locomo.lake.ids import dataset_id, key_config_values
 from locomo.lake.provenance import provenance
-from locomo.lake.writer import CARD_FILE
+from locomo.lake.writer import CARD_FILE, stable_json
 
 CARD_FORMAT = "locomo.dataset/1"
 _REQUIRED = ("format", "id", "stage", "schema_version", "config", "inputs", "rows", "files")
+# sha256 of the card's other fields: the id covers only stage/config/inputs/schema_version and
+# the files have their own checksums, so without it a changed row count, time or provenance in
+# the card would go unnoticed. Cards written before it existed have no such field.
+CARD_CHECKSUM = "card_sha256"
 
 
 def file_checksums(folder: Path) -> dict[str, dict[str, Any]]:
@@ -36,7 +41,7 @@ def make_card(
     files: dict[str, dict[str, Any]],
     wall_s: float,
 ) -> dict[str, Any]:
-    return {
+    card = {
         "format": CARD_FORMAT,
         "id": dataset_id,
         "stage": stage,
@@ -50,6 +55,13 @@ def make_card(
         "wall_s": round(wall_s, 6),
         "provenance": provenance(),
     }
+    return {**card, CARD_CHECKSUM: card_checksum(card)}
+
+
+def card_checksum(card: dict[str, Any]) -> str:
+    """sha256 of the card without its own checksum field, in the stable JSON form."""
+    fields = {key: value for key, value in card.items() if key != CARD_CHECKSUM}
+    return hashlib.sha256(stable_json(fields, CARD_FILE)).hexdigest()
 
 
 def read_card(folder: Path) -> dict[str, Any]:
@@ -72,6 +84,8 @@ def card_problems(folder: Path) -> list[str]:
     except LakeError as error:
         return [str(error)]
     problems = _identity_problems(folder, card)
+    if CARD_CHECKSUM in card and card[CARD_CHECKSUM] != card_checksum(card):
+        problems.append(f"{CARD_FILE}: {CARD_CHECKSUM} differs from the card (corrupt or edited)")
     listed = card["files"] if isinstance(card["files"], dict) else {}
     present = set(relative_files(folder, exclude={CARD_FILE}))
     problems += [f"missing file {rel}" for rel in sorted(set(listed) - present)]

@@ -90,7 +90,7 @@ class Lake:
     def __init__(self, root: str | Path | None = None):
         raw = root if root is not None else (os.environ.get(ROOT_ENV) or DEFAULT_ROOT)
         self.root = Path(raw).expanduser().absolute()
-        _check_root(self.root)
+        check_root(self.root)
 
     def __repr__(self) -> str:
         return f"Lake({str(self.root)!r})"
@@ -389,14 +389,17 @@ class Lake:
         ]
 
 
-def _check_root(root: Path) -> None:
+def check_root(root: Path) -> None:
+    """Raise LakeError unless `root` is a writable folder or a path where one can be made."""
     if root.exists() and not root.is_dir():
-        raise LakeError(f"lake root {root} exists and is not a directory")
+        raise LakeError(f"lake root {root} exists and is not a directory; allowed: a writable "
+                        "directory, or a path where one can be created")
     existing = root
     while not existing.exists():
         existing = existing.parent
     if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
-        raise LakeError(f"lake root {root} is not writable (checked {existing})")
+        raise LakeError(f"lake root {root} is not writable (checked {existing}); allowed: a "
+                        "writable directory, or a path where one can be created")
 
 
 def _children(folder: Path) -> list[Path]:

@@ -85,7 +85,8 @@ def _check_step(step: Step, where: str, joint_names: frozenset[str]) -> None:
         raise PageLibraryError(f"{where}: pause_s: {step.pause_s!r} must be a time >= 0")
     for joint, value in step.targets_rad.items():
         if joint not in joint_names:
-            raise PageLibraryError(f"{where}: joints_deg: unknown joint '{joint}'")
+            raise PageLibraryError(f"{where}: joints_deg: unknown joint '{joint}' (allowed: "
+                                   f"{', '.join(sorted(joint_names))})")
         if not math.isfinite(value):
             raise PageLibraryError(f"{where}: joints_deg: {joint}: {value!r} is not finite")
 

@@ -111,3 +111,31 @@ def inside_polygon(point: tuple[float, float], hull: Sequence[tuple[float, float
 
 def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+# A physics state beyond these is a numerical blow-up, not motion: a humanoid's COM falling
+# from its standing height reaches ~3 m/s and its trunk turns at a few tens of rad/s when it
+# hits the floor, while a diverging solver gives NaN, or speeds of 100 m/s, 100 rad/s and more.
+MAX_COM_SPEED_MPS = 20.0
+MAX_ANGULAR_SPEED_RAD_S = 200.0
+
+
+def instability(values: StabilityValues, previous: StabilityValues | None,
+                dt_s: float) -> str | None:
+    """Why this tick's state cannot be physical (a non-finite value, an exploding COM or trunk
+    speed), or None if it can. `previous` is the tick before (None at the first)."""
+    for name in FIELDS:
+        value = getattr(values, name)
+        if not math.isfinite(value):
+            return f"{name} is {value!r} at t={values.t_s:.3f} s"
+    spin = max(abs(values.gyro_x_rad_s), abs(values.gyro_y_rad_s), abs(values.gyro_z_rad_s))
+    if spin > MAX_ANGULAR_SPEED_RAD_S:
+        return (f"trunk angular speed {spin:.3g} rad/s > {MAX_ANGULAR_SPEED_RAD_S:g} at "
+                f"t={values.t_s:.3f} s")
+    if previous is not None:
+        speed = math.dist((values.com_world_x_m, values.com_world_y_m, values.com_world_z_m),
+                          (previous.com_world_x_m, previous.com_world_y_m,
+                           previous.com_world_z_m)) / dt_s
+        if speed > MAX_COM_SPEED_MPS:
+            return f"COM speed {speed:.3g} m/s > {MAX_COM_SPEED_MPS:g} at t={values.t_s:.3f} s"
+    return None

@@ -4,6 +4,7 @@
     values = world.reset("seated")          # placed, settled under its servos, t = 0
     world.set_joint_targets(q)              # rad, spec joint order (or {name: rad})
     values = world.step()                   # one control tick = n physics steps
+    world.instability                       # None, or why the physics has blown up (NaN, ...)
 
 Each World owns its own DIRECT-mode client, so several can live in one process. Runs are
 deterministic: the same config, seed and commands give bit-identical results, whatever the
@@ -28,7 +29,7 @@ from locomo.sim.config import EnvConfig
 from locomo.sim.measure import History, Meter
 from locomo.sim.scene import build_scene, floor_transform
 from locomo.sim.servos import ServoBank
-from locomo.sim.stability import StabilityValues
+from locomo.sim.stability import StabilityValues, instability
 
 POSTURE_NAMES = ("seated", "standing", "prone", "supine")
 FAR_AWAY_M = 1000.0
@@ -54,6 +55,7 @@ class _Saved:
     history: History
     t_s: float
     values: StabilityValues
+    instability: str | None
 
 
 class World:
@@ -95,6 +97,9 @@ class World:
         self._saved: dict[int, _Saved] = {}
         self.t_s = 0.0
         self.last: StabilityValues | None = None
+        # Why the simulation stopped being physical (first tick it was seen), None while it is;
+        # cleared by placing a posture, restored with a saved state.
+        self.instability: str | None = None
         # Every placement starts from this untouched state (velocities, motors, contacts), so
         # nothing from earlier runs leaks into a new posture's settling.
         self._pristine = p.saveState(physicsClientId=self.client_id)
@@ -133,7 +138,9 @@ class World:
         for _ in range(self.substeps):
             p.stepSimulation(physicsClientId=self.client_id)
         self.t_s += self.control_dt_s
-        self.last = self.meter.measure(self.t_s)
+        previous, self.last = self.last, self.meter.measure(self.t_s)
+        if self.instability is None:
+            self.instability = instability(self.last, previous, self.control_dt_s)
         return self.last
 
     # ------------------------------------------------------------------ state
@@ -144,7 +151,7 @@ class World:
         state = p.saveState(physicsClientId=self.client_id)
         assert self.last is not None
         self._saved[state] = _Saved(state, self.servos.targets.copy(), self.meter.history.copy(),
-                                    self.t_s, self.last)
+                                    self.t_s, self.last, self.instability)
         self.restore_state(state)
         return state
 
@@ -157,6 +164,7 @@ class World:
         self.servos.command(saved.targets)
         self.meter.history = saved.history.copy()
         self.t_s, self.last = saved.t_s, saved.values
+        self.instability = saved.instability
 
     def discard_state(self, state_id: int) -> None:
         """Free a snapshot from `save_state` (posture snapshots are kept by the world)."""
@@ -266,6 +274,8 @@ class World:
         self.servos.configure()
         self.meter.history = History([])
         self.t_s = 0.0
+        self.last = None
+        self.instability = None
 
     def _clear_contacts(self) -> None:
         """Drop every cached contact (and its warm-start impulses) left by earlier runs: lift

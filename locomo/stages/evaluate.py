@@ -95,5 +95,5 @@ def _png(rgb: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-STAGE = Stage(name="evaluate", schema_version=1, inputs=("search",), reads=reads, build=build,
+STAGE = Stage(name="evaluate", schema_version=2, inputs=("search",), reads=reads, build=build,
               per_environment=True)

@@ -13,6 +13,7 @@ import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import CROSS_CHECKS, ConfigError
+from locomo.episodes import SIM_UNSTABLE
 from locomo.lake import DatasetWriter
 from locomo.stages.base import Stage, StageContext
 
@@ -42,7 +43,13 @@ def slice_table(ticks: pl.DataFrame, motions: pl.DataFrame, times_ms: list[int],
     if missing:
         raise ValueError(f"learner.slices.attributes: {missing} not recorded; known: "
                          f"{sorted(ATTRIBUTE_COLUMNS) + ticks.columns}")
-    labels = motions.select(
+    # A motion whose simulation blew up says nothing about the motion: it is left out (its
+    # ticks stop at the blow-up, so it has no values at the later instants anyway).
+    physical = motions.filter(pl.col("reason") != SIM_UNSTABLE)
+    if physical.is_empty():
+        raise ConfigError(f"slice: every one of the {motions.height} training motions ended "
+                          f"{SIM_UNSTABLE}; check train_env.physics")
+    labels = physical.select(
         "episode", pl.when(pl.col("success")).then(pl.lit("success"))
         .otherwise(pl.lit("failure")).alias("label"))
     picked = ticks.filter(pl.col("t_ms").is_in(times_ms)).select(
@@ -79,4 +86,4 @@ def check_slice_times(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_slice_times)
 
-STAGE = Stage(name="slice", schema_version=1, inputs=("generate",), reads=reads, build=build)
+STAGE = Stage(name="slice", schema_version=2, inputs=("generate",), reads=reads, build=build)
