@@ -13,12 +13,13 @@ import json
 from pathlib import Path
 from typing import Any
 
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
-from locomo.lake import Dataset, Lake
+from locomo.lake import Dataset, Lake, LakeError
 from locomo.report.document import to_html, to_markdown
 
 METRICS_FILE = "metrics.json"
+SAVED_CONFIG = Path(".hydra") / "config.yaml"
 
 
 def write_report(cfg: DictConfig, datasets: dict[str, Dataset],
@@ -42,3 +43,27 @@ def write_run_report(cfg: DictConfig, result: Any, lake: Lake, run_dir: Path) ->
     stage_metrics = result.stage_metrics()
     datasets = {key: lake.open(m["dataset_id"]) for key, m in stage_metrics.items()}
     return write_report(cfg, datasets, stage_metrics, run_dir)
+
+
+def saved_run(run_dir: Path) -> tuple[DictConfig, dict[str, dict[str, Any]]]:
+    """A finished run's config (as Hydra saved it) and its per-stage metrics (dataset ids)."""
+    config_path, metrics_path = run_dir / SAVED_CONFIG, run_dir / METRICS_FILE
+    for path in (config_path, metrics_path):
+        if not path.is_file():
+            raise LakeError(f"{path}: missing; is {run_dir} a locomo run directory?")
+    cfg = OmegaConf.load(config_path)
+    stages = json.loads(metrics_path.read_text()).get("stages")
+    if not isinstance(stages, dict) or not stages:
+        raise LakeError(f"{metrics_path}: no 'stages' with dataset ids")
+    return cfg, stages
+
+
+def rebuild_report(run_dir: Path, out_dir: Path | None = None,
+                   lake_root: str | Path | None = None) -> dict[str, Any]:
+    """Rewrite a run's metrics.json, report.md, report.html and figures/ (into out_dir, default
+    the run directory) from its saved config and the lake datasets its metrics name. Nothing is
+    simulated; a dataset missing from the lake is an error naming its id."""
+    cfg, stage_metrics = saved_run(run_dir)
+    lake = Lake(lake_root if lake_root is not None else cfg.lake.root)
+    datasets = {key: lake.open(m["dataset_id"]) for key, m in stage_metrics.items()}
+    return write_report(cfg, datasets, stage_metrics, out_dir or run_dir)

@@ -73,9 +73,11 @@ def to_markdown(doc: Document, base: Path) -> str:
 
 
 _STYLE = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
-table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #bbb;padding:3px 8px;
-text-align:right}th{background:#eee}caption{font-weight:bold;text-align:left;padding:4px 0}
-figure{margin:1em 0}img{max-width:100%}figcaption{font-style:italic;color:#555}"""
+.table{overflow-x:auto;margin:0.5em 0 1.5em}table{border-collapse:collapse;font-size:0.9em}
+td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}
+caption{font-weight:bold;text-align:left;padding:4px 0}
+td:first-child,th:first-child{text-align:left}figure{margin:1em 0}img{max-width:100%}
+figcaption{font-style:italic;color:#555}"""
 
 
 def to_html(doc: Document) -> str:
@@ -90,8 +92,10 @@ def to_html(doc: Document) -> str:
             head = "".join(f"<th>{html.escape(c)}</th>" for c in block.columns)
             body = "".join("<tr>" + "".join(f"<td>{html.escape(cell(v))}</td>" for v in row)
                            + "</tr>" for row in block.rows)
-            parts.append(f"<table><caption>{html.escape(block.caption)}</caption>"
-                         f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
+            # The wrapper scrolls sideways, so a wide table never runs off the page.
+            parts.append(f"<div class='table'><table><caption>{html.escape(block.caption)}"
+                         f"</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody>"
+                         "</table></div>")
         else:
             data = base64.b64encode(block.path.read_bytes()).decode()
             parts.append(f"<figure><img alt='{html.escape(block.caption)}' "

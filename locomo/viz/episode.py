@@ -1,0 +1,177 @@
+"""One episode of a lake dataset as plain arrays, read from its Parquet `ticks` or its MCAP file.
+
+Datasets name their episodes differently: locomote ticks have `kind` and `run` (MCAP file
+`<kind>_<run>`), evaluate/generate ticks have an integer `episode`. `episode_names` lists them
+in one way for every dataset, so `--episode N` means the same thing everywhere.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+from mcap.reader import make_reader
+
+from locomo.lake import Dataset, LakeError
+from locomo.lake.mcap_schemas import JOINT_STATES_TOPIC, STABILITY_TOPIC, TF_TOPIC
+from locomo.robots.kinematics import pose, quaternion_to_matrix
+from locomo.robots.spec import RobotSpec
+
+TICKS = "ticks"
+SOURCES = ("auto", "parquet", "mcap")
+TRUNK_POSITION = ("trunk_x_m", "trunk_y_m", "trunk_world_z_m")
+TRUNK_QUATERNION = ("trunk_qx", "trunk_qy", "trunk_qz", "trunk_qw")
+
+
+@dataclass
+class Episode:
+    """Per-tick arrays of one episode. `values` holds every other numeric/boolean column
+    (stability values, contact flags, ...) under its lake name, SI units."""
+
+    dataset_id: str
+    stage: str
+    name: str
+    robot: RobotSpec
+    slope_deg: float
+    t_s: np.ndarray  # (n,)
+    q_rad: np.ndarray  # (n, n_joints), robot.joint_names order
+    base: np.ndarray  # (n, 4, 4) trunk link frame in the world
+    values: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def ticks(self) -> int:
+        return len(self.t_s)
+
+
+def robot_of(dataset: Dataset) -> RobotSpec:
+    config = dataset.config
+    if not isinstance(config, dict) or not isinstance(config.get("robot"), dict):
+        raise LakeError(f"dataset {dataset.id} ({dataset.stage}): its config has no robot, "
+                        "so its episodes cannot be drawn")
+    return RobotSpec.from_dict(config["robot"])
+
+
+def slope_of(dataset: Dataset) -> float:
+    return float(dataset.card.get("key_config", {}).get("slope_deg") or 0.0)
+
+
+def episode_names(dataset: Dataset) -> list[str]:
+    """The dataset's episodes: from its ticks table if it has one, else its MCAP files."""
+    if TICKS in dataset.tables():
+        return list(_tick_episodes(dataset))
+    return [path.stem for path in dataset.episodes()]
+
+
+def pick_episode(dataset: Dataset, which: int | str) -> str:
+    """An episode by index into `episode_names` or by name; errors list what exists."""
+    names = episode_names(dataset)
+    if not names:
+        raise LakeError(f"dataset {dataset.id} ({dataset.stage}) has no episodes")
+    if isinstance(which, int) or str(which).isdigit():
+        index = int(which)
+        if not 0 <= index < len(names):
+            raise LakeError(f"--episode {index}: dataset {dataset.id} has episodes "
+                            f"0..{len(names) - 1} ({', '.join(names[:8])})")
+        return names[index]
+    if which not in names:
+        raise LakeError(f"--episode {which!r}: dataset {dataset.id} has {', '.join(names[:8])}")
+    return str(which)
+
+
+def load_episode(dataset: Dataset, name: str, source: str = "auto") -> Episode:
+    """Episode `name` from the Parquet ticks (source auto/parquet) or the MCAP file (mcap)."""
+    if source not in SOURCES:
+        raise LakeError(f"source {source!r}: allowed {', '.join(SOURCES)}")
+    use_parquet = source == "parquet" or (source == "auto" and TICKS in dataset.tables())
+    if use_parquet:
+        return _from_ticks(dataset, name)
+    return _from_mcap(dataset, name)
+
+
+def _tick_episodes(dataset: Dataset) -> dict[str, pl.Expr]:
+    """Episode name -> row filter of the ticks table."""
+    columns = dataset.schema(TICKS).names()
+    if "kind" in columns and "run" in columns:
+        runs = dataset.lazy(TICKS).select("kind", "run").unique(maintain_order=True).collect()
+        return {f"{k}_{r}": (pl.col("kind") == k) & (pl.col("run") == r)
+                for k, r in runs.iter_rows()}
+    if "episode" in columns:
+        ids = dataset.lazy(TICKS).select("episode").unique(maintain_order=True).collect()
+        ids = ids["episode"].to_list()
+        mcaps = [path.stem for path in dataset.episodes()]
+        # One MCAP per ticks episode (evaluate: "standup"): use the MCAP names, so the replay
+        # and the Foxglove file of an episode share one name.
+        names = mcaps if len(mcaps) == len(ids) else [f"episode_{i}" for i in ids]
+        return {name: pl.col("episode") == i for name, i in zip(names, ids, strict=True)}
+    return {"ticks": pl.lit(True)}
+
+
+def _from_ticks(dataset: Dataset, name: str) -> Episode:
+    filters = _tick_episodes(dataset)
+    if name not in filters:
+        raise LakeError(f"dataset {dataset.id} has no episode {name!r} in its ticks")
+    ticks = dataset.lazy(TICKS).filter(filters[name]).collect()
+    robot = robot_of(dataset)
+    missing = [c for c in (*TRUNK_POSITION, *TRUNK_QUATERNION,
+                           *(f"q_{j}_rad" for j in robot.joint_names)) if c not in ticks.columns]
+    if missing:
+        raise LakeError(f"dataset {dataset.id} ticks lack {', '.join(missing[:4])}: cannot "
+                        "place the robot")
+    t_s = (ticks["t_s"].to_numpy() if "t_s" in ticks.columns
+           else ticks["t_ms"].to_numpy() / 1000.0)
+    q = np.stack([ticks[f"q_{j}_rad"].to_numpy() for j in robot.joint_names], axis=1)
+    base = _base_frames(np.stack([ticks[c].to_numpy() for c in TRUNK_POSITION], axis=1),
+                        np.stack([ticks[c].to_numpy() for c in TRUNK_QUATERNION], axis=1))
+    values = {c: ticks[c].to_numpy().astype(float) for c, dtype in ticks.schema.items()
+              if (dtype.is_numeric() or dtype == pl.Boolean) and not c.startswith("q_")}
+    return Episode(dataset.id, dataset.stage, name, robot, slope_of(dataset),
+                   np.asarray(t_s, float), q, base, values)
+
+
+def _base_frames(xyz: np.ndarray, xyzw: np.ndarray) -> np.ndarray:
+    return np.stack([pose(p, quaternion_to_matrix(tuple(r))) for p, r in zip(xyz, xyzw,
+                                                                              strict=True)])
+
+
+def _from_mcap(dataset: Dataset, name: str) -> Episode:
+    """Joint states, stability values and the trunk frame (the first /tf transform from
+    `world`) of an MCAP episode; contact flags are not in the MCAP, so no contacts are drawn."""
+    path = dataset.path / "episodes" / f"{name}.mcap"
+    if path not in dataset.episodes():
+        known = ", ".join(p.stem for p in dataset.episodes()) or "none"
+        raise LakeError(f"dataset {dataset.id} has no MCAP episode {name!r}; has {known}")
+    robot = robot_of(dataset)
+    joints, stability, trunk = _read_topics(path)
+    if not joints or len(joints) != len(trunk):
+        raise LakeError(f"{path}: needs one {JOINT_STATES_TOPIC} and one {TF_TOPIC} message "
+                        f"per tick, found {len(joints)} and {len(trunk)}")
+    t_s = np.array([t for t, _ in joints])
+    q = np.array([[msg[j] for j in robot.joint_names] for _, msg in joints])
+    base = np.stack([frame for _, frame in trunk])
+    keys = sorted({k for _, msg in stability for k in msg if k != "timestamp"})
+    values = {k: np.array([np.nan if msg.get(k) is None else msg[k] for _, msg in stability])
+              for k in keys} if len(stability) == len(joints) else {}
+    return Episode(dataset.id, dataset.stage, name, robot, slope_of(dataset), t_s, q, base,
+                   values)
+
+
+def _read_topics(path: Path) -> tuple[list, list, list]:
+    joints, stability, trunk = [], [], []
+    with path.open("rb") as handle:
+        for _, channel, message in make_reader(handle).iter_messages(
+                topics=[JOINT_STATES_TOPIC, STABILITY_TOPIC, TF_TOPIC]):
+            t_s = message.log_time / 1e9
+            data = json.loads(message.data)
+            if channel.topic == JOINT_STATES_TOPIC:
+                joints.append((t_s, dict(zip(data["name"], data["position"], strict=True))))
+            elif channel.topic == STABILITY_TOPIC:
+                stability.append((t_s, data))
+            else:
+                tf = next(x for x in data["transforms"] if x["parent_frame_id"] == "world")
+                xyz = [tf["translation"][a] for a in "xyz"]
+                xyzw = tuple(tf["rotation"][a] for a in "xyzw")
+                trunk.append((t_s, pose(xyz, quaternion_to_matrix(xyzw))))
+    return joints, stability, trunk

@@ -1,0 +1,52 @@
+"""Small real runs of `python -m locomo`, made once per test session and shared by the viz,
+report and lake tests (imported by name: pytest puts this folder on sys.path, other folders
+add it). Each run is a subprocess with its own lake under the session's base temp folder."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+TIMEOUT_S = 600
+# Paper 2 with every table and a few figures, ~10 s of physics: three 0.6 s walks, one hop.
+PAPER2_SHORT = (
+    "+experiment=paper2",
+    *(f"motion.walk_runs.{w}.{k}" for w in ("forward", "turn", "strafe")
+      for k in ("duration_s=0.6", "stop_s=0.3")),
+    "motion.modes.in_place_hop.cycles=1",
+    *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
+                                     "forward_hop")),
+    *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
+    "motion.snapshots.frames=3",
+)
+# Paper 1's pipeline on a 24-motion library with a small search budget (~25 s).
+PAPER1_TINY = (
+    "+experiment=standup",
+    "motion.n_motions=24",
+    "learner.guideposts.min_support=1",
+    "search.node_budget=40",
+    "search.ablation=[all,GP_1]",
+)
+
+
+def small_run(base: Path, name: str, overrides: tuple[str, ...]) -> Path:
+    """Run directory of `python -m locomo <overrides>`, run on first use in this session."""
+    root = base / "small_runs"
+    run_dir = root / name
+    done = root / f"{name}.complete"
+    if not done.exists():
+        command = [sys.executable, "-m", "locomo", *overrides, "workers=1",
+                   f"lake.root={root / 'lake'}", f"hydra.run.dir={run_dir}"]
+        env = {**os.environ, "LOCOMO_LAKE": str(root / "lake")}
+        result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True,
+                                timeout=TIMEOUT_S)
+        assert result.returncode == 0, result.stderr[-3000:]
+        done.write_text("ok\n")
+    return run_dir
+
+
+def lake_root(base: Path) -> Path:
+    return base / "small_runs" / "lake"
