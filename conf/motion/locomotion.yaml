@@ -17,7 +17,8 @@ walk_runs:
   strafe: {x_amp: 0.0, y_amp: 1.0, a_amp: 0.0, duration_s: 10.0, stop_s: 2.0}
 
 # Table I's modes (+ the forward hop): pages played in order from the standing posture; each
-# page runs to the end of its next-chain. `cycle_page` passes are the measured cycles.
+# page runs to the end of its next-chain, which includes the way back to standing (judged by
+# ended_standing / time_to_stand_s). `cycle_page` passes are the measured cycles.
 modes:
   forward_crawl:
     pages: [walk_ready, to_crawl]

@@ -128,11 +128,28 @@ def peak_speed_rad_s(columns: Columns, joints: tuple[str, ...], mask: np.ndarray
     return float(max((s.max() for s in speeds if len(s)), default=0.0))
 
 
+def standing_upright(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> np.ndarray:
+    """Per tick: trunk within end_upright_deg of vertical and the COM (above the soles) at
+    least end_height_fraction of its standing height."""
+    up = _col(columns, "trunk_up_z") >= math.cos(math.radians(fall.end_upright_deg))
+    return up & (_col(columns, "com_z_m") >= fall.end_height_fraction * standing_com_z_m)
+
+
 def ended_standing(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> bool:
-    up = float(_col(columns, "trunk_up_z")[-1])
-    height = float(_col(columns, "com_z_m")[-1])
-    return (up >= math.cos(math.radians(fall.end_upright_deg))
-            and height >= fall.end_height_fraction * standing_com_z_m)
+    return bool(standing_upright(columns, fall, standing_com_z_m)[-1])
+
+
+def time_to_stand_s(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> float | None:
+    """Seconds from the end of the cycles (the run's start if it has none) to the first tick
+    of the standing stretch that lasts to the end; None if the run does not end standing."""
+    upright = standing_upright(columns, fall, standing_com_z_m)
+    if not upright[-1]:
+        return None
+    t, cycle = _col(columns, "t_s"), _col(columns, "cycle")
+    since = int(np.flatnonzero(cycle >= 0)[-1]) + 1 if (cycle >= 0).any() else 0
+    stood = len(upright) - int(np.argmin(upright[::-1])) if not upright.all() else 0
+    start_t = float(t[since - 1]) if since > 0 else float(t[0]) - float(np.median(np.diff(t)))
+    return float(t[min(max(stood, since), len(t) - 1)]) - start_t
 
 
 def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: float,
@@ -160,7 +177,9 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
         "blown_up": exploded,
         "fell": any_flip or exploded or lost_s > fall.lost_posture_s,
         "ended_standing": ended_standing(columns, fall, standing_com_z_m),
+        "time_to_stand_s": time_to_stand_s(columns, fall, standing_com_z_m),
         "final_trunk_up_z": float(_col(columns, "trunk_up_z")[-1]),
+        "final_trunk_front_z": float(_col(columns, "trunk_front_z")[-1]),
         "final_com_height_fraction": float(_col(columns, "com_z_m")[-1]) / standing_com_z_m,
         "peak_upright_height_fraction": float(np.max(
             _col(columns, "com_world_z_m") * np.clip(_col(columns, "trunk_up_z"), 0.0, 1.0)))

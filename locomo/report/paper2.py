@@ -38,9 +38,13 @@ MODE_NOTES = (
     "both hands (the model's point hands cannot balance a two-hand handstand without active "
     "control): 'held' counts ticks with the trunk head-down and the feet off the floor. Hop "
     "flight = no contact at all; the flight comes from tucking the legs after a push at the "
-    "servos' speed limit, the COM hardly rises above its standing height. The crawls and the "
-    "handstand end resting on hands and feet or inverted: the way back to standing was not "
-    "found (docs/paper2.md).")
+    "servos' speed limit, the COM hardly rises above its standing height. Every mode starts "
+    "from standing and its pages end with the way back: the hops land in walk_ready; the "
+    "crawls come down to hands and feet, walk the hands back, throw the body back onto the "
+    "feet with a shoulder push and stand up; the handstand's way down does not bring the feet "
+    "back to the floor, so it ends resting in the tripod (docs/paper2.md). 'returned to "
+    "standing' = trunk within 25 deg of upright and the COM at >= 75 % of its standing height "
+    "on the last tick; the time counts from the end of the cycles.")
 
 
 def reference_table(path: Path = REFERENCE) -> dict[str, dict[str, str]]:
@@ -87,7 +91,8 @@ def metrics_from(summaries: dict[str, Any], body_length_m: float) -> dict[str, A
     walk = walk_metrics(summaries["walk"])
     walk["targets_met"] = {k: walk[k] >= v for k, v in WALK_TARGETS.items()} | {
         "no_fall": not walk["fell"]}
-    basics = {name: {"ended_standing": s["ended_standing"], "fell": s["fell"]}
+    basics = {name: {"ended_standing": s["ended_standing"], "fell": s["fell"],
+                     "time_to_stand_s": s.get("time_to_stand_s")}
               for name, s in summaries["basic"].items()}
     return {"body_length_m": body_length_m, "modes": modes, "walk": walk, "basics": basics}
 
@@ -111,6 +116,11 @@ def _mode_detail(mode: dict[str, Any]) -> str:
     return f"sideways drift {mode.get('lateral_m', 0.0):+.3f} m over the cycles"
 
 
+def _stand_time(summary: dict[str, Any]) -> str:
+    seconds = summary.get("time_to_stand_s")
+    return "no" if seconds is None else f"yes, {seconds:.1f} s"
+
+
 def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, str]]) -> Table:
     rows = []
     for name, mode in modes.items():
@@ -120,13 +130,13 @@ def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, s
             f"~{ref['displacement_body_lengths_per_cycle']}" if ref else "not achieved",
             f"{mode['displacement_bl_per_cycle']:.3f} ± {mode['std_bl']:.3f}",
             _fmt(mode["displacement_m_per_cycle"]),
-            mode["cycles"], mode["fell"], mode["ended_standing"], _mode_detail(mode),
+            mode["cycles"], mode["fell"], _stand_time(mode), _mode_detail(mode),
             mode["target_met"],
         ])
     return Table("Table I: displacement per motion cycle (body length 0.4545 m); backward "
                  "crawl counts distance travelled backwards",
                  ["mode", "paper (BL/cycle)", "ours (BL/cycle, mean ± sd)", "ours (m/cycle)",
-                  "cycles", "fell", "ended standing", "details", "target met"], rows)
+                  "cycles", "fell", "returned to standing", "details", "target met"], rows)
 
 
 def walk_table(walk: dict[str, Any]) -> Table:
@@ -149,9 +159,9 @@ def walk_table(walk: dict[str, Any]) -> Table:
 
 
 def basics_table(basics: dict[str, dict[str, Any]]) -> Table:
-    rows = [[name.replace("_", " "), b["ended_standing"], b["fell"]]
-            for name, b in basics.items()]
-    return Table("Basic pages", ["pages", "ended standing", "fell on the way"], rows)
+    rows = [[name.replace("_", " "), _stand_time(b), b["fell"]] for name, b in basics.items()]
+    return Table("Basic pages (get-ups from lying face down / face up; sit down and stand up)",
+                 ["pages", "ended standing (time from the start)", "fell on the way"], rows)
 
 
 # ----------------------------------------------------------------------------- figures

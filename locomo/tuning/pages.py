@@ -6,7 +6,9 @@ The mode (a run of `motion.modes` in the experiment's composed config) is played
 start posture up to the first pass of the tuned page; that world state is saved once per
 process. Each candidate restores it, plays `cycles` passes of the page with the candidate's
 parameters and is scored by `objective` on paper 2's measurements (locomo.motions.mode_metrics).
-The best page is written as YAML to paste into conf/motion/pages/<robot>.yaml.
+With `runs` (e.g. [modes.forward_crawl, modes.handstand]) a page that several runs reach is
+scored from each run's state and the scores combined (`combine`: mean or min), so it works
+from all of them. The best page is written as YAML to paste into conf/motion/pages/<robot>.yaml.
 """
 
 from __future__ import annotations
@@ -44,6 +46,7 @@ class ObjectiveConfig:
     + inversion * mean head-down component of the trunk axis during the cycles (-1..1)
     + ended_standing * (ended standing) + final_up * trunk up-axis z at the end (-1..1)
     + final_height * end COM height / standing COM height
+    + final_chest_down * how far the chest faces the floor at the end (-trunk x axis z, -1..1)
     + peak_upright * highest (COM height x trunk uprightness) / standing COM height
     - fall * fell - lost_posture * seconds out of posture
     (d: mean displacement per cycle, m, signed by the mode's direction)."""
@@ -57,6 +60,7 @@ class ObjectiveConfig:
     ended_standing: float = 0.0
     final_up: float = 0.0
     final_height: float = 0.0
+    final_chest_down: float = 0.0
     peak_upright: float = 0.0
     fall: float = 1.0
     lost_posture: float = 0.0
@@ -66,6 +70,10 @@ class ObjectiveConfig:
 class TuningConfig:
     mode: str = ""
     group: str = "modes"  # where `mode` is: motion.modes or motion.basics
+    # Several runs that reach the tuned page ("modes.<name>" / "basics.<name>"); empty = mode.
+    runs: list[str] = field(default_factory=list)
+    combine: str = "mean"  # how the runs' scores make the candidate's score: mean | min
+    chain: bool = True  # False: score the tuned page alone (its `next` cut off)
     cycles: int = 3
     hold_s: float = 0.5
     overrides: list[str] = field(default_factory=lambda: ["+experiment=paper2"])
@@ -101,13 +109,22 @@ class Bench:
 _BENCHES: dict[str, Bench] = {}
 
 
-def bench(tuning: TuningConfig) -> Bench:
-    """Per process: play the mode's pages until the tuned page starts, save the world."""
-    key = json.dumps(OmegaConf.to_container(OmegaConf.structured(tuning)), sort_keys=True)
+def run_refs(tuning: TuningConfig) -> list[str]:
+    """The runs a candidate is scored on, as "group.name"."""
+    refs = tuning.runs or [f"{tuning.group}.{tuning.mode}"]
+    if tuning.combine not in ("mean", "min"):
+        raise ValueError(f"tuning: combine: '{tuning.combine}' is not mean or min")
+    return refs
+
+
+def bench(tuning: TuningConfig, ref: str | None = None) -> Bench:
+    """Per process and run: play the run's pages until the tuned page starts, save the world."""
+    ref = ref or run_refs(tuning)[0]
+    key = json.dumps(OmegaConf.to_container(OmegaConf.structured(tuning)), sort_keys=True) + ref
     if key not in _BENCHES:
         cfg = composed(tuple(tuning.overrides))
         motion: LocomotionConfig = OmegaConf.to_object(cfg.motion)
-        run = run_of(tuning, motion)
+        run = run_of(tuning, motion, ref)
         world = World(OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env), cfg.seed)
         standing_com_z_m = world.reset("standing").com_z_m
         library = page_library(motion)
@@ -118,12 +135,13 @@ def bench(tuning: TuningConfig) -> Bench:
     return _BENCHES[key]
 
 
-def run_of(tuning: TuningConfig, motion: LocomotionConfig) -> Any:
-    """The run (a PageRunConfig) the tuning config names."""
-    runs = {"modes": motion.modes, "basics": motion.basics}.get(tuning.group)
-    if runs is None or tuning.mode not in runs:
-        raise ValueError(f"tuning: no run '{tuning.mode}' in motion.{tuning.group}")
-    return runs[tuning.mode]
+def run_of(tuning: TuningConfig, motion: LocomotionConfig, ref: str | None = None) -> Any:
+    """The run (a PageRunConfig) `ref` ("group.name", default: the first run) names."""
+    group, _, name = (ref or run_refs(tuning)[0]).partition(".")
+    runs = {"modes": motion.modes, "basics": motion.basics}.get(group)
+    if runs is None or name not in runs:
+        raise ValueError(f"tuning: no run '{name}' in motion.{group}")
+    return runs[name]
 
 
 def _play_until(world: World, library: PageLibrary, pages: list[str], stop_page: str
@@ -145,19 +163,22 @@ def _play_until(world: World, library: PageLibrary, pages: list[str], stop_page:
     raise ValueError(f"tuning: page '{stop_page}' is never reached from pages {pages}")
 
 
-def evaluate(tuning: TuningConfig, values: np.ndarray) -> dict[str, Any]:
-    """Measurements of the mode from the tuned page on, with these parameter values.
+def evaluate(tuning: TuningConfig, values: np.ndarray, ref: str | None = None
+             ) -> dict[str, Any]:
+    """Measurements of run `ref` (default: the first) from the tuned page on, with these
+    parameter values.
 
     Plays the tuned page and its next-chain up to the end of the `cycles` passes of the mode's
-    cycle page (the way back, e.g. from_crawl, is left to the full run)."""
-    b = bench(tuning)
-    run = run_of(tuning, b.motion)
+    cycle page (the way back, e.g. from_crawl, is left to the full run); a page after the
+    cycles (e.g. a return to standing) plays its whole chain."""
+    b = bench(tuning, ref)
+    run = run_of(tuning, b.motion, ref)
     run = type(run)(**{**run.__dict__, "cycles": tuning.cycles})
     library = with_cycles(apply(tuning.tune, b.library, np.asarray(values)), run)
-    if run.cycle_page is not None:
-        page = library[run.cycle_page]
-        pages = {**library.pages, page.name: type(page)(**{**page.__dict__, "next": None})}
-        library = PageLibrary(pages, library.joint_names, library.source, library.modes)
+    if not tuning.chain:
+        library = _without_next(library, tuning.tune.page)
+    if run.cycle_page is not None and _chain_has(library, tuning.tune.page, run.cycle_page):
+        library = _without_next(library, run.cycle_page)
     b.world.restore_state(b.state)
     manager = MotionManager(library, b.world.control_dt_s, zmp_inside=inside_flag)
     trace = Trace(b.world.robot.joint_names)
@@ -184,15 +205,38 @@ def score(objective: ObjectiveConfig, run_direction: float, summary: dict[str, A
             + objective.ended_standing * float(summary["ended_standing"])
             + objective.final_up * summary["final_trunk_up_z"]
             + objective.final_height * summary["final_com_height_fraction"]
+            + objective.final_chest_down * -summary["final_trunk_front_z"]
             + objective.peak_upright * summary["peak_upright_height_fraction"]
             - objective.fall * float(summary["fell"])
             - objective.lost_posture * summary["lost_posture_s"])
 
 
+def _without_next(library: PageLibrary, name: str) -> PageLibrary:
+    page = library[name]
+    pages = {**library.pages, name: type(page)(**{**page.__dict__, "next": None})}
+    return PageLibrary(pages, library.joint_names, library.source, library.modes)
+
+
+def _chain_has(library: PageLibrary, start: str, page: str) -> bool:
+    """Whether `page` is on the next-chain from `start` (start included)."""
+    seen: set[str] = set()
+    name: str | None = start
+    while name is not None and name not in seen:
+        if name == page:
+            return True
+        seen.add(name)
+        name = library[name].next
+    return False
+
+
 def _score_task(task: tuple[TuningConfig, tuple[float, ...]]) -> float:
     tuning, values = task
-    direction = run_of(tuning, bench(tuning).motion).direction
-    return score(tuning.objective, direction, evaluate(tuning, np.asarray(values)))
+    scores = []
+    for ref in run_refs(tuning):
+        direction = run_of(tuning, bench(tuning, ref).motion, ref).direction
+        scores.append(score(tuning.objective, direction,
+                            evaluate(tuning, np.asarray(values), ref)))
+    return min(scores) if tuning.combine == "min" else float(np.mean(scores))
 
 
 def tune(tuning: TuningConfig, workers: int, log=print) -> tuple[PageLibrary, dict[str, Any]]:
@@ -209,7 +253,11 @@ def tune(tuning: TuningConfig, workers: int, log=print) -> tuple[PageLibrary, di
 
     result = cem_maximise(lambda x: many([x])[0], x0, low, high, tuning.search, many, log)
     best = apply(tuning.tune, b.library, result.best_x)
-    summary = evaluate(tuning, result.best_x)
+    refs = run_refs(tuning)
+    summary = evaluate(tuning, result.best_x, refs[0])
+    if len(refs) > 1:
+        summary["ended_standing_per_run"] = {
+            ref: evaluate(tuning, result.best_x, ref)["ended_standing"] for ref in refs}
     summary["score"] = result.best_score
     summary["params"] = {p.name: float(v) for p, v in zip(params, result.best_x, strict=True)}
     summary["history"] = result.history

@@ -15,6 +15,7 @@ from locomo.motions.mode_metrics import (
     flight_per_cycle_s,
     longest_true_s,
     mode_summary,
+    time_to_stand_s,
     walk_summary,
 )
 
@@ -107,3 +108,18 @@ def test_walk_summary_speeds_turn_rate_and_zmp_share() -> None:
     assert summary["turn_rate_deg_s"] == pytest.approx(40 / (250 * DT))
     assert summary["zmp_in_support_fraction"] == pytest.approx(201 / 251)
     assert not summary["fell"]
+
+
+def test_time_to_stand_counts_from_the_end_of_the_cycles_to_the_final_upright_stretch() -> None:
+    fall = FallConfig()
+    cols = columns(100)
+    cols["cycle"][:40] = 0
+    cols["trunk_up_z"][:70] = 0.0  # crawling, then down and back up: upright from tick 70
+    assert time_to_stand_s(cols, fall, 0.2) == pytest.approx(31 * DT)  # t[70] - t[39]
+    cols["com_z_m"][95:] = 0.1  # sinks below 75 % of the standing COM height at the end
+    assert time_to_stand_s(cols, fall, 0.2) is None
+    get_up = columns(50)
+    get_up["trunk_up_z"][:20] = 0.0  # lying, no cycles: counted from the start
+    assert time_to_stand_s(get_up, fall, 0.2) == pytest.approx(21 * DT)  # t[20] - 0
+    summary = mode_summary(get_up, PageRunConfig(pages=["x"]), fall, DT, 0.5, 0.2, 0.016)
+    assert summary["ended_standing"] and summary["time_to_stand_s"] == pytest.approx(21 * DT)

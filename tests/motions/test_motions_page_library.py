@@ -203,18 +203,20 @@ def _end_pose(library: PageLibrary, entry: str) -> dict[str, float]:
     return pose
 
 
-def test_hops_and_get_ups_end_in_walk_ready_the_others_in_the_crawl_pose(
-    darwin: PageLibrary,
-) -> None:
-    # The crawls and the handstand end resting on hands and feet: the way back up from there
-    # was not found in pybullet (docs/paper2.md). Every joint must be set by the end.
+def test_modes_and_get_ups_end_in_walk_ready_except_the_handstand(darwin: PageLibrary) -> None:
+    # Each mode's next-chain includes its way back to standing (the crawls through from_crawl,
+    # crawl_to_squat, squat_push and stand); every joint must be set by the end. The
+    # handstand's way down does not reach the feet in pybullet, so it ends in the crawl-pose
+    # targets without the stand pages (docs/paper2.md).
     walk_ready = darwin["walk_ready"].steps[0].targets_rad
-    crawl_pose = darwin["from_crawl"].steps[-1].targets_rad
-    assert set(crawl_pose) == set(DARWIN_OP_JOINT_NAMES)
-    for entry in ["in_place_hop", "forward_hop", "get_up_prone", "get_up_supine", "stand"]:
+    assert set(walk_ready) == set(DARWIN_OP_JOINT_NAMES)
+    entries = [entry for mode, entry in darwin.modes.items() if mode != "handstand"]
+    for entry in [*entries, "get_up_prone", "get_up_supine", "stand"]:
         assert _end_pose(darwin, entry) == pytest.approx(walk_ready), entry
-    for entry in ["to_crawl", "to_back_crawl", "to_handstand"]:
-        assert _end_pose(darwin, entry) == pytest.approx(crawl_pose), entry
+    for entry in ["to_crawl", "to_back_crawl", "get_up_prone", "get_up_supine"]:
+        assert "squat_push" in _chain(darwin, entry), entry
+    crawl_pose = darwin["from_crawl"].steps[-1].targets_rad
+    assert _end_pose(darwin, "to_handstand") == pytest.approx(crawl_pose)
 
 
 def test_walk_ready_is_the_walkers_standing_pose(darwin: PageLibrary) -> None:

@@ -28,8 +28,9 @@ def mode(d_bl: float, **extra: object) -> dict:
 
 SUMMARIES = {
     "mode": {
-        "forward_crawl": mode(0.6), "backward_crawl": mode(0.2),
-        "handstand": mode(0.0, held_s=1.5, reached=True),
+        "forward_crawl": mode(0.6, time_to_stand_s=4.25), "backward_crawl": mode(0.2),
+        "handstand": mode(0.0, held_s=1.5, reached=True, ended_standing=False,
+                          time_to_stand_s=None),
         "in_place_hop": mode(0.01, flight_s_per_cycle=0.03, flight_s_min=0.02,
                              flight_every_cycle=True),
         "forward_hop": mode(0.02, flight_s_per_cycle=0.02, flight_s_min=0.0,
@@ -39,7 +40,9 @@ SUMMARIES = {
                     "forward_m": 2.4, "lateral_drift_m": 0.1, "heading_change_deg": 5.0,
                     "zmp_in_support_fraction": 0.5, "fell": False}
              for name in ("forward", "turn", "strafe")},
-    "basic": {"sit_stand": {"ended_standing": True, "fell": False}},
+    "basic": {"sit_stand": {"ended_standing": True, "fell": False, "time_to_stand_s": 3.2},
+              "get_up_supine": {"ended_standing": False, "fell": False,
+                                "time_to_stand_s": None}},
 }
 
 
@@ -120,3 +123,14 @@ def test_report_shows_table_one_the_walk_table_and_figures(report) -> None:
         assert (run_dir / "figures" / f"{name}.png").is_file()
         assert f"figures/{name}.png" in md
     assert "data:image/png;base64" in (run_dir / "report.html").read_text()
+
+
+def test_report_says_whether_each_mode_and_get_up_returned_to_standing(report) -> None:
+    metrics, run_dir = report
+    assert metrics["modes"]["forward_crawl"]["time_to_stand_s"] == 4.25
+    assert metrics["modes"]["handstand"]["ended_standing"] is False
+    assert metrics["basics"]["get_up_supine"] == {"ended_standing": False, "fell": False,
+                                                  "time_to_stand_s": None}
+    md = (run_dir / "report.md").read_text()
+    assert "returned to standing" in md and "yes, 4.2 s" in md
+    assert "yes, 3.2 s" in md  # sit_stand, from the start of its pages

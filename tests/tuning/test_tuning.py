@@ -78,3 +78,31 @@ def test_a_blown_up_candidate_never_wins() -> None:
 
     summary = {"blown_up": True, "displacement_m_per_cycle": 5.0, "cycles": 3}
     assert score(ObjectiveConfig(displacement=1.0), 1.0, summary) == BLOWN_UP_SCORE
+
+
+def test_several_runs_and_the_chain_of_the_tuned_page() -> None:
+    from locomo.tuning.pages import TuningConfig, _chain_has, _without_next, run_refs
+
+    assert run_refs(TuningConfig(mode="get_up_prone", group="basics")) == ["basics.get_up_prone"]
+    refs = ["modes.forward_crawl", "modes.handstand"]
+    assert run_refs(TuningConfig(mode="x", runs=refs)) == refs
+    with pytest.raises(ValueError, match="combine"):
+        run_refs(TuningConfig(runs=refs, combine="max"))
+    steps = (Step({}, 0.1),)
+    library = PageLibrary({"a": Page("a", steps, next="b"), "b": Page("b", steps, next="c"),
+                           "c": Page("c", steps)}, JOINTS)
+    assert _chain_has(library, "a", "c") and not _chain_has(library, "b", "a")
+    cut = _without_next(library, "a")
+    assert cut["a"].next is None and cut["b"].next == "c"
+
+
+def test_chest_down_term_rewards_lying_face_down() -> None:
+    from locomo.tuning.pages import ObjectiveConfig, score
+
+    base = {"blown_up": False, "displacement_m_per_cycle": 0.0, "cycles": 0, "lateral_m": 0.0,
+            "ended_standing": False, "final_trunk_up_z": 0.0, "final_com_height_fraction": 0.1,
+            "peak_upright_height_fraction": 0.1, "fell": False, "lost_posture_s": 0.0}
+    objective = ObjectiveConfig(final_chest_down=1.0, fall=0.0)
+    face_down = score(objective, 1.0, base | {"final_trunk_front_z": -1.0})
+    face_up = score(objective, 1.0, base | {"final_trunk_front_z": 1.0})
+    assert face_down == pytest.approx(1.0) and face_up == pytest.approx(-1.0)

@@ -9,8 +9,9 @@
 # pybullet (python -m locomo.tuning.pages, docs/paper2.md) from a physically reasoned first
 # draft; the others are hand-made. Measured results of every page: docs/paper2.md.
 # Alternative locomotion modes (paper 2, Table I) start at the entry page named under `modes`
-# and run to the end of their next-chain. The hops end standing in walk_ready; the crawls and
-# the handstand end resting on hands and feet (the way back up was not found).
+# and run to the end of their next-chain, which includes the way back to standing: the hops
+# land in walk_ready, the crawls go crawl pose -> crawl_to_squat -> squat_push -> stand. The
+# handstand's way down does not reach the feet (it ends in the tripod, see from_handstand).
 
 modes:
   forward_crawl: to_crawl
@@ -125,115 +126,88 @@ pages:
       - move_s: 0.8
         joints_deg: *walk_ready_pose
 
-  # Forward get-up from lying face down (Robotis page 10): hands under the chest, push the
-  # chest up with straight arms while tucking the knees under the hips, rotate the arms
-  # towards the feet so the trunk tips back over the feet, then squat and stand.
+  # Forward get-up from lying face down (Robotis page 10). Pushing up with the arms swung
+  # down under the chest from beside the body presses the hands into the floor near the hips
+  # and tips the robot over its head, so the arms go out sideways along the floor first
+  # (shoulder roll 75 deg), turn to point down (shoulder pitch -90, which only spins them
+  # about their own axis), then swing in under the shoulders (roll back to 10): the hands press
+  # beside the chest and lift it into a plank on hands and toes. Then the hips rise (pike, the
+  # feet roll flat) and the knees bend into the crawl pose; crawl_to_squat, squat_push and
+  # stand bring it up from hands and feet as after a crawl.
   get_up_prone:
     robotis_page: 10
+    next: crawl_to_squat
     steps:
-      - move_s: 0.5  # hands under the shoulders, legs straight
+      - move_s: 0.4  # arms out sideways along the floor, face up off the floor
+        joints_deg: {r_shoulder_roll: -75, l_shoulder_roll: 75, head_tilt: -25}
+      - move_s: 0.4  # arms turn to point down (about their own axis)
+        joints_deg: {r_shoulder_pitch: -90, l_shoulder_pitch: -90}
+      - move_s: 0.8  # arms swing in under the shoulders: push-up into a plank on the toes
+        joints_deg: {r_shoulder_roll: -10, l_shoulder_roll: 10}
+      - move_s: 0.8  # pike: hips up, the feet roll flat
+        pause_s: 0.5
         joints_deg:
-          r_shoulder_pitch: -90
-          l_shoulder_pitch: -90
-          r_shoulder_roll: -20
-          l_shoulder_roll: 20
-          r_elbow: -70
-          l_elbow: -70
-          r_hip_pitch: 0
-          l_hip_pitch: 0
-          r_knee: 0
-          l_knee: 0
-          r_ankle_pitch: 0
-          l_ankle_pitch: 0
-      - move_s: 0.6  # push up: straighten the elbows, start pulling the knees in
-        joints_deg:
-          r_elbow: 0
-          l_elbow: 0
-          r_hip_pitch: -60
-          l_hip_pitch: -60
-          r_knee: 90
-          l_knee: 90
-      - move_s: 0.6  # knees under the hips, feet flat behind; arms swing towards the feet
-        joints_deg:
-          r_shoulder_pitch: -60
-          l_shoulder_pitch: -60
           r_hip_pitch: -100
           l_hip_pitch: -100
-          r_knee: 125
-          l_knee: 125
           r_ankle_pitch: -40
           l_ankle_pitch: -40
-      - move_s: 0.6  # arms push the trunk up and back over the feet
-        joints_deg:
-          r_shoulder_pitch: -10
-          l_shoulder_pitch: -10
-          r_hip_pitch: -85
-          l_hip_pitch: -85
-          r_ankle_pitch: -50
-          l_ankle_pitch: -50
-      - move_s: 0.8  # settle in the squat
-        joints_deg: *squat_pose
-      - move_s: 0.8
-        joints_deg: *half_squat
-      - move_s: 0.8
-        joints_deg: *walk_ready_pose
-
-  # Backward get-up from lying on the back (Robotis page 11): arms behind push the trunk up
-  # into sitting, the feet are pulled under the seat, the arms push the hips forward over the
-  # feet, then squat and stand.
-  get_up_supine:
-    robotis_page: 11
-    steps:
-      - move_s: 0.5  # arms down beside the body reach behind, knees up
-        joints_deg:
-          r_shoulder_pitch: 45
-          l_shoulder_pitch: 45
-          r_shoulder_roll: -15
-          l_shoulder_roll: 15
+          r_shoulder_pitch: -110
+          l_shoulder_pitch: -110
+      - move_s: 0.8  # knees bend into the crawl pose on hands and feet
+        pause_s: 0.5
+        joints_deg: &crawl_pose
+          r_shoulder_pitch: -90
+          l_shoulder_pitch: -90
+          r_shoulder_roll: -10
+          l_shoulder_roll: 10
           r_elbow: 0
           l_elbow: 0
-          r_hip_pitch: -45
-          l_hip_pitch: -45
-          r_knee: 60
-          l_knee: 60
-      - move_s: 0.5  # arms press the floor behind: the trunk rises to sitting
-        joints_deg:
-          r_shoulder_pitch: 110
-          l_shoulder_pitch: 110
+          r_hip_yaw: 0
+          l_hip_yaw: 0
+          r_hip_roll: 0
+          l_hip_roll: 0
           r_hip_pitch: -90
           l_hip_pitch: -90
           r_knee: 30
           l_knee: 30
-      - move_s: 0.5  # feet pulled under the seat
-        joints_deg:
-          r_shoulder_pitch: 120
-          l_shoulder_pitch: 120
-          r_hip_pitch: -100
-          l_hip_pitch: -100
-          r_knee: 130
-          l_knee: 130
-          r_ankle_pitch: -60
-          l_ankle_pitch: -60
-      - move_s: 0.6  # arms push the hips forward over the feet; trunk leans forward
-        joints_deg:
-          r_shoulder_pitch: 150
-          l_shoulder_pitch: 150
-          r_ankle_pitch: -70
-          l_ankle_pitch: -70
-      - move_s: 0.6  # arms come forward to balance the squat
-        joints_deg:
-          r_shoulder_pitch: -30
-          l_shoulder_pitch: -30
-          r_hip_pitch: -75
-          l_hip_pitch: -75
-          r_knee: 125
-          l_knee: 125
-          r_ankle_pitch: -55
-          l_ankle_pitch: -55
-      - move_s: 0.8
-        joints_deg: *squat_pose
-      - move_s: 1.2  # stand up (through the half squat in one slower move)
-        joints_deg: *walk_ready_pose
+          r_ankle_pitch: -30
+          l_ankle_pitch: -30
+          r_ankle_roll: 0
+          l_ankle_roll: 0
+          head_pan: 0
+          head_tilt: 0
+
+  # Backward get-up from lying on the back (Robotis page 11), by sitting up: rolling onto the
+  # front reaches lying on the side but falls back (conf/tuning/get_up_supine_roll.yaml was
+  # that search). The hips flex fully while the arms swing forward, whose momentum lifts the
+  # trunk into a long sit (hip flexion alone lifts the lighter legs instead). The arms go back
+  # with the elbows bent (straight arms hit the floor beside the hips) and plant the hands
+  # behind the hips; the knees draw the feet in (the trunk tips back onto the hands: with the
+  # hip flexion limit of -100 deg the trunk stays 80 deg from the thighs); then the shoulders
+  # push against the planted hands while the ankles dorsiflex, which lifts the seat forward over
+  # the feet into the squat, and stand follows. Steps 3-6 tuned by conf/tuning/get_up_supine.yaml.
+  get_up_supine:
+    robotis_page: 11
+    next: stand
+    steps:
+      - move_s: 0.8  # pike: sit up, the arms swing forward
+        pause_s: 0.3
+        joints_deg: {r_hip_pitch: -100, l_hip_pitch: -100, r_shoulder_pitch: -110, l_shoulder_pitch: -110}
+      - move_s: 0.4  # elbows bend: hands to the shoulders
+        joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -130, l_elbow: -130}
+      - move_s: 0.5  # upper arms back
+        joints_deg: {r_shoulder_pitch: 45, l_shoulder_pitch: 45}
+      - move_s: 0.4  # forearms down: hands on the floor behind the hips
+        pause_s: 0.2
+        joints_deg: {r_elbow: 0, l_elbow: 0}
+      - move_s: 1.0  # knees up, feet in
+        pause_s: 0.2
+        joints_deg: {r_knee: 120, l_knee: 120, r_ankle_pitch: -30, l_ankle_pitch: -30, r_hip_pitch: -100, l_hip_pitch: -100}
+      - move_s: 0.3  # push forward onto the feet
+        joints_deg: {r_shoulder_pitch: 100, l_shoulder_pitch: 100, r_ankle_pitch: -70, l_ankle_pitch: -70, r_knee: 130, l_knee: 130, r_hip_pitch: -100, l_hip_pitch: -100}
+      - move_s: 1.0  # hands off the floor, into the squat
+        pause_s: 0.3
+        joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -60, l_elbow: -60, r_hip_pitch: -65, l_hip_pitch: -65, r_knee: 125, l_knee: 125, r_ankle_pitch: -60, l_ankle_pitch: -60, head_tilt: 0}
 
   # --- Crawling on hands and feet (Table I: forward ~0.5, backward ~0.25 body lengths/cycle)
   # The arms (hand 0.205 m from the shoulder) cannot reach the floor while the COM is over
@@ -271,27 +245,7 @@ pages:
           r_ankle_pitch: -72
           l_ankle_pitch: -72
       - move_s: 0.6  # legs straighten: the hips rise to shoulder height (crawl pose)
-        joints_deg: &crawl_pose
-          r_shoulder_pitch: -90
-          l_shoulder_pitch: -90
-          r_shoulder_roll: -10
-          l_shoulder_roll: 10
-          r_elbow: 0
-          l_elbow: 0
-          r_hip_yaw: 0
-          l_hip_yaw: 0
-          r_hip_roll: 0
-          l_hip_roll: 0
-          r_hip_pitch: -90
-          l_hip_pitch: -90
-          r_knee: 30
-          l_knee: 30
-          r_ankle_pitch: -30
-          l_ankle_pitch: -30
-          r_ankle_roll: 0
-          l_ankle_roll: 0
-          head_pan: 0
-          head_tilt: 0
+        joints_deg: *crawl_pose
 
   # Same entry as to_crawl, continuing into backward_crawl.
   to_back_crawl:
@@ -383,16 +337,72 @@ pages:
         l_knee: 27.5
         l_ankle_pitch: -4.5
 
-  # The end of a crawl: settle in the crawl pose on hands and feet. The way back to standing
-  # was not found: from hands and feet the COM has to come back over the feet, which the hip
-  # flexion limit (-100 deg) only allows with the hands sliding back under load; every
-  # sequence tried (reversing the entry, slow and fast arm pushes, deeper squats) tipped the
-  # robot onto its face. So the crawls end resting on hands and feet (docs/paper2.md).
+  # The end of a crawl: settle in the crawl pose on hands and feet, then back up to standing
+  # (crawl_to_squat -> squat_push -> stand).
   from_crawl:
+    next: crawl_to_squat
     steps:
       - move_s: 0.6
         pause_s: 0.4
         joints_deg: *crawl_pose
+
+  # From hands and feet down into the deepest squat the limits allow (hips -100, knees 130,
+  # ankles -72: the hands just reach the floor ~85 mm ahead of the ankles), then walk the hands
+  # back one at a time (lift by bending the elbow, swing back, plant). The COM is still ~60 mm
+  # ahead of the ankles, beyond the toes (52 mm): no sequence of poses with the hands on the
+  # floor has it over the feet (a kinematic search over hips, knees, ankles, shoulders and
+  # elbows found none), so squat_push has to throw it back.
+  crawl_to_squat:
+    next: squat_push
+    steps:
+      - move_s: 0.6
+        pause_s: 0.3
+        joints_deg: &deep_hands_and_feet
+          r_shoulder_pitch: -55
+          l_shoulder_pitch: -55
+          r_shoulder_roll: -10
+          l_shoulder_roll: 10
+          r_elbow: 0
+          l_elbow: 0
+          r_hip_pitch: -100
+          l_hip_pitch: -100
+          r_knee: 130
+          l_knee: 130
+          r_ankle_pitch: -72
+          l_ankle_pitch: -72
+          head_tilt: 0
+      - move_s: 0.15  # right hand up ...
+        joints_deg: {r_elbow: -50}
+      - move_s: 0.2  # ... back ...
+        joints_deg: {r_shoulder_pitch: -35}
+      - move_s: 0.2  # ... and down
+        pause_s: 0.2
+        joints_deg: {r_elbow: 0}
+      - move_s: 0.15  # the left hand likewise
+        joints_deg: {l_elbow: -50}
+      - move_s: 0.2
+        joints_deg: {l_shoulder_pitch: -35}
+      - move_s: 0.2
+        pause_s: 0.3
+        joints_deg: {l_elbow: 0}
+
+  # The throw back onto the feet: the shoulders flex hard against the planted hands (-150 deg
+  # in 0.25 s) while the ankles plantarflex, which lifts the body off its feet for a moment and
+  # sets it down ~30 mm further back with the COM over the feet; then the hands come off the
+  # floor and the hips rise slowly into the squat (stand follows). The landing is sensitive to
+  # the state the throw starts from: these values were picked by a small grid search from the
+  # states the forward crawl, the backward crawl and the prone get-up reach crawl_to_squat in
+  # (all three stand up); conf/tuning/squat_push.yaml is the CEM search over the same runs.
+  squat_push:
+    next: stand
+    steps:
+      - move_s: 0.25
+        joints_deg: {r_shoulder_pitch: -150, l_shoulder_pitch: -150, r_ankle_pitch: -56, l_ankle_pitch: -56, r_hip_pitch: -100, l_hip_pitch: -100, head_tilt: 20}
+      - move_s: 0.3
+        joints_deg: {r_shoulder_pitch: -20, l_shoulder_pitch: -20, r_elbow: -20, l_elbow: -20}
+      - move_s: 1.2
+        pause_s: 0.3
+        joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -60, l_elbow: -60, r_hip_pitch: -65, l_hip_pitch: -65, r_knee: 125, l_knee: 125, r_ankle_pitch: -60, l_ankle_pitch: -60, head_tilt: 0}
 
   # --- Handstand (Table I: ~0.1 body lengths, small adjustments only)
   # The model's hands are 15 mm spheres: two points cannot hold an inverted body still without
@@ -473,9 +483,11 @@ pages:
           r_shoulder_pitch: -56
           l_shoulder_pitch: -64
 
-  # Down the way up (to_handstand's steps in reverse): back into the pike until the feet touch
-  # the floor, hands and feet, then rest in the crawl pose (as the crawls end: the way from
-  # hands and feet back to standing was not found).
+  # Down the way up (to_handstand's steps in reverse), meant to end on hands and feet. It does
+  # not: the feet stay in the air and the robot rests in the tripod on head and hands (the
+  # measured trunk stays head-down). Reversing the pike, straightening the elbows, and
+  # swinging the arms both ways were tried; none brings the feet back down, so the handstand
+  # does not return to standing (no next page: crawl_to_squat needs the feet on the floor).
   from_handstand:
     steps:
       - move_s: 1.2  # pike (to_handstand step 2)
