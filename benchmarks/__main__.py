@@ -12,7 +12,7 @@ from pathlib import Path
 
 from benchmarks import table
 
-SCRIPTS = ("sim_overhead", "lake", "c45", "paper1")
+SCRIPTS = ("sim_overhead", "lake", "c45", "paper1", "sweep")
 RESULTS = Path(__file__).with_name("results.json")
 
 

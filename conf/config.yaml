@@ -9,7 +9,14 @@ defaults:
   - motion: standup
   - learner: c45
   - search: dfs
+  # Where a stage's episodes run: local (process pool) or ray (executor=ray).
+  - executor: local
   - _self_
+  # Sweeps (python -m locomo +experiment=slope): jobs run in parallel on this machine (joblib);
+  # hydra/launcher=ray or submitit_slurm on a command line picks another (docs/scaling.md).
+  # Hydra reads the launcher for a multirun from here, not from an experiment file.
+  - override hydra/launcher: joblib
+  - override hydra/sweeper: locomo
 
 experiment: none
 pipeline: []
@@ -22,7 +29,17 @@ lake:
   reuse: true
   mcap: false
 
+# rerun replays (.rrd, one per episode) of these stages, written to <run dir>/replays/.
+viz:
+  rerun: true
+  stages: [evaluate, locomote]
+
 hydra:
+  callbacks:
+    # Per sweep job: its share of the cores, its progress and job.json; at the end of a sweep:
+    # summary.md/.html/.parquet and plots in the sweep dir, a lake dataset, the exit status.
+    sweep:
+      _target_: locomo.sweep.callback.SweepCallback
   run:
     dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:

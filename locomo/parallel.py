@@ -4,6 +4,11 @@ Each task's result depends only on the task (its seed travels with it), so the r
 the same, bit for bit, for any number of workers. Worker processes are started with `spawn`:
 forking a process whose polars/BLAS thread pools are live can deadlock, and a fresh process
 also guarantees every worker builds its own pybullet client.
+
+With $LOCOMO_EXECUTOR=ray (the `executor=ray` config) the chunks run as Ray tasks instead, on
+the Ray instance this process is connected to (inside a Ray-launched sweep job: the sweep's
+cluster), else on the one at $RAY_ADDRESS, else on a new local one. The same chunk function
+runs either way, so the results are the same, bit for bit.
 """
 
 from __future__ import annotations
@@ -27,6 +32,10 @@ R = TypeVar("R")
 
 JOBS_ENV = "LOCOMO_PARALLEL_JOBS"
 PROGRESS_ENV = "LOCOMO_PROGRESS"
+# Put in front of every progress bar's label, so that each job of a sweep shows its own bars.
+PROGRESS_LABEL_ENV = "LOCOMO_PROGRESS_LABEL"
+EXECUTOR_ENV = "LOCOMO_EXECUTOR"
+EXECUTORS = ("local", "ray")
 _CHUNKS_PER_WORKER = 8
 
 
@@ -34,12 +43,16 @@ class TaskError(RuntimeError):
     """A task raised; the message names the task index and the original error."""
 
 
+def usable_cores() -> int:
+    """The cores this process may run on (a SLURM allocation, a taskset), else all of them."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
+
+
 def default_workers() -> int:
     """Usable cores, shared between $LOCOMO_PARALLEL_JOBS concurrent jobs; at least 1."""
-    if hasattr(os, "sched_getaffinity"):
-        cores = len(os.sched_getaffinity(0))
-    else:
-        cores = os.cpu_count() or 1
+    cores = usable_cores()
     raw = os.environ.get(JOBS_ENV, "").strip()
     if not raw:
         return max(1, cores)
@@ -61,21 +74,39 @@ def parallel_map(
     unit: str = "task",
     progress: bool | None = None,
     chunk_size: int | None = None,
+    executor: str | None = None,
 ) -> list[R]:
     """[fn(task) for task in tasks], run by `workers` processes (None: default_workers()).
 
-    workers=1 runs in this process. progress=None shows a bar only when stderr is a terminal
-    (or $LOCOMO_PROGRESS=1). Tasks go to workers in chunks so that many short tasks stay cheap.
+    workers=1 runs in this process (with the local executor). progress=None shows a bar only
+    when stderr is a terminal (or $LOCOMO_PROGRESS=1). Tasks go to workers in chunks so that
+    many short tasks stay cheap. executor=None: $LOCOMO_EXECUTOR, else "local".
     """
     workers = default_workers() if workers is None else workers
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers={workers!r} must be an int >= 1")
+    executor = executor or chosen_executor()
     tasks = list(tasks)
-    with tqdm(total=len(tasks), desc=desc, unit=unit, disable=not _show(progress),
+    with tqdm(total=len(tasks), desc=_label(desc), unit=unit, disable=not _show(progress),
               file=sys.stderr, dynamic_ncols=True) as bar:
+        if executor == "ray" and tasks:
+            return _run_ray(fn, tasks, desc, bar, chunk_size)
         if workers == 1 or len(tasks) <= 1:
             return _run_here(fn, tasks, desc, bar)
         return _run_pool(fn, tasks, workers, desc, bar, chunk_size)
+
+
+def chosen_executor() -> str:
+    """$LOCOMO_EXECUTOR (local or ray), else local."""
+    raw = os.environ.get(EXECUTOR_ENV, "").strip() or "local"
+    if raw not in EXECUTORS:
+        raise ValueError(f"{EXECUTOR_ENV}={raw!r} is not one of {', '.join(EXECUTORS)}")
+    return raw
+
+
+def _label(desc: str) -> str:
+    prefix = os.environ.get(PROGRESS_LABEL_ENV, "").strip()
+    return f"{prefix} {desc}" if prefix else desc
 
 
 def _show(progress: bool | None) -> bool:
@@ -117,9 +148,10 @@ def _run_pool(
 PR_SET_PDEATHSIG = 1  # prctl option: signal to receive when the parent process dies
 
 
-def _die_with_parent() -> None:
+def die_with_parent() -> None:
     """Worker start-up: ask Linux to end this worker when the run that started it dies (a
-    killed run must not leave workers simulating on); elsewhere there is no such call."""
+    killed run must not leave workers simulating on); elsewhere there is no such call. Also
+    used by sweep jobs running in a launcher's worker processes (joblib's loky)."""
     if sys.platform.startswith("linux"):
         ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
 
@@ -136,7 +168,7 @@ def _collect_chunks(
     context = multiprocessing.get_context("spawn")
     chunk_results: dict[int, list[R]] = {}
     with ProcessPoolExecutor(max_workers=workers, mp_context=context,
-                             initializer=_die_with_parent) as pool:
+                             initializer=die_with_parent) as pool:
         pending: dict[Future[list[R]], int] = {
             pool.submit(_run_chunk, fn, start, tasks[start : start + size], desc): start
             for start in starts
@@ -151,6 +183,43 @@ def _collect_chunks(
                 chunk_results[start] = future.result()
                 bar.update(len(chunk_results[start]))
     return chunk_results
+
+
+def _run_ray(
+    fn: Callable[[T], R], tasks: list[T], desc: str, bar: tqdm, chunk_size: int | None
+) -> list[R]:
+    """Chunks as Ray tasks, sized for the whole cluster's CPUs; results in task order."""
+    import ray
+
+    if not ray.is_initialized():
+        address = os.environ.get("RAY_ADDRESS")
+        # A new local instance needs no dashboard; an existing cluster refuses the option.
+        options = {"address": address} if address else {"include_dashboard": False}
+        ray.init(log_to_driver=False, **options)
+    cpus = max(1, int(ray.cluster_resources().get("CPU", 1)))
+    size = chunk_size or max(1, math.ceil(len(tasks) / (cpus * _CHUNKS_PER_WORKER)))
+    remote_chunk = ray.remote(_run_chunk)
+    pending = {remote_chunk.remote(fn, start, tasks[start : start + size], desc): start
+               for start in range(0, len(tasks), size)}
+    chunk_results: dict[int, list[R]] = {}
+    try:
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            start = pending.pop(done[0])
+            chunk_results[start] = _ray_result(ray, done[0])
+            bar.update(len(chunk_results[start]))
+    finally:
+        for ref in pending:
+            ray.cancel(ref)
+    return [result for start in sorted(chunk_results) for result in chunk_results[start]]
+
+
+def _ray_result(ray: Any, ref: Any) -> Any:
+    """The chunk's results; a task's own error (TaskError) rather than Ray's wrapper."""
+    try:
+        return ray.get(ref)
+    except ray.exceptions.RayTaskError as error:
+        raise error.cause from None
 
 
 def _run_chunk(fn: Callable[[Any], R], first_index: int, chunk: list[Any], desc: str) -> list[R]:

@@ -1,17 +1,21 @@
-"""One Hydra job: validate the config, run the pipeline through the lake, write the run's report."""
+"""One Hydra job: validate the config, run the pipeline through the lake, write the run's report
+and (viz.rerun) the rerun replays of its episodes."""
 
 from __future__ import annotations
 
+import json
 import sys
+import traceback
 from pathlib import Path
 
 from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig
+from hydra.types import RunMode
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import ConfigError, validate
 from locomo.lake import Lake, LakeError
 from locomo.pipeline import run_pipeline
-from locomo.report import write_run_report
+from locomo.report import METRICS_FILE, write_run_report
 
 
 def run_dir() -> Path:
@@ -24,11 +28,44 @@ def fail(message: str) -> None:
     sys.exit(2)
 
 
+def write_failure(cfg: DictConfig, error: BaseException, folder: Path) -> None:
+    """metrics.json of a failed run: status, the error and the environment it was given, so a
+    sweep's summary can list the job beside the others."""
+    metrics = {
+        "experiment": cfg.experiment, "status": "failed",
+        "error": f"{type(error).__name__}: {error}",
+        "env": {key: OmegaConf.select(cfg, f"env.{key}", default=None)
+                for key in ("chair_height_mm", "slope_deg")},
+        "traceback": traceback.format_exception(error),
+    }
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / METRICS_FILE).write_text(json.dumps(metrics, indent=2) + "\n")
+    except OSError as io_error:  # the run's own error is the one to report
+        print(f"locomo: warning: cannot write {folder / METRICS_FILE}: {io_error}",
+              file=sys.stderr)
+
+
+def in_sweep() -> bool:
+    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+
+
 def run_experiment(cfg: DictConfig) -> None:
     try:
         validate(cfg)
+        # Imported here: rerun-sdk takes ~0.5 s to import, which bad-config errors need not pay.
+        from locomo.viz.runs import check_viz, write_run_replays
+
+        check_viz(cfg)
         lake = Lake(cfg.lake.root)
         result = run_pipeline(cfg, lake)
         write_run_report(cfg, result, lake, run_dir())
-    except (ConfigError, LakeError) as err:
-        fail(str(err))
+        if cfg.viz.rerun:
+            write_run_replays(cfg, result.stage_metrics(), lake, run_dir())
+    except Exception as err:
+        write_failure(cfg, err, run_dir())
+        # In a sweep the error goes to the sweeper, which records it and runs the other jobs
+        # (sys.exit in a job would end the whole sweep).
+        if isinstance(err, ConfigError | LakeError) and not in_sweep():
+            fail(str(err))
+        raise

@@ -1,0 +1,22 @@
+# @package _global_
+# Sweep: the standup experiment (paper 1 on one environment) on floor slopes from -15 to 15 deg
+# in steps of 5 (positive: the floor rises ahead of the toes), one job per slope:
+#   python -m locomo +experiment=slope
+#   python -m locomo +experiment=slope 'env.slope_deg=range(-20,21,4)'
+# Every job reuses the one training library and guidepost set from the lake; the sweep dir
+# gets summary.md/.html/.parquet and plots (see docs/scaling.md for Ray and SLURM).
+defaults:
+  - standup
+  - _self_
+
+experiment: slope
+search:
+  # The sweep asks where the guideposts stop generalising: the all-guidepost search and the
+  # unguided baseline per job; the subset ablation is paper1's (it would make each job ~4x longer).
+  ablation: [all]
+
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      env.slope_deg: range(-15,16,5)

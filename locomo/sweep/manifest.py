@@ -1,0 +1,72 @@
+"""What a sweep's folder holds besides the jobs' own outputs.
+
+`<sweep dir>/sweep.json`: {sweep_id, launcher_pid, jobs: [{num, overrides}]}, written before any
+job starts.
+`<job dir>/job.json`: {sweep_id, num, overrides, status: ok|failed, error}, written when the job
+ends (also when it failed), so the summary needs no answer from the launcher.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import uuid
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+SWEEP_FILE = "sweep.json"
+JOB_FILE = "job.json"
+OK, FAILED = "ok", "failed"
+
+
+@dataclass(frozen=True)
+class JobRecord:
+    sweep_id: str
+    num: int
+    overrides: list[str]
+    status: str  # OK or FAILED
+    error: str | None = None
+
+
+def write_manifest(sweep_dir: Path, jobs: Sequence[Sequence[str]]) -> str:
+    """Write sweep.json for these jobs (overrides per job, in job-number order); the new id."""
+    sweep_id = uuid.uuid4().hex
+    body = {"sweep_id": sweep_id, "launcher_pid": os.getpid(),
+            "jobs": [{"num": num, "overrides": list(job)} for num, job in enumerate(jobs)]}
+    _write_json(sweep_dir / SWEEP_FILE, body)
+    return sweep_id
+
+
+def read_manifest(sweep_dir: Path) -> dict[str, Any] | None:
+    """sweep.json, or None when the sweep was not run by the locomo sweeper."""
+    path = sweep_dir / SWEEP_FILE
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def swept_part(manifest: dict[str, Any], overrides: Sequence[str]) -> list[str]:
+    """The overrides of one job that not every job of the sweep has (what the sweep varies)."""
+    jobs = [set(job["overrides"]) for job in manifest["jobs"]]
+    common = set.intersection(*jobs) if len(jobs) > 1 else set()
+    return [o for o in overrides if o not in common]
+
+
+def write_job_record(job_dir: Path, record: JobRecord) -> None:
+    _write_json(job_dir / JOB_FILE, asdict(record))
+
+
+def read_job_records(sweep_dir: Path) -> list[tuple[Path, JobRecord]]:
+    """(job dir, record) of every job folder directly under the sweep dir that has job.json."""
+    found = []
+    for path in sorted(sweep_dir.glob(f"*/{JOB_FILE}")):
+        found.append((path.parent, JobRecord(**json.loads(path.read_text()))))
+    return found
+
+
+def _write_json(path: Path, body: dict[str, Any]) -> None:
+    """Write then rename: a reader (another job counting progress) never sees half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(body, indent=2) + "\n")
+    os.replace(tmp, path)

@@ -1,0 +1,52 @@
+"""The end of a sweep in-process: a failed job or a summary that cannot be written ends the
+sweep with exit status 1 and one `locomo: error:` line; a clean sweep returns normally."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import polars as pl
+import pytest
+from omegaconf import DictConfig, OmegaConf
+
+from locomo.sweep.callback import SweepCallback
+from locomo.sweep.manifest import JobRecord, write_job_record, write_manifest
+
+
+def sweep_with(tmp_path: Path, statuses: list[str], lake_root: Path) -> DictConfig:
+    jobs = [[f"env.slope_deg={5 * n}"] for n in range(len(statuses))]
+    sweep_id = write_manifest(tmp_path / "sweep", jobs)
+    for num, status in enumerate(statuses):
+        error = "RuntimeError: boom" if status == "failed" else None
+        write_job_record(tmp_path / "sweep" / str(num),
+                         JobRecord(sweep_id, num, jobs[num], status, error))
+    return OmegaConf.create({"hydra": {"sweep": {"dir": str(tmp_path / "sweep")}},
+                             "lake": {"root": str(lake_root)}, "experiment": "slope"})
+
+
+def test_clean_sweep_writes_the_summary(tmp_path: Path) -> None:
+    config = sweep_with(tmp_path, ["ok", "ok"], tmp_path / "lake")
+    SweepCallback().on_multirun_end(config=config)
+    summary = pl.read_parquet(tmp_path / "sweep" / "summary.parquet")
+    assert summary["status"].to_list() == ["ok", "ok"]
+    assert (tmp_path / "lake" / "sweep").is_dir()
+
+
+def test_failed_job_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    config = sweep_with(tmp_path, ["ok", "failed"], tmp_path / "lake")
+    with pytest.raises(SystemExit) as stop:
+        SweepCallback().on_multirun_end(config=config)
+    assert stop.value.code == 1
+    assert "locomo: error: sweep: 1 of 2 jobs failed (job #1: RuntimeError: boom)" in \
+        capsys.readouterr().err
+    assert (tmp_path / "sweep" / "summary.md").is_file()
+
+
+def test_unwritable_summary_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    not_a_folder = tmp_path / "lake"
+    not_a_folder.write_text("")
+    config = sweep_with(tmp_path, ["ok"], not_a_folder)
+    with pytest.raises(SystemExit) as stop:
+        SweepCallback().on_multirun_end(config=config)
+    assert stop.value.code == 1
+    assert "locomo: error: sweep: no summary of" in capsys.readouterr().err

@@ -1,0 +1,61 @@
+"""Pure parts of a sweep: each job's share of the cores per launcher, and summary rows for
+jobs that failed or never reported."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from omegaconf import OmegaConf
+
+from locomo.sweep.cores import JOBLIB_LAUNCHER, RAY_LAUNCHER, concurrent_jobs
+from locomo.sweep.manifest import JobRecord, read_manifest, write_job_record, write_manifest
+from locomo.sweep.rows import NOT_REPORTED, summary_frame, swept_column, varying_overrides
+
+
+@pytest.mark.parametrize(("launcher", "n_sweep_jobs", "cores", "expected"), [
+    ({"_target_": JOBLIB_LAUNCHER, "n_jobs": -1}, 8, 2, 2),  # one job per core
+    ({"_target_": JOBLIB_LAUNCHER, "n_jobs": -1}, 1, 8, 1),  # a single job gets every core
+    ({"_target_": JOBLIB_LAUNCHER, "n_jobs": -2}, 8, 8, 7),  # joblib: cores + 1 + n_jobs
+    ({"_target_": JOBLIB_LAUNCHER, "n_jobs": 3}, 8, 16, 3),
+    ({"_target_": JOBLIB_LAUNCHER, "n_jobs": 3}, None, 16, 3),
+    ({"_target_": RAY_LAUNCHER, "ray": {"remote": {"num_cpus": 2}}}, 8, 8, 4),
+    ({"_target_": RAY_LAUNCHER, "ray": {"remote": {}}}, 8, 4, 4),
+    ({"_target_": "hydra_plugins.hydra_submitit_launcher.submitit_launcher.SlurmLauncher"},
+     8, 32, 1),
+    ({"_target_": "hydra._internal.core_plugins.basic_launcher.BasicLauncher"}, 8, 2, 1),
+])
+def test_concurrent_jobs(launcher: dict, n_sweep_jobs: int | None, cores: int,
+                         expected: int) -> None:
+    assert concurrent_jobs(OmegaConf.create(launcher), n_sweep_jobs, cores) == expected
+
+
+def job(sweep_dir: Path, num: int, overrides: list[str], status: str, sweep_id: str,
+        metrics: dict | None = None, error: str | None = None) -> None:
+    folder = sweep_dir / str(num)
+    write_job_record(folder, JobRecord(sweep_id, num, overrides, status, error))
+    if metrics is not None:
+        (folder / "metrics.json").write_text(json.dumps(metrics))
+
+
+def test_rows_for_ok_failed_unreported_and_stale_jobs(tmp_path: Path) -> None:
+    overrides = [["+experiment=chair_height", f"env.chair_height_mm={h}"] for h in (80, 90, 100)]
+    sweep_id = write_manifest(tmp_path, overrides)
+    assert read_manifest(tmp_path)["jobs"][2] == {"num": 2, "overrides": overrides[2]}
+    env = {"chair_height_mm": 80, "slope_deg": 0, "success": True, "nodes_expanded": 12,
+           "unguided_nodes_expanded": 400, "search_s": 3.5, "search_dataset_id": "a" * 20,
+           "evaluate_dataset_id": "b" * 20, "reason": "success"}
+    job(tmp_path, 0, overrides[0], "ok", sweep_id, {"environments": {"chair_80": env}})
+    job(tmp_path, 1, overrides[1], "failed", sweep_id,
+        {"status": "failed", "env": {"chair_height_mm": 90, "slope_deg": 0}},
+        error="RuntimeError: sim exploded")
+    # Job 2 left only a record of an earlier sweep into the same folder: it did not report.
+    job(tmp_path, 2, overrides[2], "ok", "an-earlier-sweep", {"environments": {"x": env}})
+    frame = summary_frame(tmp_path)
+    assert frame["status"].to_list() == ["ok", "failed", "failed"]
+    assert frame.row(0, named=True)["nodes_expanded"] == 12
+    assert frame.row(1, named=True)["chair_height_mm"] == 90
+    assert frame["error"].to_list() == [None, "RuntimeError: sim exploded", NOT_REPORTED]
+    assert swept_column(frame) == "chair_height_mm"
+    assert varying_overrides(frame) == [f"env.chair_height_mm={h}" for h in (80, 90, 100)]

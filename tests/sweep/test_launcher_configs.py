@@ -1,0 +1,85 @@
+"""The sweep experiments and launchers compose (no jobs run): the default joblib launcher and
+locomo sweeper, the swept values (and their command-line override), Ray and SLURM."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.core.utils import JobStatus
+from hydra.plugins.launcher import Launcher
+from hydra.types import RunMode
+from hydra.utils import instantiate
+from omegaconf import DictConfig
+
+from locomo.config import register_schemas
+
+CONF = Path(__file__).resolve().parents[2] / "conf"
+
+
+def compose_hydra(*overrides: str) -> DictConfig:
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(config_name="config", overrides=list(overrides), return_hydra_config=True)
+
+
+@pytest.mark.parametrize(("experiment", "key", "values"), [
+    ("slope", "env.slope_deg", "range(-15,16,5)"),
+    ("chair_height", "env.chair_height_mm", "range(80,161,10)"),
+])
+def test_sweep_experiments_are_multiruns(experiment: str, key: str, values: str) -> None:
+    cfg = compose_hydra(f"+experiment={experiment}")
+    assert cfg.hydra.mode == RunMode.MULTIRUN
+    assert dict(cfg.hydra.sweeper.params) == {key: values}
+    assert cfg.hydra.sweeper._target_ == "hydra_plugins.locomo_sweeper.sweeper.LocomoSweeper"
+    assert cfg.hydra.launcher._target_.endswith("JoblibLauncher")
+    assert [c._target_ for c in cfg.hydra.callbacks.values()] == [
+        "locomo.sweep.callback.SweepCallback"]
+    assert cfg.experiment == experiment
+    # Each job is a standup job: the all-guidepost search and the unguided baseline (the subset
+    # ablation is paper1's).
+    assert list(cfg.search.ablation) == ["all"] and cfg.search.run_unguided
+    assert list(cfg.pipeline) == ["generate", "slice", "learn", "search", "evaluate"]
+
+
+def test_ray_launcher_composes_and_instantiates() -> None:
+    cfg = compose_hydra("+experiment=slope", "hydra/launcher=ray",
+                        "hydra.launcher.ray.init.address=auto")
+    assert cfg.hydra.launcher.ray.init.address == "auto"
+    assert cfg.hydra.launcher.ray.remote.num_cpus == 1
+    launcher = instantiate(cfg.hydra.launcher)
+    assert isinstance(launcher, Launcher) and type(launcher).__name__ == "RayLauncher"
+
+
+def test_slurm_launcher_composes() -> None:
+    cfg = compose_hydra("+experiment=chair_height", "hydra/launcher=submitit_slurm",
+                        "hydra.launcher.partition=cpu", "hydra.launcher.cpus_per_task=4")
+    assert cfg.hydra.launcher.partition == "cpu" and cfg.hydra.launcher.cpus_per_task == 4
+    assert cfg.hydra.launcher.submitit_folder == f"{cfg.hydra.sweep.dir}/.submitit/%j"
+    launcher = instantiate(cfg.hydra.launcher)
+    assert type(launcher).__name__ == "SlurmLauncher"
+
+
+def test_executor_ray_sets_the_jobs_executor() -> None:
+    assert compose_hydra("executor=ray").hydra.job.env_set == {"LOCOMO_EXECUTOR": "ray"}
+    assert compose_hydra().hydra.job.env_set == {}
+
+
+def test_a_lost_ray_job_is_a_failed_job() -> None:
+    """A job whose Ray worker died comes back as a failed JobReturn, not as the launcher's
+    exception (which would end the sweep before its summary)."""
+    import ray
+
+    from hydra_plugins.locomo_ray_launcher.ray_launcher import collect
+
+    class DeadWorker:
+        exceptions = ray.exceptions
+
+        @staticmethod
+        def get(ref: object) -> None:
+            raise ray.exceptions.WorkerCrashedError()
+
+    lost = collect(DeadWorker, object(), ["env.slope_deg=5"])
+    assert lost.status == JobStatus.FAILED and lost.overrides == ["env.slope_deg=5"]
+    assert isinstance(lost._return_value, ray.exceptions.WorkerCrashedError)
