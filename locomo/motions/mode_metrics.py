@@ -162,7 +162,12 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
     in_cycles = cycle >= 0
     posture_ok = in_posture(columns, run.posture, fall)
     lost_s = longest_true_s(in_cycles & ~posture_ok, dt_s)
-    any_flip = bool(np.any(flipped(columns, run.posture, fall)))
+    # The mode is its entry and its cycles; the pages after the last cycle are the way back to
+    # standing, judged (and reported) on their own: a way back may lie down on purpose.
+    in_mode = np.arange(len(cycle)) <= (np.flatnonzero(in_cycles)[-1] if in_cycles.any()
+                                        else len(cycle) - 1)
+    down = flipped(columns, run.posture, fall)
+    any_flip = bool(np.any(down & in_mode))
     exploded = blown_up(columns)
     summary: dict[str, Any] = {
         "cycles": int(len(per_cycle)),
@@ -176,6 +181,7 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
         "lost_posture_s": lost_s,
         "blown_up": exploded,
         "fell": any_flip or exploded or lost_s > fall.lost_posture_s,
+        "down_on_way_back": bool(np.any(down & ~in_mode)),
         "ended_standing": ended_standing(columns, fall, standing_com_z_m),
         "time_to_stand_s": time_to_stand_s(columns, fall, standing_com_z_m),
         "final_trunk_up_z": float(_col(columns, "trunk_up_z")[-1]),

@@ -41,10 +41,12 @@ MODE_NOTES = (
     "servos' speed limit, the COM hardly rises above its standing height. Every mode starts "
     "from standing and its pages end with the way back: the hops land in walk_ready; the "
     "crawls come down to hands and feet, walk the hands back, throw the body back onto the "
-    "feet with a shoulder push and stand up; the handstand's way down does not bring the feet "
-    "back to the floor, so it ends resting in the tripod (docs/paper2.md). 'returned to "
-    "standing' = trunk within 25 deg of upright and the COM at >= 75 % of its standing height "
-    "on the last tick; the time counts from the end of the cycles.")
+    "feet with a shoulder push and stand up; the handstand tucks, pushes its head off the floor "
+    "onto its feet, lies down face down on purpose and gets up as from prone. 'fell' judges "
+    "the mode (its entry and cycles); 'returned to standing' = trunk within 25 deg of upright "
+    "and the COM at >= 75 % of its standing height on the last tick, the time counted from the "
+    "end of the cycles, and says when the way back went down to the floor (the fall rule's "
+    "lying or rolled-over state, docs/paper2.md).")
 
 
 def reference_table(path: Path = REFERENCE) -> dict[str, dict[str, str]]:
@@ -118,7 +120,10 @@ def _mode_detail(mode: dict[str, Any]) -> str:
 
 def _stand_time(summary: dict[str, Any]) -> str:
     seconds = summary.get("time_to_stand_s")
-    return "no" if seconds is None else f"yes, {seconds:.1f} s"
+    if seconds is None:
+        return "no"
+    via = " (down on the floor on the way)" if summary.get("down_on_way_back") else ""
+    return f"yes, {seconds:.1f} s{via}"
 
 
 def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, str]]) -> Table:

@@ -227,4 +227,4 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         out.add_mcap_episode(f"{r.kind}_{r.name}", r.mcap)
 
 
-STAGE = Stage(name="locomote", schema_version=2, inputs=(), reads=reads, build=build)
+STAGE = Stage(name="locomote", schema_version=3, inputs=(), reads=reads, build=build)

@@ -92,6 +92,19 @@ def test_losing_the_posture_or_rolling_over_is_a_fall() -> None:
     assert summary["flipped"] and summary["fell"]
 
 
+def test_going_down_after_the_cycles_is_the_way_back_not_a_fall_of_the_mode() -> None:
+    run = PageRunConfig(pages=["x"], cycle_page="x", posture="crawl")
+    cols = columns(100)
+    cols["cycle"][:] = -1
+    cols["cycle"][10:60] = 0  # ticks 60.. are the way back to standing
+    cols["trunk_front_z"][:] = -1.0
+    cols["trunk_left_z"][80] = 0.95  # rolls onto its side on the way back
+    summary = mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert not summary["fell"] and summary["down_on_way_back"]
+    cols["trunk_left_z"][40] = 0.95  # ... and during a cycle
+    assert mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)["fell"]
+
+
 def test_a_physics_blow_up_is_caught() -> None:
     cols = columns(50)
     assert not blown_up(cols)

@@ -203,20 +203,18 @@ def _end_pose(library: PageLibrary, entry: str) -> dict[str, float]:
     return pose
 
 
-def test_modes_and_get_ups_end_in_walk_ready_except_the_handstand(darwin: PageLibrary) -> None:
+def test_modes_and_get_ups_end_in_walk_ready(darwin: PageLibrary) -> None:
     # Each mode's next-chain includes its way back to standing (the crawls through from_crawl,
-    # crawl_to_squat, squat_push and stand); every joint must be set by the end. The
-    # handstand's way down does not reach the feet in pybullet, so it ends in the crawl-pose
-    # targets without the stand pages (docs/paper2.md).
+    # crawl_to_squat, squat_push and stand; the supine get-up and the handstand lie down face
+    # down and continue as the prone get-up); every joint must be set by the end.
     walk_ready = darwin["walk_ready"].steps[0].targets_rad
     assert set(walk_ready) == set(DARWIN_OP_JOINT_NAMES)
-    entries = [entry for mode, entry in darwin.modes.items() if mode != "handstand"]
-    for entry in [*entries, "get_up_prone", "get_up_supine", "stand"]:
+    for entry in [*darwin.modes.values(), "get_up_prone", "get_up_supine", "stand"]:
         assert _end_pose(darwin, entry) == pytest.approx(walk_ready), entry
-    for entry in ["to_crawl", "to_back_crawl", "get_up_prone", "get_up_supine"]:
+    for entry in ["to_crawl", "to_back_crawl", "get_up_prone", "get_up_supine", "to_handstand"]:
         assert "squat_push" in _chain(darwin, entry), entry
-    crawl_pose = darwin["from_crawl"].steps[-1].targets_rad
-    assert _end_pose(darwin, "to_handstand") == pytest.approx(crawl_pose)
+    for entry in ["get_up_supine", "to_handstand"]:
+        assert "get_up_prone" in _chain(darwin, entry), entry
 
 
 def test_walk_ready_is_the_walkers_standing_pose(darwin: PageLibrary) -> None:

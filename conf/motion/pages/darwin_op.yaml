@@ -10,8 +10,8 @@
 # draft; the others are hand-made. Measured results of every page: docs/paper2.md.
 # Alternative locomotion modes (paper 2, Table I) start at the entry page named under `modes`
 # and run to the end of their next-chain, which includes the way back to standing: the hops
-# land in walk_ready, the crawls go crawl pose -> crawl_to_squat -> squat_push -> stand. The
-# handstand's way down does not reach the feet (it ends in the tripod, see from_handstand).
+# land in walk_ready, the crawls go crawl pose -> crawl_to_squat -> squat_push -> stand, the
+# handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
 
 modes:
   forward_crawl: to_crawl
@@ -177,37 +177,45 @@ pages:
           head_pan: 0
           head_tilt: 0
 
-  # Backward get-up from lying on the back (Robotis page 11), by sitting up: rolling onto the
-  # front reaches lying on the side but falls back (conf/tuning/get_up_supine_roll.yaml was
-  # that search). The hips flex fully while the arms swing forward, whose momentum lifts the
-  # trunk into a long sit (hip flexion alone lifts the lighter legs instead). The arms go back
-  # with the elbows bent (straight arms hit the floor beside the hips) and plant the hands
-  # behind the hips; the knees draw the feet in (the trunk tips back onto the hands: with the
-  # hip flexion limit of -100 deg the trunk stays 80 deg from the thighs); then the shoulders
-  # push against the planted hands while the ankles dorsiflex, which lifts the seat forward over
-  # the feet into the squat, and stand follows. Steps 3-6 tuned by conf/tuning/get_up_supine.yaml.
+  # Backward get-up from lying on the back (Robotis page 11): a backward roll over the shoulder
+  # onto the front, then get up as from lying face down (get_up_prone). Rolling sideways onto
+  # the front reaches lying on the side but falls back, and sitting up cannot get the feet
+  # under the seat within the hip flexion limit (-100 deg: with the knees drawn up the trunk
+  # stays behind vertical). The arms press into the floor beside the hips, which pins the
+  # shoulders while the hips flex fully, so the legs (lighter than the trunk) swing up and over
+  # onto the shoulders (with the arms overhead instead, the same hip flexion sits the trunk up);
+  # the knees tuck and the arms sweep on (shoulders to 150 deg) against the floor, which rolls
+  # the body over the head onto the knees, face down; then it lies down straight. The sweep
+  # was picked from a small hand grid (110 deg stays on the shoulders; 150 and 180 roll over);
+  # conf/tuning/get_up_supine.yaml is the CEM search over the roll.
   get_up_supine:
     robotis_page: 11
-    next: stand
+    next: get_up_prone
     steps:
-      - move_s: 0.8  # pike: sit up, the arms swing forward
-        pause_s: 0.3
-        joints_deg: {r_hip_pitch: -100, l_hip_pitch: -100, r_shoulder_pitch: -110, l_shoulder_pitch: -110}
-      - move_s: 0.4  # elbows bend: hands to the shoulders
-        joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -130, l_elbow: -130}
-      - move_s: 0.5  # upper arms back
-        joints_deg: {r_shoulder_pitch: 45, l_shoulder_pitch: 45}
-      - move_s: 0.4  # forearms down: hands on the floor behind the hips
-        pause_s: 0.2
-        joints_deg: {r_elbow: 0, l_elbow: 0}
-      - move_s: 1.0  # knees up, feet in
-        pause_s: 0.2
-        joints_deg: {r_knee: 120, l_knee: 120, r_ankle_pitch: -30, l_ankle_pitch: -30, r_hip_pitch: -100, l_hip_pitch: -100}
-      - move_s: 0.3  # push forward onto the feet
-        joints_deg: {r_shoulder_pitch: 100, l_shoulder_pitch: 100, r_ankle_pitch: -70, l_ankle_pitch: -70, r_knee: 130, l_knee: 130, r_hip_pitch: -100, l_hip_pitch: -100}
-      - move_s: 1.0  # hands off the floor, into the squat
-        pause_s: 0.3
-        joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -60, l_elbow: -60, r_hip_pitch: -65, l_hip_pitch: -65, r_knee: 125, l_knee: 125, r_ankle_pitch: -60, l_ankle_pitch: -60, head_tilt: 0}
+      - move_s: 0.4  # arms press down, hips flex: the legs swing up onto the shoulders
+        joints_deg: {r_shoulder_pitch: 70, l_shoulder_pitch: 70, r_shoulder_roll: -15, l_shoulder_roll: 15, r_elbow: 0, l_elbow: 0, r_hip_pitch: -100, l_hip_pitch: -100, head_tilt: 25}
+      - move_s: 0.3  # tuck, the arms sweep on: over the head onto the knees, face down
+        pause_s: 0.6
+        joints_deg: {r_knee: 130, l_knee: 130, r_ankle_pitch: 30, l_ankle_pitch: 30, r_shoulder_pitch: 150, l_shoulder_pitch: 150}
+      - move_s: 0.8  # lie face down, straight, arms along the body
+        pause_s: 0.5
+        joints_deg: &lying_straight
+          r_shoulder_pitch: 0
+          l_shoulder_pitch: 0
+          r_shoulder_roll: -10
+          l_shoulder_roll: 10
+          r_elbow: 0
+          l_elbow: 0
+          r_hip_pitch: 0
+          l_hip_pitch: 0
+          r_hip_roll: 0
+          l_hip_roll: 0
+          r_knee: 0
+          l_knee: 0
+          r_ankle_pitch: 0
+          l_ankle_pitch: 0
+          head_pan: 0
+          head_tilt: 0
 
   # --- Crawling on hands and feet (Table I: forward ~0.5, backward ~0.25 body lengths/cycle)
   # The arms (hand 0.205 m from the shoulder) cannot reach the floor while the COM is over
@@ -483,33 +491,25 @@ pages:
           r_shoulder_pitch: -56
           l_shoulder_pitch: -64
 
-  # Down the way up (to_handstand's steps in reverse), meant to end on hands and feet. It does
-  # not: the feet stay in the air and the robot rests in the tripod on head and hands (the
-  # measured trunk stays head-down). Reversing the pike, straightening the elbows, and
-  # swinging the arms both ways were tried; none brings the feet back down, so the handstand
-  # does not return to standing (no next page: crawl_to_squat needs the feet on the floor).
+  # The way down. Reversing the entry leaves the robot resting in the tripod (the feet stay in
+  # the air), so instead the knees tuck to the chest (the COM comes back over the hands), then
+  # the elbows straighten and the arms swing back towards the hips: the head lifts off the
+  # floor and the body tips back onto its feet behind the hands, low, with the trunk still head
+  # down. From there crawl_to_squat's throw tips it over the head, so it lies down straight,
+  # face down, and gets up as from lying prone (get_up_prone -> ... -> stand). Hand-made;
+  # conf/tuning/from_handstand.yaml is the CEM search over the tuck and the push.
   from_handstand:
+    next: get_up_prone
     steps:
-      - move_s: 1.2  # pike (to_handstand step 2)
-        joints_deg:
-          r_shoulder_pitch: -60
-          l_shoulder_pitch: -60
-          r_elbow: -46.9
-          l_elbow: -46.9
-          head_tilt: -8
-          r_hip_pitch: -89.8
-          l_hip_pitch: -89.8
-          r_knee: 77.8
-          l_knee: 77.8
-          r_ankle_pitch: 26.5
-          l_ankle_pitch: 26.5
-      - move_s: 1.0
-        joints_deg:
-          <<: *hands_and_feet
-          head_tilt: 0
-      - move_s: 0.8
-        pause_s: 0.4
-        joints_deg: *crawl_pose
+      - move_s: 0.6  # tuck: knees to the chest
+        pause_s: 0.3
+        joints_deg: {r_knee: 130, l_knee: 130, r_ankle_pitch: 0, l_ankle_pitch: 0}
+      - move_s: 0.4  # elbows straighten, arms back: the head lifts, the feet come down
+        pause_s: 0.3
+        joints_deg: {r_elbow: 0, l_elbow: 0, r_shoulder_pitch: 0, l_shoulder_pitch: 0, head_tilt: 0}
+      - move_s: 0.8  # lie face down, straight, arms along the body
+        pause_s: 0.5
+        joints_deg: *lying_straight
 
   # --- Hopping (Table I: in place, no displacement)
   # From walk_ready: crouch with the arms back, extend the legs in one 31 ms command (the
