@@ -23,6 +23,9 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict
 
+from locomo.sweep.callback import log_progress
+from locomo.sweep.manifest import FAILED, OK, read_manifest
+
 log = logging.getLogger(__name__)
 
 
@@ -57,11 +60,22 @@ class RayLauncher(Launcher):
             refs = [remote_job.remote(self.hydra_context, self._job_config(overrides, num),
                                       self.task_function, Singleton.get_state())
                     for num, overrides in enumerate(job_overrides, start=initial_job_idx)]
-            return [collect(ray, ref, overrides) for ref, overrides in zip(refs, job_overrides,
-                                                                           strict=True)]
+            return [self._collected(ray, ref, overrides, num) for num, (ref, overrides)
+                    in enumerate(zip(refs, job_overrides, strict=True), start=initial_job_idx)]
         finally:
             if started_here:
                 ray.shutdown()
+
+    def _collected(self, ray: Any, ref: Any, overrides: Sequence[str], num: int) -> JobReturn:
+        """The job's result, and the sweep's progress logged here in the driver: the workers'
+        own progress lines reach this terminal through Ray's log forwarding, which may drop
+        them when the sweep ends."""
+        result = collect(ray, ref, overrides)
+        assert self.config is not None
+        sweep_dir = Path(str(self.config.hydra.sweep.dir))
+        status = OK if result.status == JobStatus.COMPLETED else FAILED
+        log_progress(sweep_dir, read_manifest(sweep_dir), num, overrides, status)
+        return result
 
     def _job_config(self, overrides: Sequence[str], num: int) -> DictConfig:
         """The job's config, composed here: the workers may not see this machine's conf/."""

@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import os
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -75,8 +76,7 @@ class SweepCallback(Callback):
                            status=OK if job_return.status == JobStatus.COMPLETED else FAILED,
                            error=_error(job_return))
         write_job_record(Path(config.hydra.runtime.output_dir), record)
-        log.info("sweep: %s (job #%d %s: %s)", _progress(sweep_dir, manifest), record.num,
-                 " ".join(swept_part(manifest, record.overrides)), record.status)
+        log_progress(sweep_dir, manifest, record.num, record.overrides, record.status)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from locomo.sweep.summary import write_summary  # polars, matplotlib: only at the end
@@ -109,6 +109,13 @@ def _error(job_return: JobReturn) -> str | None:
         return None
     error = job_return._return_value  # .return_value would raise it
     return f"{type(error).__name__}: {error}".splitlines()[0]
+
+
+def log_progress(sweep_dir: Path, manifest: dict[str, Any], num: int,
+                 overrides: Sequence[str], status: str) -> None:
+    """One line per finished job: 'sweep: k/N jobs done[, F failed] (job #n overrides: status)'."""
+    log.info("sweep: %s (job #%d %s: %s)", _progress(sweep_dir, manifest), num,
+             " ".join(swept_part(manifest, overrides)), status)
 
 
 def _progress(sweep_dir: Path, manifest: dict[str, Any]) -> str:
