@@ -7,17 +7,14 @@ import io
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
+import polars as pl
+from omegaconf import DictConfig
+from PIL import Image
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import polars as pl  # noqa: E402
-from omegaconf import DictConfig  # noqa: E402
-from PIL import Image  # noqa: E402
-
-from locomo.lake import Dataset  # noqa: E402
-from locomo.report.document import Document, Figure, Heading, Table, Text  # noqa: E402
+from locomo.lake import Dataset
+from locomo.report.document import Document, Figure, Heading, Table, Text
+from locomo.report.style import label, new_figure, save
 
 REFERENCE = Path(__file__).parent / "reference" / "paper1_table1.csv"
 
@@ -102,12 +99,12 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
     if chairs:
         doc.add(Heading("Fig. 8: COM trajectory for different chair heights"),
                 Figure("COM_z against COM_x of the generated motions (feet frame)",
-                       com_figure(chairs, figures / "fig8_com_trajectory.png")))
+                       com_figure(chairs, run_dir)))
     slopes = {k: v for k, v in ticks.items() if k == "chair_120" or k.startswith("slope_")}
     if slopes:
         doc.add(Heading("Fig. 10: body gradient on flat and sloped floors"),
                 Figure("Trunk pitch against time of the generated motions",
-                       gradient_figure(slopes, figures / "fig10_body_gradient.png")))
+                       gradient_figure(slopes, run_dir)))
     doc.add(Heading("Snapshots of the generated motions"))
     for name, ds in evaluations.items():
         if "snapshots" in ds.card.get("rows", {}):
@@ -150,41 +147,29 @@ def ablation_table(ablation: dict[str, dict[str, bool]]) -> Table:
                  rows)
 
 
-def com_figure(ticks: dict[str, pl.DataFrame], path: Path) -> Path:
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+def com_figure(ticks: dict[str, pl.DataFrame], run_dir: Path) -> Path:
+    """Paper 1 Fig. 8: the COM trajectory (COM_z against COM_x) of each evaluated motion."""
+    fig, ax = new_figure(width_in=6.0, height_in=4.5)
     for name, t in sorted(ticks.items()):
         ax.plot(t["com_x_m"], t["com_z_m"], label=name)
-    ax.set_xlabel("COM_x forward of the ankles (m)")
-    ax.set_ylabel("COM_z above the soles (m)")
+    label(ax, "COM_x forward of the ankles", "m", "COM_z above the soles", "m")
     ax.legend()
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+    return save(fig, run_dir, "fig8_com_trajectory")
 
 
-def gradient_figure(ticks: dict[str, pl.DataFrame], path: Path) -> Path:
-    fig, ax = plt.subplots(figsize=(6, 4))
+def gradient_figure(ticks: dict[str, pl.DataFrame], run_dir: Path) -> Path:
+    """Paper 1 Fig. 10: the body gradient (trunk pitch) over time, flat floor and slopes."""
+    fig, ax = new_figure(width_in=6.0, height_in=4.0)
     styles = {"chair_120": "-", "slope_+10": "--", "slope_-10": ":"}
     for name, t in sorted(ticks.items()):
         ax.plot(t["t_ms"] / 1000, np.degrees(t["body_pitch_rad"]), styles.get(name, "-."),
                 label=name)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("body gradient: trunk pitch (deg, forward > 0)")
+    label(ax, "time", "s", "body gradient: trunk pitch, forward > 0", "deg")
     ax.legend()
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+    return save(fig, run_dir, "fig10_body_gradient")
 
 
 def strip(snapshots: pl.DataFrame, path: Path) -> Path:
     frames = [np.asarray(Image.open(io.BytesIO(png)).convert("RGB")) for png in snapshots["png"]]
     Image.fromarray(np.concatenate(frames, axis=1)).save(path)
     return path
-
-
-def _save(fig: Any, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
-
-
-
