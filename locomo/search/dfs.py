@@ -94,7 +94,7 @@ LIFT_OFF_M = 0.005  # trunk this much above its seated height: the pelvis has le
 SUPPORT_MARGIN_M = 0.005
 UNSUPPORTED_PENALTY = 1.0  # metres of guidepost distance: tried after every supported candidate
 GRID_PENALTY_M = 0.01  # kinematic guesses rank behind library postures of equal predicted gap
-DISTINCT_RAD = math.radians(2.0)
+DISTINCT_RAD = math.radians(2.0)  # candidates closer than this in every joint are one candidate
 DETOUR_M_PER_RAD = 0.05  # 1 cm of expected guidepost miss weighs like 11 deg off the motion
 REFINE_PROGRESS = 0.5  # a refinement must at least halve the distance to the box to go on
 
