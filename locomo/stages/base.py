@@ -6,7 +6,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.lake import Dataset, DatasetWriter
 
@@ -36,3 +36,9 @@ class Stage:
     reads: Callable[[DictConfig], dict[str, Any]]
     build: Callable[[StageContext, DatasetWriter], None]
     per_environment: bool = False
+
+
+def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:
+    """The named top-level config entries as plain values (a stage's `reads`)."""
+    return {key: OmegaConf.to_container(cfg[key], resolve=True)
+            if isinstance(cfg[key], DictConfig) else cfg[key] for key in keys}

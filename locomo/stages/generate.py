@@ -34,17 +34,11 @@ from locomo.motions.standup import (
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
-from locomo.stages.base import Stage, StageContext
+from locomo.stages.base import Stage, StageContext, config_part
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return {
-        "robot": OmegaConf.to_container(cfg.robot, resolve=True),
-        "train_env": OmegaConf.to_container(cfg.train_env, resolve=True),
-        "motion": OmegaConf.to_container(cfg.motion, resolve=True),
-        "seed": cfg.seed,
-        "mcap": cfg.lake.mcap,
-    }
+    return {**config_part(cfg, "robot", "train_env", "motion", "seed"), "mcap": cfg.lake.mcap}
 
 
 def plain(cfg: DictConfig) -> tuple[RobotSpec, EnvConfig, StandupLibraryConfig]:

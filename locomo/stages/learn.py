@@ -28,12 +28,11 @@ from locomo.learn import (
 )
 from locomo.learn.c45 import C45Classifier, export_text
 from locomo.learn.guideposts import success_paths
-from locomo.stages.base import Stage, StageContext
+from locomo.stages.base import Stage, StageContext, config_part
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    learner = OmegaConf.to_container(cfg.learner, resolve=True)
-    return {"learner": learner}
+    return config_part(cfg, "learner")
 
 
 def final_guidepost(target: pl.DataFrame) -> dict[str, Any]:

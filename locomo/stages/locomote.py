@@ -31,7 +31,7 @@ from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
 from locomo.sim.stability import PARTS
 from locomo.sim.world import Camera, World
-from locomo.stages.base import Stage, StageContext
+from locomo.stages.base import Stage, StageContext, config_part
 
 KINDS = ("walk", "mode", "basic")
 RENDER_EVERY_S = 0.1  # frames are rendered this often; the strip picks from them
@@ -41,12 +41,7 @@ HOP_CAMERA_DISTANCE_M = 0.45  # under the feet (1-2 cm) is a few pixels high
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return {
-        "robot": OmegaConf.to_container(cfg.robot, resolve=True),
-        "env": OmegaConf.to_container(cfg.env, resolve=True),
-        "motion": OmegaConf.to_container(cfg.motion, resolve=True),
-        "seed": cfg.seed,
-    }
+    return config_part(cfg, "robot", "env", "motion", "seed")
 
 
 @dataclass(frozen=True)

@@ -28,20 +28,14 @@ from locomo.search.config import DfsConfig
 from locomo.search.dfs import LibraryMoves, SearchResult, search
 from locomo.search.simulator import WorldSegments
 from locomo.sim.config import EnvConfig
-from locomo.stages.base import Stage, StageContext
+from locomo.stages.base import Stage, StageContext, config_part
 from locomo.stages.slice import column_for
 
 UNGUIDED = "unguided"
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return {
-        "robot": OmegaConf.to_container(cfg.robot, resolve=True),
-        "env": OmegaConf.to_container(cfg.env, resolve=True),
-        "motion": OmegaConf.to_container(cfg.motion, resolve=True),
-        "search": OmegaConf.to_container(cfg.search, resolve=True),
-        "seed": cfg.seed,
-    }
+    return config_part(cfg, "robot", "env", "motion", "search", "seed")
 
 
 @dataclass(frozen=True)
