@@ -54,24 +54,22 @@ STABILITY_SCHEMA: dict[str, Any] = {
 
 
 def _vector3(description: str) -> dict[str, Any]:
-    axes = ("x", "y", "z")
-    return {
-        "title": "foxglove.Vector3",
-        "description": description,
-        "type": "object",
-        "properties": {axis: {"type": "number", "description": f"{axis}, m"} for axis in axes},
-        "required": list(axes),
-    }
+    return _numbers("foxglove.Vector3", description, {axis: f"{axis}, m" for axis in "xyz"})
 
 
 def _quaternion(description: str) -> dict[str, Any]:
-    parts = ("x", "y", "z", "w")
+    return _numbers("foxglove.Quaternion", description, {part: f"{part} value" for part in "xyzw"})
+
+
+def _numbers(title: str, description: str, fields: dict[str, str]) -> dict[str, Any]:
+    """An object of required number fields (field name -> its description)."""
     return {
-        "title": "foxglove.Quaternion",
+        "title": title,
         "description": description,
         "type": "object",
-        "properties": {part: {"type": "number", "description": f"{part} value"} for part in parts},
-        "required": list(parts),
+        "properties": {name: {"type": "number", "description": text}
+                       for name, text in fields.items()},
+        "required": list(fields),
     }
 
 
