@@ -132,7 +132,7 @@ def _run_pool(
     chunk_size: int | None,
 ) -> list[R]:
     _check_picklable(fn, desc)
-    size = chunk_size or max(1, math.ceil(len(tasks) / (workers * _CHUNKS_PER_WORKER)))
+    size = chunk_size or _chunk_size(len(tasks), workers)
     starts = range(0, len(tasks), size)
     workers = min(workers, len(starts))
     try:
@@ -185,19 +185,33 @@ def _collect_chunks(
     return chunk_results
 
 
+def _chunk_size(n_tasks: int, slots: int) -> int:
+    """Tasks per chunk: a few chunks per worker slot, so a slow chunk does not idle the rest."""
+    return max(1, math.ceil(n_tasks / (slots * _CHUNKS_PER_WORKER)))
+
+
+def connect_ray(ray: Any, init: dict[str, Any]) -> bool:
+    """Join the Ray instance this process already has, else ray.init(**init) (which joins the
+    cluster at init["address"] or $RAY_ADDRESS, or starts a local instance); True if a new
+    connection was made here (and is the caller's to close)."""
+    if ray.is_initialized():
+        return False
+    if not (init.get("address") or os.environ.get("RAY_ADDRESS")):
+        # A new local instance needs no dashboard; an existing cluster refuses the option.
+        init = {"include_dashboard": False, **init}
+    ray.init(**init)
+    return True
+
+
 def _run_ray(
     fn: Callable[[T], R], tasks: list[T], desc: str, bar: tqdm, chunk_size: int | None
 ) -> list[R]:
     """Chunks as Ray tasks, sized for the whole cluster's CPUs; results in task order."""
     import ray
 
-    if not ray.is_initialized():
-        address = os.environ.get("RAY_ADDRESS")
-        # A new local instance needs no dashboard; an existing cluster refuses the option.
-        options = {"address": address} if address else {"include_dashboard": False}
-        ray.init(log_to_driver=False, **options)
+    connect_ray(ray, {"log_to_driver": False})
     cpus = max(1, int(ray.cluster_resources().get("CPU", 1)))
-    size = chunk_size or max(1, math.ceil(len(tasks) / (cpus * _CHUNKS_PER_WORKER)))
+    size = chunk_size or _chunk_size(len(tasks), cpus)
     remote_chunk = ray.remote(_run_chunk)
     pending = {remote_chunk.remote(fn, start, tasks[start : start + size], desc): start
                for start in range(0, len(tasks), size)}

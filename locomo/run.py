@@ -16,6 +16,7 @@ from locomo.config import ConfigError, validate
 from locomo.lake import Lake, LakeError
 from locomo.pipeline import run_pipeline
 from locomo.report import METRICS_FILE, write_run_report
+from locomo.sweep.manifest import error_line
 
 
 def run_dir() -> Path:
@@ -33,7 +34,7 @@ def write_failure(cfg: DictConfig, error: BaseException, folder: Path) -> None:
     sweep's summary can list the job beside the others."""
     metrics = {
         "experiment": cfg.experiment, "status": "failed",
-        "error": f"{type(error).__name__}: {error}",
+        "error": error_line(error),
         "env": {key: OmegaConf.select(cfg, f"env.{key}", default=None)
                 for key in ("chair_height_mm", "slope_deg")},
         "traceback": traceback.format_exception(error),

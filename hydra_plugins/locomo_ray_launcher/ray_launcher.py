@@ -23,6 +23,7 @@ from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf, open_dict
 
+from locomo.parallel import connect_ray
 from locomo.sweep.callback import log_progress
 from locomo.sweep.manifest import FAILED, OK, read_manifest
 
@@ -44,8 +45,8 @@ class RayLauncher(Launcher):
 
     def launch(self, job_overrides: Sequence[Sequence[str]],
                initial_job_idx: int) -> Sequence[JobReturn]:
-        # Ray folds worker log lines that differ only in numbers ("sweep: 1/8 jobs done",
-        # "2/8 ...") into one; the sweep's progress needs them all. Read when ray is imported.
+        # Ray folds worker log lines that differ only in numbers ("job #1: 1 simulation
+        # workers", "job #2: ...") into one; each job's lines should show. Read at import.
         os.environ.setdefault("RAY_DEDUP_LOGS", "0")
         import ray
 
@@ -53,7 +54,7 @@ class RayLauncher(Launcher):
         setup_globals()
         configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
         Path(str(self.config.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
-        started_here = connect(ray, OmegaConf.to_container(self.ray_cfg.init, resolve=True))
+        started_here = connect_ray(ray, OmegaConf.to_container(self.ray_cfg.init, resolve=True))
         try:
             remote_job = ray.remote(**OmegaConf.to_container(self.ray_cfg.remote,
                                                               resolve=True))(execute_job)
@@ -87,18 +88,6 @@ class RayLauncher(Launcher):
             sweep_config.hydra.job.num = num
         log.info("\t#%d : %s", num, " ".join(filter_overrides(overrides)))
         return sweep_config
-
-
-def connect(ray: Any, init: dict[str, Any]) -> bool:
-    """Join the Ray instance this process already has, else ray.init(**init); True if a new
-    connection was made here (and is this launcher's to close)."""
-    if ray.is_initialized():
-        return False
-    if not init.get("address"):
-        # A new local instance needs no dashboard; an existing cluster refuses the option.
-        init = {"include_dashboard": False, **init}
-    ray.init(**init)
-    return True
 
 
 def collect(ray: Any, ref: Any, overrides: Sequence[str]) -> JobReturn:

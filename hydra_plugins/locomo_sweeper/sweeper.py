@@ -19,7 +19,7 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.utils import JobReturn, JobStatus
 from omegaconf import OmegaConf
 
-from locomo.sweep.manifest import read_manifest, swept_part, write_manifest
+from locomo.sweep.manifest import job_error, read_manifest, swept_part, write_manifest
 
 log = logging.getLogger(__name__)
 
@@ -45,12 +45,7 @@ class LocomoSweeper(BasicSweeper):
             for num, result in enumerate(results, start=first_num):
                 if result.status == JobStatus.FAILED:
                     swept = swept_part(manifest, batch[num - first_num])
-                    log.error("job #%d (%s) failed: %s", num, " ".join(swept), _error_of(result))
+                    log.error("job #%d (%s) failed: %s", num, " ".join(swept), job_error(result))
             first_num += len(batch)
             returns.append(results)
         return returns
-
-
-def _error_of(result: JobReturn) -> str:
-    error = result._return_value  # return_value would raise it
-    return f"{type(error).__name__}: {error}"

@@ -19,7 +19,7 @@ from typing import Any
 from hydra.core.utils import JobReturn, JobStatus
 from hydra.experimental.callback import Callback
 from hydra.types import RunMode
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.parallel import (
     JOBS_ENV,
@@ -28,11 +28,12 @@ from locomo.parallel import (
     die_with_parent,
     usable_cores,
 )
-from locomo.sweep.cores import concurrent_jobs
+from locomo.sweep.cores import RAY_LAUNCHER, concurrent_jobs
 from locomo.sweep.manifest import (
     FAILED,
     OK,
     JobRecord,
+    job_error,
     read_job_records,
     read_manifest,
     swept_part,
@@ -74,9 +75,12 @@ class SweepCallback(Callback):
         record = JobRecord(sweep_id=manifest["sweep_id"], num=int(config.hydra.job.num),
                            overrides=list(job_return.overrides or []),
                            status=OK if job_return.status == JobStatus.COMPLETED else FAILED,
-                           error=_error(job_return))
+                           error=job_error(job_return))
         write_job_record(Path(config.hydra.runtime.output_dir), record)
-        log_progress(sweep_dir, manifest, record.num, record.overrides, record.status)
+        # Under Ray this runs in a worker whose log lines may not reach the terminal; the Ray
+        # launcher logs the progress in the driver instead.
+        if OmegaConf.select(config, "hydra.launcher._target_") != RAY_LAUNCHER:
+            log_progress(sweep_dir, manifest, record.num, record.overrides, record.status)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from locomo.sweep.summary import write_summary  # polars, matplotlib: only at the end
@@ -102,13 +106,6 @@ class SweepCallback(Callback):
             else:
                 os.environ[key] = value
         self._saved_env = {}
-
-
-def _error(job_return: JobReturn) -> str | None:
-    if job_return.status == JobStatus.COMPLETED:
-        return None
-    error = job_return._return_value  # .return_value would raise it
-    return f"{type(error).__name__}: {error}".splitlines()[0]
 
 
 def log_progress(sweep_dir: Path, manifest: dict[str, Any], num: int,

@@ -16,6 +16,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from hydra.core.utils import JobReturn, JobStatus
+
 SWEEP_FILE = "sweep.json"
 JOB_FILE = "job.json"
 OK, FAILED = "ok", "failed"
@@ -70,3 +72,16 @@ def _write_json(path: Path, body: dict[str, Any]) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     tmp.write_text(json.dumps(body, indent=2) + "\n")
     os.replace(tmp, path)
+
+
+def error_line(error: BaseException) -> str:
+    """How a job's error is shown everywhere (metrics.json, job.json, the sweep's log and
+    summary): its type and the first line of its message."""
+    return f"{type(error).__name__}: {error}".splitlines()[0]
+
+
+def job_error(job_return: JobReturn) -> str | None:
+    """error_line of a Hydra JobReturn's error; None for a completed job."""
+    if job_return.status == JobStatus.COMPLETED:
+        return None
+    return error_line(job_return._return_value)  # .return_value would raise it
