@@ -59,25 +59,25 @@ class StandupResult:
 def run_standup(task: StandupTask) -> StandupResult:
     """Play the task's motion from the seated posture and apply the stand-up success test. If
     the physics blows up, the episode ends there as a failure, `sim_unstable`, and its record
-    keeps only the ticks before the first non-finite one (nothing corrupt becomes data)."""
+    keeps only the ticks before the one that blew up (none if the posture was already unstable
+    when it was placed): nothing unphysical becomes data."""
     world = world_for(task.robot, task.env, task.seed)
     world.reset("seated")
+    unstable_from_start = world.instability is not None
     keyframes = [(t, np.array(q)) for t, q in task.keyframes]
     recording = play(world, keyframes, task.duration_s,
                      stop_early=lambda _: world.instability is not None)
     if world.instability is not None:
         log.warning("episode ended as %s: %s", SIM_UNSTABLE, world.instability)
-        return StandupResult(finite_ticks(recording), Outcome(False, SIM_UNSTABLE))
+        # play stops right after the tick that set world.instability: it is the last one.
+        kept = 0 if unstable_from_start else len(recording.t_s) - 1
+        return StandupResult(first_ticks(recording, kept), Outcome(False, SIM_UNSTABLE))
     return StandupResult(recording, classify(recording.values, task.success,
                                              task.standing_trunk_z_m))
 
 
-def finite_ticks(recording: Recording) -> Recording:
-    """The recording up to (not including) its first tick with a non-finite number."""
-    rows = [np.asarray(v, dtype=float).reshape(len(recording.t_s), -1)
-            for v in (*recording.values.values(), recording.q, recording.q_cmd)]
-    finite = np.all(np.isfinite(np.hstack(rows)), axis=1) if rows else np.ones(0, bool)
-    n = len(finite) if finite.all() else int(np.argmin(finite))
+def first_ticks(recording: Recording, n: int) -> Recording:
+    """The recording's first n ticks."""
     return Recording(recording.t_s[:n], recording.q_cmd[:n], recording.q[:n],
                      {k: v[:n] for k, v in recording.values.items()})
 

@@ -60,7 +60,8 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     out.write_table("ticks", ticks_frame(0, rec, robot.joint_names))
     out.write_json("outcome", {
         "success": result.outcome.success, "reason": result.outcome.reason,
-        "final_body_pitch_deg": math.degrees(float(rec.values["body_pitch_rad"][-1])),
+        "final_body_pitch_deg": math.degrees(float(rec.values["body_pitch_rad"][-1]))
+        if len(rec.t_s) else None,  # an episode unstable from its first tick keeps no ticks
     })
     out.write_table("snapshots", snapshots(task, keyframes))
     with out.mcap_episode("standup") as episode:
@@ -95,5 +96,5 @@ def _png(rgb: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-STAGE = Stage(name="evaluate", schema_version=2, inputs=("search",), reads=reads, build=build,
+STAGE = Stage(name="evaluate", schema_version=3, inputs=("search",), reads=reads, build=build,
               per_environment=True)

@@ -98,7 +98,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                 write_episode(episode, r.recording, robot.joint_names)
 
 
-STAGE = Stage(name="generate", schema_version=2, inputs=(), reads=reads, build=build)
+STAGE = Stage(name="generate", schema_version=3, inputs=(), reads=reads, build=build)
 
 
 def benchmark_episode(task: StandupTask) -> pl.DataFrame:

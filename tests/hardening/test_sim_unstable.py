@@ -109,5 +109,6 @@ def test_generate_stage_records_sim_unstable_and_completes(tmp_path: Path) -> No
     assert motions["reason"].to_list() == [SIM_UNSTABLE, SIM_UNSTABLE]
     assert not motions["success"].any()
     ticks = generated.table("ticks")
-    assert ticks.height >= 2 and np.isfinite(ticks.to_numpy().astype(float)).all()
+    # At this gravity the seated posture is already unstable when placed: no tick is kept.
+    assert ticks.height == 0
     assert Lake(tmp_path).verify() == []
