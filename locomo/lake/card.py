@@ -64,13 +64,18 @@ def card_checksum(card: dict[str, Any]) -> str:
     return hashlib.sha256(stable_json(fields, CARD_FILE)).hexdigest()
 
 
+def _no_constant(name: str) -> None:
+    # Cards are written without NaN/Infinity (allow_nan=False): one in a card is damage.
+    raise ValueError(f"{name} is not a JSON number")
+
+
 def read_card(folder: Path) -> dict[str, Any]:
     path = folder / CARD_FILE
     try:
-        card = json.loads(path.read_text())
+        card = json.loads(path.read_text(), parse_constant=_no_constant)
     except FileNotFoundError:
         raise LakeError(f"{path}: missing dataset card") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+    except (OSError, UnicodeDecodeError, ValueError) as error:  # JSONDecodeError is one
         raise LakeError(f"{path}: unreadable dataset card: {error}") from None
     if not isinstance(card, dict) or any(key not in card for key in _REQUIRED):
         raise LakeError(f"{path}: dataset card lacks one of {', '.join(_REQUIRED)}")

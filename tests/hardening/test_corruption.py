@@ -35,6 +35,13 @@ def touch_up_created(path: Path) -> None:
     path.write_text(json.dumps(card, indent=2, sort_keys=True))
 
 
+def nan_in_card(path: Path) -> None:
+    """Python's json reads NaN; a card written by the lake never holds one."""
+    card = json.loads(path.read_text())
+    card["wall_s"] = float("nan")
+    path.write_text(json.dumps(card, indent=2, sort_keys=True))
+
+
 # (stage, file in its dataset, damage, message in the quarantine note)
 DAMAGES = [
     ("generate", "ticks.parquet", truncate, "ticks.parquet: size"),
@@ -42,8 +49,9 @@ DAMAGES = [
      "episodes/motion_0001.mcap: sha256 differs"),
     ("learn", "dataset.json", truncate, "unreadable dataset card"),
     ("learn", "dataset.json", touch_up_created, "card_sha256 differs"),
+    ("learn", "dataset.json", nan_in_card, "NaN is not a JSON number"),
 ]
-IDS = ["parquet_truncated", "mcap_flipped", "card_truncated", "card_edited"]
+IDS = ["parquet_truncated", "mcap_flipped", "card_truncated", "card_edited", "card_nan"]
 
 
 def quarantine_notes(lake: Path) -> list[dict]:
