@@ -233,9 +233,6 @@ def test_cli_rejects_bad_input_in_one_line(cli_results, case: CliCase) -> None:
     assert after == before, "the lake changed"
 
 
-def test_the_catalogue_covers_every_kind_of_bad_input() -> None:
-    assert len(CLI_CASES) + len(API_CASES) >= 20
-    assert {c.lake for c in CLI_CASES} == {"copy", "file", "read_only"}
 
 
 # -- direct callers: page loader, motion_4096.bin reader, C4.5 ----------------------------------

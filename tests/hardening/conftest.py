@@ -32,6 +32,9 @@ def reference(tmp_path_factory: pytest.TempPathFactory, training_run) -> Referen
     case = training_run("reference", lake, root / "run", count_calls=list(ALL_POINTS))
     result = run_forked([[case]], root / "runner")["reference"]
     assert result["returncode"] == 0, result["stderr"]
+    # Every kill point must be reached, or a crash test would silently drop it.
+    missed = [point for point in ALL_POINTS if not result["calls"].get(point)]
+    assert not missed, f"kill points never called by a training run: {missed}"
     contents = lake_contents(lake)
     assert sorted(key.split("/")[0] for key in contents) == ["generate", "learn", "slice"]
     return Reference(lake, contents, result["calls"])

@@ -45,11 +45,12 @@ def test_sweep_experiments_are_multiruns(experiment: str, key: str, values: str)
 
 def test_ray_launcher_composes_and_instantiates() -> None:
     cfg = compose_hydra("+experiment=slope", "hydra/launcher=ray",
-                        "hydra.launcher.ray.init.address=auto")
-    assert cfg.hydra.launcher.ray.init.address == "auto"
-    assert cfg.hydra.launcher.ray.remote.num_cpus == 1
+                        "hydra.launcher.ray.init.address=auto",
+                        "hydra.launcher.ray.remote.num_cpus=2")
     launcher = instantiate(cfg.hydra.launcher)
     assert isinstance(launcher, Launcher) and type(launcher).__name__ == "RayLauncher"
+    # The plugin carries the keys through to what it hands Ray.
+    assert launcher.ray_cfg.init.address == "auto" and launcher.ray_cfg.remote.num_cpus == 2
 
 
 def test_slurm_launcher_composes() -> None:
