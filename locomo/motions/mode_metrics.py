@@ -135,10 +135,6 @@ def standing_upright(columns: Columns, fall: FallConfig, standing_com_z_m: float
     return up & (_col(columns, "com_z_m") >= fall.end_height_fraction * standing_com_z_m)
 
 
-def ended_standing(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> bool:
-    return bool(standing_upright(columns, fall, standing_com_z_m)[-1])
-
-
 def time_to_stand_s(columns: Columns, fall: FallConfig, standing_com_z_m: float) -> float | None:
     """Seconds from the end of the cycles (the run's start if it has none) to the first tick
     of the standing stretch that lasts to the end; None if the run does not end standing."""
@@ -169,6 +165,7 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
     down = flipped(columns, run.posture, fall)
     any_flip = bool(np.any(down & in_mode))
     exploded = blown_up(columns)
+    stand_s = time_to_stand_s(columns, fall, standing_com_z_m)
     summary: dict[str, Any] = {
         "cycles": int(len(per_cycle)),
         "displacement_m_per_cycle": _mean(per_cycle),
@@ -182,8 +179,8 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
         "blown_up": exploded,
         "fell": any_flip or exploded or lost_s > fall.lost_posture_s,
         "down_on_way_back": bool(np.any(down & ~in_mode)),
-        "ended_standing": ended_standing(columns, fall, standing_com_z_m),
-        "time_to_stand_s": time_to_stand_s(columns, fall, standing_com_z_m),
+        "ended_standing": stand_s is not None,
+        "time_to_stand_s": stand_s,
         "final_trunk_up_z": float(_col(columns, "trunk_up_z")[-1]),
         "final_trunk_front_z": float(_col(columns, "trunk_front_z")[-1]),
         "final_com_height_fraction": float(_col(columns, "com_z_m")[-1]) / standing_com_z_m,

@@ -254,10 +254,10 @@ def tune(tuning: TuningConfig, workers: int, log=print) -> tuple[PageLibrary, di
     result = cem_maximise(lambda x: many([x])[0], x0, low, high, tuning.search, many, log)
     best = apply(tuning.tune, b.library, result.best_x)
     refs = run_refs(tuning)
-    summary = evaluate(tuning, result.best_x, refs[0])
+    per_run = {ref: evaluate(tuning, result.best_x, ref) for ref in refs}  # one rollout each
+    summary = per_run[refs[0]]
     if len(refs) > 1:
-        summary["ended_standing_per_run"] = {
-            ref: evaluate(tuning, result.best_x, ref)["ended_standing"] for ref in refs}
+        summary["ended_standing_per_run"] = {ref: s["ended_standing"] for ref, s in per_run.items()}
     summary["score"] = result.best_score
     summary["params"] = {p.name: float(v) for p, v in zip(params, result.best_x, strict=True)}
     summary["history"] = result.history
