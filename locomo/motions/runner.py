@@ -20,7 +20,7 @@ import pybullet as p
 from locomo.motions.cpg import CpgWalker, CpgWalkParams
 from locomo.motions.locomotion import PageRunConfig, WalkRunConfig, with_cycles
 from locomo.motions.pages import MotionManager, PageLibrary
-from locomo.motions.zmp import support_margin_m
+from locomo.motions.zmp import feet_to_world_xy, support_margin_m
 from locomo.robots.kinematics import matrix_to_quaternion
 
 
@@ -77,18 +77,16 @@ def _foot_soles(world: RunWorld) -> dict[int, np.ndarray]:
                  for i in range(p.getNumJoints(world.body, physicsClientId=world.client_id))}
         soles = {}
         for foot in world.robot.feet:
-            (cx, cy, cz), (sx, sy, sz) = foot.sole_xyz_m, foot.sole_size_m
-            soles[links[foot.link]] = np.array([[cx + dx * sx / 2, cy + dy * sy / 2, cz - sz / 2]
-                                                for dx in (-1, 1) for dy in (-1, 1)])
+            soles[links[foot.link]] = np.array(foot.sole_corners_m())
         _SOLES[key] = soles
     return _SOLES[key]
 
 
 def zmp_world_xy(values: Any) -> tuple[float, float]:
     """Eq. 5's ZMP (given in the feet frame) in world coordinates."""
-    c, s = math.cos(values.feet_yaw_rad), math.sin(values.feet_yaw_rad)
-    return (values.feet_x_m + c * values.zmp_x_m - s * values.zmp_y_m,
-            values.feet_y_m + s * values.zmp_x_m + c * values.zmp_y_m)
+    x, y = feet_to_world_xy(values.zmp_x_m, values.zmp_y_m, values.feet_x_m, values.feet_y_m,
+                            values.feet_yaw_rad)
+    return float(x), float(y)
 
 
 @dataclass

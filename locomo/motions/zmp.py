@@ -21,6 +21,15 @@ from numpy.typing import ArrayLike, NDArray
 GRAVITY_MPS2 = 9.81
 
 
+def feet_to_world_xy(x: ArrayLike, y: ArrayLike, feet_x_m: ArrayLike, feet_y_m: ArrayLike,
+                     feet_yaw_rad: ArrayLike) -> tuple[NDArray, NDArray]:
+    """A point (x, y) given in the feet frame (e.g. Eq. 5's ZMP) in world coordinates;
+    scalars or arrays of ticks alike."""
+    c, s = np.cos(feet_yaw_rad), np.sin(feet_yaw_rad)
+    return (np.asarray(feet_x_m) + c * np.asarray(x) - s * np.asarray(y),
+            np.asarray(feet_y_m) + s * np.asarray(x) + c * np.asarray(y))
+
+
 def zmp_from_com(
     com_m: ArrayLike, com_acc_mps2: ArrayLike, gravity_mps2: float = GRAVITY_MPS2
 ) -> NDArray[np.float64]:

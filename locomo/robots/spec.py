@@ -109,6 +109,12 @@ class FootSpec:
     sole_size_m: list[float]
     sole_xyz_m: list[float]
 
+    def sole_corners_m(self) -> list[tuple[float, float, float]]:
+        """The sole's four bottom corners in the foot link's frame."""
+        (cx, cy, cz), (sx, sy, sz) = self.sole_xyz_m, self.sole_size_m
+        return [(cx + dx * sx / 2, cy + dy * sy / 2, cz - sz / 2)
+                for dx in (-1, 1) for dy in (-1, 1)]
+
 
 @dataclass
 class HandSpec:

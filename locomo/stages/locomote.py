@@ -222,4 +222,4 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         out.add_mcap_episode(f"{r.kind}_{r.name}", r.mcap)
 
 
-STAGE = Stage(name="locomote", schema_version=3, inputs=(), reads=reads, build=build)
+STAGE = Stage(name="locomote", schema_version=4, inputs=(), reads=reads, build=build)

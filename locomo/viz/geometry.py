@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from locomo.motions.zmp import feet_to_world_xy
 from locomo.robots.kinematics import Kinematics, matrix_to_quaternion
 from locomo.robots.spec import RobotSpec
 from locomo.sim.stability import convex_hull
@@ -63,10 +64,7 @@ def _local_contact_points(robot: RobotSpec) -> dict[str, tuple[str, np.ndarray, 
     """Part -> (link, contact points in the link frame, sphere radius or 0)."""
     parts: dict[str, tuple[str, np.ndarray, float]] = {}
     for foot in robot.feet:
-        (cx, cy, cz), (sx, sy, sz) = foot.sole_xyz_m, foot.sole_size_m
-        corners = np.array([[cx + dx * sx / 2, cy + dy * sy / 2, cz - sz / 2]
-                            for dx in (-1, 1) for dy in (-1, 1)])
-        parts[foot.part] = (foot.link, corners, 0.0)
+        parts[foot.part] = (foot.link, np.array(foot.sole_corners_m()), 0.0)
     for hand in robot.hands:
         parts[hand.part] = (hand.link, np.array([hand.xyz_m], float), hand.radius_m)
     return parts
@@ -132,8 +130,7 @@ def zmp_world(episode: Episode) -> np.ndarray | None:
     if any(k not in episode.values for k in keys):
         return None
     zx, zy, fx, fy, fz, yaw = (episode.values[k] for k in keys)
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.stack([fx + c * zx - s * zy, fy + s * zx + c * zy, fz], axis=1)
+    return np.stack([*feet_to_world_xy(zx, zy, fx, fy, yaw), fz], axis=1)
 
 
 def com_world(episode: Episode, frames: np.ndarray) -> np.ndarray:
