@@ -7,7 +7,7 @@ checked by `validate`, so a bad value fails before any stage runs, with one line
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -206,6 +206,20 @@ def validate(cfg: DictConfig) -> None:
     import_stage_checks()
     for check in CROSS_CHECKS:
         check(cfg)
+
+
+CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
+
+
+def compose_config(overrides: Sequence[str] = (), hydra_config: bool = False) -> DictConfig:
+    """The primary config with these overrides, composed as `python -m locomo` would (for
+    scripts and tests); `hydra_config` keeps the `hydra` node (launcher, sweeper, ...)."""
+    from hydra import compose, initialize_config_dir
+
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        return compose(config_name="config", overrides=list(overrides),
+                       return_hydra_config=hydra_config)
 
 
 def register_schemas() -> None:

@@ -23,10 +23,9 @@ from typing import Any
 
 import numpy as np
 import yaml
-from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-from locomo.config import register_schemas
+from locomo.config import compose_config
 from locomo.motions.locomotion import LocomotionConfig, page_library, with_cycles
 from locomo.motions.mode_metrics import mode_summary
 from locomo.motions.pages import MotionManager, PageLibrary
@@ -35,8 +34,6 @@ from locomo.parallel import parallel_map
 from locomo.sim.world import World
 from locomo.tuning.cem import CemConfig, cem_maximise
 from locomo.tuning.params import PageTuningConfig, apply, current_values, page_yaml
-
-CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
 
 
 @dataclass
@@ -89,9 +86,7 @@ def load_tuning(path: str | Path) -> TuningConfig:
 
 @functools.cache
 def composed(overrides: tuple[str, ...]) -> Any:
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        return compose("config", overrides=list(overrides))
+    return compose_config(overrides)
 
 
 @dataclass

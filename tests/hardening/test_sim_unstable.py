@@ -10,9 +10,8 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 import pytest
-from hydra import compose, initialize_config_dir
 
-from locomo.config import register_schemas, validate
+from locomo.config import compose_config, validate
 from locomo.episodes import SIM_UNSTABLE, run_standup
 from locomo.lake import Lake
 from locomo.motions.standup import StandupLibraryConfig
@@ -23,7 +22,6 @@ from locomo.sim import World, load_env_config
 from locomo.sim.stability import MAX_ANGULAR_SPEED_RAD_S, MAX_COM_SPEED_MPS, instability
 from locomo.stages.generate import library_tasks
 
-CONF = Path(__file__).resolve().parents[2] / "conf"
 # 1000 g: the solver cannot hold the robot on its chair and it is shot through the floor at
 # ~100 m/s within a few ticks (a physics config that blows up, not a fall).
 EXPLODING_GRAVITY_MPS2 = 1.0e4
@@ -98,11 +96,9 @@ def test_exploding_episode_fails_and_the_next_one_is_unaffected(hoap1) -> None:
 
 
 def test_generate_stage_records_sim_unstable_and_completes(tmp_path: Path) -> None:
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose(config_name="config", overrides=[
-            "+experiment=standup", "motion.n_motions=2", "workers=1", "pipeline=[generate]",
-            f"train_env.physics.gravity_mps2={EXPLODING_GRAVITY_MPS2}", f"lake.root={tmp_path}"])
+    cfg = compose_config([
+        "+experiment=standup", "motion.n_motions=2", "workers=1", "pipeline=[generate]",
+        f"train_env.physics.gravity_mps2={EXPLODING_GRAVITY_MPS2}", f"lake.root={tmp_path}"])
     validate(cfg)
     generated = run_pipeline(cfg, Lake(tmp_path)).single("generate").dataset
     motions = generated.table("motions")

@@ -9,15 +9,12 @@ from pathlib import Path
 import numpy as np
 import polars as pl
 import pytest
-from hydra import compose, initialize_config_dir
 from PIL import Image
 
-from locomo.config import register_schemas
+from locomo.config import compose_config
 from locomo.lake import DatasetWriter, Lake
 from locomo.report import write_report
 from locomo.report.paper2 import MODES, mode_target_met
-
-CONF = Path(__file__).resolve().parents[2] / "conf"
 
 
 def mode(d_bl: float, **extra: object) -> dict:
@@ -77,9 +74,7 @@ def fake_dataset(tmp_path: Path, joint_names: list[str]):
 @pytest.fixture(scope="module")
 def report(tmp_path_factory: pytest.TempPathFactory):
     tmp_path = tmp_path_factory.mktemp("paper2_report")
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("config", overrides=["+experiment=paper2"])
+    cfg = compose_config(["+experiment=paper2"])
     data = fake_dataset(tmp_path, [j.name for j in cfg.robot.joints])
     run_dir = tmp_path / "run"
     metrics = write_report(cfg, {"locomote": data}, {"locomote": {"dataset_id": data.id}},

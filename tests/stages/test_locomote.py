@@ -7,14 +7,12 @@ from pathlib import Path
 
 import polars as pl
 import pytest
-from hydra import compose, initialize_config_dir
 from mcap.reader import make_reader
 
-from locomo.config import register_schemas
+from locomo.config import compose_config
 from locomo.lake import Lake
 from locomo.pipeline import run_pipeline
 
-CONF = Path(__file__).resolve().parents[2] / "conf"
 SHORT = [
     "+experiment=paper2",
     "workers=2",
@@ -35,9 +33,7 @@ SHORT = [
 
 
 def short_config(tmp_path: Path, extra: list[str] = ()) -> object:
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        return compose("config", overrides=[*SHORT, f"lake.root={tmp_path / 'lake'}", *extra])
+    return compose_config([*SHORT, f"lake.root={tmp_path / 'lake'}", *extra])
 
 
 @pytest.fixture(scope="module")

@@ -8,16 +8,14 @@ import sys
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
 
-from locomo.config import register_schemas, validate
+from locomo.config import compose_config, validate
 from locomo.lake import Lake
 from locomo.pipeline import environment_name, run_pipeline
 from locomo.report import write_run_report
 from locomo.sim.world import World
 
 REPO = Path(__file__).resolve().parents[2]
-CONF = REPO / "conf"
 TINY = [
     "+experiment=standup",
     "motion.n_motions=24",
@@ -29,9 +27,7 @@ TINY = [
 
 
 def compose_cfg(overrides: list[str]):
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        return compose(config_name="config", overrides=overrides)
+    return compose_config(overrides)
 
 
 @pytest.fixture(scope="module")

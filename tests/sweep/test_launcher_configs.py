@@ -3,25 +3,18 @@ locomo sweeper, the swept values (and their command-line override), Ray and SLUR
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
-from hydra import compose, initialize_config_dir
 from hydra.core.utils import JobStatus
 from hydra.plugins.launcher import Launcher
 from hydra.types import RunMode
 from hydra.utils import instantiate
 from omegaconf import DictConfig
 
-from locomo.config import register_schemas
-
-CONF = Path(__file__).resolve().parents[2] / "conf"
+from locomo.config import compose_config
 
 
 def compose_hydra(*overrides: str) -> DictConfig:
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        return compose(config_name="config", overrides=list(overrides), return_hydra_config=True)
+    return compose_config(overrides, hydra_config=True)
 
 
 @pytest.mark.parametrize(("experiment", "key", "values"), [

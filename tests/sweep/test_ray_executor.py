@@ -6,22 +6,17 @@ from pathlib import Path
 
 import pytest
 import ray
-from hydra import compose, initialize_config_dir
 
-from locomo.config import register_schemas, validate
+from locomo.config import compose_config, validate
 from locomo.lake import Lake
 from locomo.parallel import EXECUTOR_ENV, parallel_map
 from locomo.pipeline import run_pipeline
 
-CONF = Path(__file__).resolve().parents[2] / "conf"
-
 
 def generate_files(lake_root: Path) -> dict:
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose(config_name="config", overrides=[
-            "+experiment=standup", "pipeline=[generate]", "motion.n_motions=4", "workers=2",
-            f"lake.root={lake_root}"])
+    cfg = compose_config([
+        "+experiment=standup", "pipeline=[generate]", "motion.n_motions=4", "workers=2",
+        f"lake.root={lake_root}"])
     validate(cfg)
     dataset = run_pipeline(cfg, Lake(cfg.lake.root)).single("generate").dataset
     return {k: v for k, v in dataset.card["files"].items() if k != "timing.json"}

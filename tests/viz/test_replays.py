@@ -13,7 +13,7 @@ import numpy as np
 import polars as pl
 import pytest
 from rerun.chunk import RrdReader
-from small_runs import PAPER1_TINY, PAPER2_SHORT, REPO, lake_root, small_run
+from small_runs import PAPER1_TINY, PAPER2_SHORT, lake_root, small_run
 
 from locomo.lake import Lake
 from locomo.robots.kinematics import quaternion_to_matrix
@@ -195,15 +195,11 @@ def test_paper1_run_writes_the_evaluate_replay(tmp_path_factory) -> None:
 
 
 def test_viz_stages_must_be_stages() -> None:
-    from hydra import compose, initialize_config_dir
-
-    from locomo.config import ConfigError, register_schemas
+    from locomo.config import ConfigError, compose_config
     from locomo.viz.runs import check_viz
 
-    register_schemas()
-    with initialize_config_dir(config_dir=str(REPO / "conf"), version_base="1.3"):
-        good = compose("config", overrides=["+experiment=paper2"])
-        bad = compose("config", overrides=["+experiment=paper2", "viz.stages=[locomote,fly]"])
+    good = compose_config(["+experiment=paper2"])
+    bad = compose_config(["+experiment=paper2", "viz.stages=[locomote,fly]"])
     assert good.viz.rerun is True and list(good.viz.stages) == ["evaluate", "locomote"]
     check_viz(good)
     with pytest.raises(ConfigError, match="viz.stages: unknown stage 'fly'"):
