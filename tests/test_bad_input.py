@@ -94,6 +94,22 @@ CLI_CASES = [
                 "Key 'colour' not in 'ChairConfig' (full_key: env.chair.colour); allowed keys: "
                 "depth_mm, friction, front_edge_ahead_of_hip_mm, present, width_mm"),
     # Numbers out of range (locomo.config.validate).
+    locomo_case("chair_too_high", (*STANDUP, "env.chair_height_mm=500"),
+                "env.chair_height_mm=500.0 is out of range; allowed: 40..300 mm"),
+    locomo_case("chair_too_low", (*STANDUP, "env.chair_height_mm=10"),
+                "env.chair_height_mm=10.0 is out of range; allowed: 40..300 mm"),
+    locomo_case("slope_too_steep", (*STANDUP, "env.slope_deg=45"),
+                "env.slope_deg=45.0 is out of range; allowed: -30..30 deg"),
+    locomo_case("friction_zero", (*STANDUP, "env.friction=0"),
+                "env.friction=0.0 is out of range; allowed: > 0"),
+    locomo_case("seed_negative", (*STANDUP, "seed=-3"),
+                "seed=-3 is out of range; allowed: >= 0"),
+    locomo_case("unknown_stage", (*STANDUP, "pipeline=[generate,fly]"),
+                "pipeline: unknown stage 'fly'"),
+    # With an experiment the pipeline would run: the check must still come first.
+    locomo_case("paper1_environment_out_of_range",
+                ("+experiment=paper1", "workers=1", "environments.chair_140.chair_height_mm=400"),
+                "environments.chair_140.chair_height_mm=400 is out of range; allowed: 40..300 mm"),
     locomo_case("friction_nan", (*STANDUP, "env.friction=nan"),
                 "env.friction=nan is out of range; allowed: > 0"),
     locomo_case("workers_negative", (*STANDUP, "workers=-2"),

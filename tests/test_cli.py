@@ -1,5 +1,6 @@
-"""`python -m locomo` as a user runs it: bad config values end the job before any stage runs,
-with a non-zero status, an error naming the key, and no traceback; --help and --cfg work.
+"""`python -m locomo` as a user runs it: values at the ends of the checked ranges run, --help
+lists the groups and experiments, --cfg job prints the composed config (bad values:
+tests/test_bad_input.py).
 
 Every command runs once, all concurrently, in a module fixture (each is a 2-3 s Python start-up
 plus Hydra composition); the tests then check the recorded results.
@@ -21,48 +22,7 @@ REPO = Path(__file__).resolve().parents[1]
 TIMEOUT_S = 120
 
 
-@dataclass(frozen=True)
-class Case:
-    id: str
-    overrides: tuple[str, ...]
-    # Text the error must contain: on the last stderr line for locomo's own checks (`locomo:
-    # error: ...`), anywhere in stderr for Hydra's composition errors (several lines).
-    message: str
-    locomo_check: bool
-
-
-# Values of the right type but out of range: caught by locomo.config.validate.
-RANGE_CASES = [
-    Case("chair_too_high", ("env.chair_height_mm=500",),
-         "env.chair_height_mm=500.0 is out of range; allowed: 40..300 mm", True),
-    Case("chair_too_low", ("env.chair_height_mm=10",),
-         "env.chair_height_mm=10.0 is out of range; allowed: 40..300 mm", True),
-    Case("slope_too_steep", ("env.slope_deg=45",),
-         "env.slope_deg=45.0 is out of range; allowed: -30..30 deg", True),
-    Case("friction_zero", ("env.friction=0",), "env.friction=0.0 is out of range; allowed: > 0",
-         True),
-    Case("friction_negative", ("env.friction=-1",),
-         "env.friction=-1.0 is out of range; allowed: > 0", True),
-    Case("workers_zero", ("workers=0",), "workers=0 is out of range; allowed: >= 1", True),
-    Case("seed_negative", ("seed=-3",), "seed=-3 is out of range; allowed: >= 0", True),
-    Case("slice_after_motion_end", ("learner.slices.times_ms=[400,5000]",),
-         "learner.slices.times_ms: 5000 is outside the motion; allowed: 1..2000 ms", True),
-    Case("unknown_stage", ("pipeline=[generate,fly]",), "pipeline: unknown stage 'fly'", True),
-    # With an experiment the pipeline would run: the check must still come first.
-    Case("paper1_environment_out_of_range",
-         ("+experiment=paper1", "environments.chair_140.chair_height_mm=400"),
-         "environments.chair_140.chair_height_mm=400 is out of range; allowed: 40..300 mm", True),
-]
-# Wrong types, unknown keys and options: rejected by Hydra while it composes the config.
-COMPOSITION_CASES = [
-    Case("chair_not_a_number", ("env.chair_height_mm=abc",), "full_key: env.chair_height_mm",
-         False),
-    Case("unknown_env_key", ("env.not_a_key=1",), "Key 'not_a_key' not in 'EnvConfig'", False),
-    Case("unknown_robot", ("robot=nao",), "Could not find 'robot/nao'", False),
-    Case("unknown_experiment", ("+experiment=nope",), "Could not find 'experiment/nope'", False),
-]
-BAD_CASES = RANGE_CASES + COMPOSITION_CASES
-# Accepted by the same checks (boundary values), so a failure above is the value's doing.
+# Accepted at the ends of the checked ranges (tests/test_bad_input.py has the side beyond).
 BOUNDARY_OVERRIDES = ("env.chair_height_mm=300", "env.slope_deg=-30", "workers=1")
 
 
@@ -89,7 +49,6 @@ def run_locomo(args: tuple[str, ...], workdir: Path) -> Result:
 
 
 COMMANDS: dict[str, tuple[str, ...]] = {
-    **{case.id: case.overrides for case in BAD_CASES},
     "boundary_values": BOUNDARY_OVERRIDES,
     "help": ("--help",),
     "cfg_job": ("+experiment=paper1", "--cfg", "job"),
@@ -106,31 +65,11 @@ def results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Result]:
         return {name: future.result() for name, future in futures.items()}
 
 
-def last_line(text: str) -> str:
-    lines = [line for line in text.splitlines() if line.strip()]
-    return lines[-1] if lines else ""
-
-
 def config_groups(help_text: str) -> dict[str, list[str]]:
     """`group: a, b` lines of the help's "== Configuration groups ==" section."""
     section = help_text.split("== Configuration groups ==", 1)[1].split("== Config ==", 1)[0]
     return {group: options.split(", ") for group, _, options in
             (line.partition(": ") for line in section.splitlines()) if options}
-
-
-@pytest.mark.parametrize("case", BAD_CASES, ids=[c.id for c in BAD_CASES])
-def test_bad_value_fails_cleanly(results: dict[str, Result], case: Case) -> None:
-    result = results[case.id]
-    assert result.returncode != 0, f"{case.overrides} was accepted"
-    assert "Traceback" not in result.stderr, result.stderr
-    if case.locomo_check:
-        assert result.returncode == 2
-        error = last_line(result.stderr)
-        assert error.startswith("locomo: error: "), result.stderr
-        assert case.message in error, result.stderr
-    else:
-        assert case.message in result.stderr, result.stderr
-    assert list(result.lake.iterdir()) == [], "a stage ran before the config was checked"
 
 
 def test_boundary_values_run(results: dict[str, Result]) -> None:
