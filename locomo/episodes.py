@@ -8,6 +8,7 @@ independent of the order they run in and of the number of workers.
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,7 +17,8 @@ import polars as pl
 
 from locomo.motions.playback import Recording, play
 from locomo.motions.standup import Outcome, StandupSuccessConfig, classify
-from locomo.robots.postures import q_from_deg
+from locomo.robots import postures as named
+from locomo.robots.kinematics import Kinematics
 from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
@@ -101,9 +103,14 @@ def seated_posture(robot: RobotSpec, env: EnvConfig, seed: int) -> np.ndarray:
     return world.joint_positions()
 
 
-def standing_posture(robot: RobotSpec) -> np.ndarray:
-    """Joint angles of the robot's named standing posture (the stand-up target)."""
-    return q_from_deg(robot, postures_for(robot.name).standing_deg)
+def standing_posture(robot: RobotSpec, env: EnvConfig) -> np.ndarray:
+    """Joint angles of standing upright on this floor (the stand-up target): the robot's named
+    standing posture with the ankles turned by the slope, so the soles lie flat and the trunk is
+    vertical. Keeping the flat-floor angles on a slope would leave the body pitched by the slope
+    (on +10 deg the COM ends 36 mm behind the ankle and the robot topples backward); paper 1
+    Fig. 10 shows the body's gradient on both slopes ending as on the flat."""
+    slope = math.radians(env.slope_deg)
+    return named.standing(Kinematics(robot), postures_for(robot.name), slope).q
 
 
 Keyframes = tuple[tuple[float, tuple[float, ...]], ...]

@@ -108,6 +108,13 @@ def fall_reason(values: dict[str, np.ndarray], test: StandupSuccessConfig) -> st
     return "fell_forward" if pitch[int(np.argmax(fallen))] > 0 else "fell_backward"
 
 
+def slipped(values: dict[str, np.ndarray], test: StandupSuccessConfig,
+            start_xy_m: tuple[float, float]) -> bool:
+    """Whether the feet moved more than the test allows from where they were at the start."""
+    slip = np.hypot(values["feet_x_m"] - start_xy_m[0], values["feet_y_m"] - start_xy_m[1])
+    return bool(slip.max() > test.max_foot_slip_mm / 1000)
+
+
 def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
              standing_trunk_z_m: float) -> Outcome:
     """Label a stand-up episode from its per-tick stability values (the settle time included)."""
@@ -116,9 +123,7 @@ def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
     fall = fall_reason(values, test)
     if fall is not None:
         return Outcome(False, fall)
-    slip = np.hypot(values["feet_x_m"] - values["feet_x_m"][0],
-                    values["feet_y_m"] - values["feet_y_m"][0]).max()
-    if slip > test.max_foot_slip_mm / 1000:
+    if slipped(values, test, (values["feet_x_m"][0], values["feet_y_m"][0])):
         return Outcome(False, "slipped")
     end = {k: v[-1] for k, v in values.items()}
     if end["pelvis_on_chair"] or end["trunk_z_m"] < test.hip_height_fraction * standing_trunk_z_m:

@@ -17,17 +17,26 @@ class DfsConfig:
     # space the guideposts were learned on), besides the joint-angle steps.
     library_moves: bool = True
     # At most this many distinct children that meet the subgoal are kept per node.
-    max_children: int = 4
-    # Local descent steps that move a missing candidate's COM towards the guidepost box.
+    max_children: int = 6
+    # Local descent steps that move a missing candidate's COM towards the guidepost box (for
+    # misses up to out_of_reach_m, below).
     refine_steps: int = 3
     # Simulated children tried per node before it is given up (or its guidepost skipped).
-    tries_per_node: int = 12
+    tries_per_node: int = 16
     # Simulated segments (expanded nodes) allowed per search; the unguided baseline gets the same.
     node_budget: int = 400
     # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted.
     check: str = "simulate"
-    # Mistracking recovery: a guidepost that no child can meet is skipped (and recorded).
+    # Mistracking recovery: a guidepost that no child can meet is skipped (and recorded)...
     skip_unmet: bool = True
+    # ... once this many nodes have failed it (backtracking before that), and before the search
+    # when every library motion is expected to miss it here by more than out_of_reach_m (the
+    # largest miss refinement tries to close).
+    skip_after: int = 3
+    out_of_reach_m: float = 0.005
+    # A node farther from the standing COM than every successful training motion was at that
+    # time, by more than this, is pruned: it cannot stand up in the time left.
+    envelope_margin_m: float = 0.03
     # Guidepost subsets searched per environment for the ablation table ("all" = every one).
     ablation: list[str] = field(
         default_factory=lambda: [

@@ -2,19 +2,23 @@
 
 The search builds a stand-up motion as keyframes, one search level per `step_ms`: a node holds
 its time, its keyframe posture, the simulator state reached there, the stability values, its
-subgoal (the next guidepost) and its parent. Children are keyframes one step later: joint-angle
-changes of k * step_deg (|k| <= reach) of the leg pitch joints, ordered nearest-to-subgoal first
-by a kinematic prediction of their COM. A child is simulated; one whose stability values break
-the guidepost due at its time is refined towards the guidepost box by local descent, then pruned
-if it still misses, and the search backtracks. The last level is the standing target itself;
-a complete path is accepted only if the whole motion passes the stand-up success test.
+subgoal (the next guidepost) and its parent. Children are keyframes one step later: the training
+library's keyframes (retargeted to this environment, ordered by how close the COM each motion is
+expected to reach passes the guideposts still ahead) and joint-angle changes of k * step_deg
+(|k| <= reach) of the leg pitch joints (ordered by a planted-feet kinematic prediction of their
+COM, once the pelvis has left the seat). A child is simulated; one that falls, slips, or strays
+farther from the standing COM than any successful training motion did is pruned; one whose
+stability values break the guidepost due at its time is refined towards the box by local descent,
+then pruned if it still misses, and the search backtracks. The last level is the standing target
+itself; a complete path is accepted only if the whole motion passes the stand-up success test.
 
-Mistracking recovery: when no child of a node can meet a guidepost, the guidepost is skipped
-for the rest of the search and the search goes on towards the next one, as paper 1's search
-"recovers the mistracking of guideposts".
+Mistracking recovery: a guidepost every library motion is expected to miss here is skipped before
+the search; one that skip_after nodes have failed (or the start, which has no alternative) is
+skipped for the rest of the search, and the search goes on towards the next one, as paper 1's
+search "recovers the mistracking of guideposts".
 
-The unguided baseline is the same search with no guideposts: children ordered by joint-space
-distance to the standing posture, same success test, limits and budget.
+The unguided baseline is the same search with no guideposts: children ordered by the distance of
+their COM to the standing COM (GP_F), same moves, pruning, success test, limits and budget.
 """
 
 from __future__ import annotations
@@ -47,17 +51,30 @@ class SegmentSimulator(Protocol):
 class LibraryMoves:
     """The training motions as candidate keyframes: at each of `times_ms`, every motion's leg
     angles (`legs`: (n_motions, n_times, 3) hip/knee/ankle pitch, rad) and the COM_x/COM_z it is
-    expected to reach then (`com`: (n_motions, n_times, 2), m)."""
+    expected to reach then (`com`: (n_motions, n_times, 2), m); `episodes` are the motions'
+    indices in the training library, `success` their labels."""
 
     times_ms: tuple[int, ...]
     legs: np.ndarray
     com: np.ndarray
+    episodes: tuple[int, ...]
+    success: np.ndarray
 
     def legs_at(self, t_ms: int) -> np.ndarray:
         return self.legs[:, self.times_ms.index(t_ms)]
 
     def com_at(self, t_ms: int) -> np.ndarray:
         return self.com[:, self.times_ms.index(t_ms)]
+
+    def envelope(self, target_com: np.ndarray) -> dict[int, float]:
+        """At each time, the farthest a successful motion's expected COM is from target_com."""
+        gone = np.linalg.norm(self.com[self.success] - target_com, axis=-1)
+        return {t: float(gone[:, k].max()) for k, t in enumerate(self.times_ms)}
+
+    def top_speed(self) -> np.ndarray:
+        """The fastest each leg joint moves in any motion between two of the times (rad/s)."""
+        dt_s = np.diff(self.times_ms) / 1000
+        return np.max(np.abs(np.diff(self.legs, axis=1)) / dt_s[None, :, None], axis=(0, 1))
 
 
 @dataclass
@@ -118,9 +135,12 @@ class _Run:
     attrs: dict[str, str]
     hints: LibraryMoves | None
     target_com: np.ndarray
+    top_speed: np.ndarray  # (3,) rad/s: the fastest the move set moves each leg joint
+    envelope: dict[int, float]  # t_ms -> farthest a successful motion's COM was from GP_F
     seated_trunk_z_m: float = 0.0
     nodes: int = 0
     skipped: list[str] = field(default_factory=list)
+    misses: dict[str, int] = field(default_factory=dict)  # nodes that failed each guidepost
 
     def charge(self) -> None:
         if self.nodes >= self.settings.node_budget:
@@ -141,11 +161,19 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     """
     started = time.perf_counter()
     levels = list(range(settings.step_ms, duration_ms + 1, settings.step_ms))
+    grid_speed = settings.reach * math.radians(settings.step_deg) / (settings.step_ms / 1000)
+    top_speed = np.full(3, grid_speed)
+    target_com = np.asarray(target_com, dtype=float)
+    envelope = {}
+    if hints is not None:
+        top_speed = np.maximum(top_speed, hints.top_speed())
+        envelope = hints.envelope(target_com)
     run = _Run(sim, settings, leg_joints, lower, upper, target_q, levels,
-               {g.t_ms: g for g in guideposts}, attribute_columns, hints,
-               np.asarray(target_com, dtype=float))
+               {g.t_ms: g for g in guideposts}, attribute_columns, hints, target_com,
+               top_speed, envelope)
     state, values, q_measured = sim.root()
     run.seated_trunk_z_m = values["trunk_z_m"]
+    run.skipped.extend(_out_of_reach(run))
     root = Node(0, start_q.copy(), state, values, q_measured)
     found, exhausted = None, False
     try:
@@ -179,11 +207,25 @@ def _expand(run: _Run, node: Node) -> Node | None:
     found = _try_children(run, node, t_next, guidepost)
     if found is not None or guidepost is None or not run.settings.skip_unmet:
         return found
-    # Mistracking recovery: the guidepost is out of reach here; go on without it. The skip
-    # holds for the rest of the search (other branches reach the same level with the same
-    # guidepost and would pay the same failing tries again).
+    # Mistracking recovery: backtrack (another branch may still meet the guidepost) until
+    # skip_after nodes have failed it, or at once where there is no other branch (the start);
+    # then go on without it. The skip holds for the rest of the search: other branches
+    # reaching this level would pay the same failing tries again.
+    run.misses[guidepost.name] = run.misses.get(guidepost.name, 0) + 1
+    if node.parent is not None and run.misses[guidepost.name] < run.settings.skip_after:
+        return None
     run.skipped.append(guidepost.name)
     return _try_children(run, node, t_next, None)
+
+
+def _out_of_reach(run: _Run) -> list[str]:
+    """Guideposts every library motion is expected to miss here by more than
+    out_of_reach_m (more than refinement closes): skipped before the search tries them, as a
+    lower seat puts the early COM_z boxes out of reach."""
+    if run.hints is None or not run.settings.skip_unmet:
+        return []
+    return [g.name for t, g in run.guideposts.items() if t in run.hints.times_ms
+            and _gaps(run, g, run.hints.com_at(t)).min() > run.settings.out_of_reach_m]
 
 
 def _due(run: _Run, t_ms: int) -> Guidepost | None:
@@ -194,10 +236,9 @@ def _due(run: _Run, t_ms: int) -> Guidepost | None:
 
 
 def _try_children(run: _Run, node: Node, t_next: int, guidepost: Guidepost | None) -> Node | None:
-    steps_left = (run.level_ms[-1] - t_next) // run.settings.step_ms + 1
     subgoal = guidepost or _next_guidepost(run, t_next)
     kept, tries = 0, 0
-    for q in _candidates(run, node, t_next, steps_left, subgoal):
+    for q in _candidates(run, node, t_next, subgoal):
         if kept >= run.settings.max_children or tries >= run.settings.tries_per_node:
             break
         tries += 1
@@ -218,25 +259,31 @@ def _next_guidepost(run: _Run, t_ms: int) -> Guidepost | None:
     return run.guideposts[min(later)] if later else None
 
 
-def _candidates(run: _Run, node: Node, t_next: int, steps_left: int,
-                subgoal: Guidepost | None):
+def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
     """Keyframe postures one step on, reachable from here, best first: the training library's
-    postures at t_next (by the COM they reached in training), then joint-angle steps from here
-    (by the kinematic prediction of their COM, a less trusted guess)."""
+    postures at t_next (by the COM each motion is expected to reach), then joint-angle steps
+    from here (by the kinematic prediction of their COM, a less trusted guess; last of all
+    while the seat still carries the pelvis)."""
     step = math.radians(run.settings.step_deg)
     reach = run.settings.reach
     offsets = np.array(list(itertools.product(range(-reach, reach + 1), repeat=3))) * step
     grid = np.clip(node.q[run.joints[:, 0]] + offsets, run.lower, run.upper)
     predicted = _predicted(run, node, _full(run, node, grid))
     grid_scores = _gaps(run, subgoal, predicted) + GRID_PENALTY_M + _unsupported(run, predicted)
+    library = run.hints is not None and t_next in run.hints.times_ms
+    if library and not _lifted(run, node):
+        # The planted-feet guess ignores the seat: while it carries the pelvis, extending a
+        # joint tips the trunk back or lifts the feet instead of raising the COM.
+        grid_scores = grid_scores + UNSUPPORTED_PENALTY
     legs, scores = [grid], [grid_scores]
-    if run.hints is not None and t_next in run.hints.times_ms:
+    if library:
         legs.append(np.clip(run.hints.legs_at(t_next), run.lower, run.upper))
         scores.append(_lookahead(run, t_next) + _detour(run, node))
     legs_next, score = np.concatenate(legs), np.concatenate(scores)
     target = run.target_q[run.joints[:, 0]]
-    # Standing must stay reachable: each joint moves at most reach * step per remaining level.
-    reachable = np.all(np.abs(target - legs_next) <= reach * step * (steps_left - 1) + 1e-9, axis=1)
+    # Standing must stay reachable at the move set's top joint speeds (grid steps or library).
+    left_s = (run.level_ms[-1] - t_next) / 1000
+    reachable = np.all(np.abs(target - legs_next) <= run.top_speed * left_s + 1e-9, axis=1)
     legs_next, score = legs_next[reachable], score[reachable]
     score = score + 1e-3 * np.linalg.norm(legs_next - target, axis=1)  # ties: nearer standing
     full = _full(run, node, legs_next)
@@ -283,6 +330,10 @@ def _detour(run: _Run, node: Node) -> np.ndarray:
     return DETOUR_M_PER_RAD * np.linalg.norm(run.hints.legs_at(node.t_ms) - here, axis=1)
 
 
+def _lifted(run: _Run, node: Node) -> bool:
+    return node.values["trunk_z_m"] > run.seated_trunk_z_m + LIFT_OFF_M
+
+
 def _unsupported(run: _Run, predicted: np.ndarray) -> np.ndarray:
     """The planted-feet prediction holds only while the COM stays over the soles once the
     pelvis has left the seat; a candidate predicted to lift off with the COM outside falls."""
@@ -309,20 +360,32 @@ def _simulate_child(run: _Run, node: Node, q: np.ndarray, t_next: int,
     for attempt in range(run.settings.refine_steps + 1):
         run.charge()
         state, values, fell, q_measured = run.sim.segment(node.state, node.q, q, duration)
-        if fell:
+        if fell or _stranded(run, t_next, values):
             run.sim.release(state)
             return None
         attrs = _attrs(run, values)
         if guidepost is None or guidepost.satisfied(attrs):
             return Node(t_next, q, state, values, q_measured, node)
         run.sim.release(state)
-        # Refining pays only while it closes the gap: a box out of reach from here (a guidepost
-        # this environment cannot meet) must not eat the budget before it is skipped.
+        # Refining pays only near the box and while it closes the gap: a box out of reach from
+        # here (a guidepost this environment cannot meet) must not eat the budget before it is
+        # skipped.
         gap, previous = guidepost.distance(attrs), gap
-        if attempt == run.settings.refine_steps or gap > REFINE_PROGRESS * previous:
+        if attempt == run.settings.refine_steps or gap > REFINE_PROGRESS * previous \
+                or gap > run.settings.out_of_reach_m:
             return None
         q = _refine(run, q, attrs, guidepost)
     return None
+
+
+def _stranded(run: _Run, t_ms: int, values: dict[str, float]) -> bool:
+    """Farther from the standing COM than every successful training motion was at this time,
+    by more than envelope_margin_m: too far to stand up in the time left (e.g. sat back)."""
+    bound = run.envelope.get(t_ms)
+    if bound is None:
+        return False
+    com = np.array([values[run.attrs["COM_x"]], values[run.attrs["COM_z"]]])
+    return float(np.linalg.norm(com - run.target_com)) > bound + run.settings.envelope_margin_m
 
 
 def _attrs(run: _Run, values: dict[str, float]) -> dict[str, float]:

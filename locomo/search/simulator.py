@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from locomo.motions.playback import play
-from locomo.motions.standup import StandupSuccessConfig, classify, fall_reason
+from locomo.motions.standup import StandupSuccessConfig, classify, fall_reason, slipped
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.spec import RobotSpec
 from locomo.sim.world import World
@@ -52,21 +52,26 @@ class WorldSegments:
         self.standing_trunk_z_m = standing_trunk_z_m
         self.settle_s = settle_s
         self.predict_com = FootPlantedCom(robot, slope_deg)
+        self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
 
     def root(self) -> tuple[int, dict[str, float], np.ndarray]:
         values = self.world.reset("seated").as_dict()
         values["trunk_z_m"] = float(self.world.base_pose()[2, 3] - values["feet_z_m"])
+        self.feet_start_xy_m = (values["feet_x_m"], values["feet_y_m"])
         return self.world.save_state(), values, self.world.joint_positions()
 
     def segment(self, state: int, q_from: np.ndarray, q_to: np.ndarray,
                 duration_s: float) -> tuple[int, dict[str, float], bool, np.ndarray]:
+        """Play q_from -> q_to from a saved state; `lost` if the robot fell, its feet slipped
+        beyond the success test's limit (the whole motion would fail it), or the simulation
+        blew up (world.instability)."""
         self.world.restore_state(state)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
-        # A blown-up simulation (world.instability) ends the branch like a fall.
-        fell = fall_reason(recording.values, self.test) is not None \
+        lost = fall_reason(recording.values, self.test) is not None \
+            or slipped(recording.values, self.test, self.feet_start_xy_m) \
             or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
-        return self.world.save_state(), end, fell, recording.q[-1]
+        return self.world.save_state(), end, lost, recording.q[-1]
 
     def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool:
         self.world.reset("seated")

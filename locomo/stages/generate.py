@@ -54,7 +54,7 @@ def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfi
     """The middle postures (deg) and one task per training motion."""
     names = robot.joint_names
     seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
-    standing_q = with_held(standing_posture(robot), names, library.hold_deg)
+    standing_q = with_held(standing_posture(robot, env), names, library.hold_deg)
     trunk_z = standing_trunk_z(robot, env, seed)
     middles = middle_postures_deg(library)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
@@ -98,7 +98,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                 write_episode(episode, r.recording, robot.joint_names)
 
 
-STAGE = Stage(name="generate", schema_version=3, inputs=(), reads=reads, build=build)
+STAGE = Stage(name="generate", schema_version=4, inputs=(), reads=reads, build=build)
 
 
 def benchmark_episode(task: StandupTask) -> pl.DataFrame:

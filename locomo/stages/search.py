@@ -21,21 +21,23 @@ from locomo.config import CROSS_CHECKS, ConfigError
 from locomo.episodes import seated_posture, standing_posture, standing_trunk_z, world_for
 from locomo.lake import DatasetWriter
 from locomo.learn import Guidepost, guideposts_from_records
+from locomo.motions.interpolation import keyframe_trajectory
 from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with_held
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.config import DfsConfig
 from locomo.search.dfs import LibraryMoves, SearchResult, search
-from locomo.search.simulator import WorldSegments
+from locomo.search.simulator import FootPlantedCom, WorldSegments
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext, config_part
+from locomo.stages.generate import library_tasks
 from locomo.stages.slice import column_for
 
 UNGUIDED = "unguided"
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return config_part(cfg, "robot", "env", "motion", "search", "seed")
+    return config_part(cfg, "robot", "train_env", "env", "motion", "search", "seed")
 
 
 @dataclass(frozen=True)
@@ -89,7 +91,7 @@ def run_search(task: SearchTask) -> SearchResult:
     lower = np.radians([j.lower_deg for j in limits])
     upper = np.radians([j.upper_deg for j in limits])
     start = with_held(seated_posture(robot, env, task.seed), names, library.hold_deg)
-    target = with_held(standing_posture(robot), names, library.hold_deg)
+    target = with_held(standing_posture(robot, env), names, library.hold_deg)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -97,10 +99,10 @@ def run_search(task: SearchTask) -> SearchResult:
                   guideposts, attrs, target_com, task.hints)
 
 
-def library_hints(ticks: pl.DataFrame, times_ms: list[int]) -> LibraryMoves:
+def library_hints(ticks: pl.DataFrame, motions: pl.DataFrame, times_ms: list[int]) -> LibraryMoves:
     """The training motions as candidate keyframes: at each time, every motion's commanded leg
-    angles (rad) and the COM_x/COM_z it reached then in training. Motions ended early by an
-    unstable simulation lack ticks and are left out."""
+    angles (rad) and the COM_x/COM_z it reached then in training, and its label (`motions`).
+    Motions ended early by an unstable simulation lack ticks and are left out."""
     at = ticks.filter(pl.col("t_ms").is_in(times_ms))
     complete = at.group_by("episode").len().filter(
         pl.col("len") == len(times_ms))["episode"].to_list()
@@ -111,7 +113,36 @@ def library_hints(ticks: pl.DataFrame, times_ms: list[int]) -> LibraryMoves:
         return np.stack([at.filter(pl.col("t_ms") == t).select(columns).to_numpy()
                          for t in times_ms], axis=1)
 
-    return LibraryMoves(tuple(times_ms), stacked(legs), stacked(["com_x_m", "com_z_m"]))
+    episodes = tuple(sorted(complete))
+    success = motions.filter(pl.col("episode").is_in(episodes)).sort("episode")["success"]
+    return LibraryMoves(tuple(times_ms), stacked(legs), stacked(["com_x_m", "com_z_m"]),
+                        episodes, success.to_numpy())
+
+
+def played_in(moves: LibraryMoves, robot: RobotSpec, train_env: EnvConfig, env: EnvConfig,
+              library: StandupLibraryConfig, seed: int) -> LibraryMoves:
+    """The training motions retargeted to `env`: each motion's middle posture, reached from
+    this environment's seated posture and left for its standing posture (a lower seat starts
+    more flexed, a slope ends with the ankles turned). The COM each is expected to reach is
+    the training COM moved by the planted-feet kinematic difference between the posture here
+    and in training at that time: exact where both motions sit, a guess once they rise (a
+    lower seat holds the pelvis longer than the guess says)."""
+    times_s = np.array(moves.times_ms) / 1000
+
+    def postures(where: EnvConfig) -> np.ndarray:  # (n_motions, n_times, n_joints)
+        tasks = library_tasks(robot, where, library, seed)[1]
+        return np.stack([keyframe_trajectory(tasks[i].keyframes, times_s) for i in moves.episodes])
+
+    here, trained = postures(env), postures(train_env)
+    shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, trained)
+    left = [robot.joint_names.index(f"l_{j}") for j in LEG_JOINTS]
+    return LibraryMoves(moves.times_ms, here[..., left], moves.com + shift, moves.episodes,
+                        moves.success)
+
+
+def _planted_com(robot: RobotSpec, env: EnvConfig, q: np.ndarray) -> np.ndarray:
+    flat = q.reshape(-1, q.shape[-1])
+    return FootPlantedCom(robot, env.slope_deg)(flat)[:, :2].reshape(*q.shape[:-1], 2)
 
 
 def labels(dfs: DfsConfig) -> list[str]:
@@ -135,7 +166,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     library, dfs = OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search)
     records = tuple(ctx.inputs["learn"].json("guideposts"))
     levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
-    hints = _hints(ctx, levels, records, library.duration_ms) if dfs.library_moves else None
+    hints = _hints(ctx, levels, records, library) if dfs.library_moves else None
     runs = labels(dfs)
     target = ctx.inputs["learn"].json("target")
     tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints)
@@ -155,12 +186,15 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 
 
 def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
-           duration_ms: int) -> LibraryMoves:
-    """Library moves at every level time, every guidepost's time and the motion's end (the
-    times the search orders candidates by)."""
-    times = sorted({*levels, duration_ms, *(int(g["t_ms"]) for g in guideposts)})
-    ticks = ctx.inputs["generate"].lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
-    return library_hints(ticks, times)
+           library: StandupLibraryConfig) -> LibraryMoves:
+    """Library moves played in the searched environment (see played_in) at every level time,
+    every guidepost's time and the motion's end (the times the search orders candidates by)."""
+    times = sorted({*levels, library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
+    generated = ctx.inputs["generate"]
+    ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
+    trained = library_hints(ticks, generated.table("motions"), times)
+    robot, train_env, env = (OmegaConf.to_object(ctx.cfg[k]) for k in ("robot", "train_env", "env"))
+    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed)
 
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
@@ -183,5 +217,5 @@ def check_ablation(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_ablation)
 
-STAGE = Stage(name="search", schema_version=2, inputs=("generate", "learn"), reads=reads,
+STAGE = Stage(name="search", schema_version=3, inputs=("generate", "learn"), reads=reads,
               build=build, per_environment=True)

@@ -10,7 +10,7 @@ import pytest
 
 from locomo.learn import Condition, Guidepost
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import search
+from locomo.search.dfs import LibraryMoves, search
 
 LEGS = np.array([[0, 1], [2, 3], [4, 5]])  # hip, knee, ankle pitch of both legs
 START = np.radians([-70.0, -70.0, 90.0, 90.0, -20.0, -20.0])
@@ -137,3 +137,70 @@ def test_budget_exhaustion_is_reported_not_raised(budget):
     result = run(ToySim(), [box("GP_1", 400, ("COM_z", ">", 10.0))], node_budget=budget,
                  skip_unmet=False)
     assert result.budget_exhausted and result.nodes_expanded == budget
+
+
+def test_a_guidepost_missed_on_one_branch_is_met_on_another_before_it_is_skipped():
+    # GP_1 holds the knee at 60 deg. The first child leans the legs to +15 deg in all, from
+    # where no grid step reaches COM_x <= -0.027 at 800 ms (the best, -75 deg, gives -0.026);
+    # a later child, leaning -45 deg, can. No refinement: grid steps only.
+    guideposts = [box("GP_1", 400, ("COM_z", ">", 0.20)),
+                  box("GP_2", 800, ("COM_x", "<=", -0.027))]
+    result = run(ToySim(), guideposts, refine_steps=0)
+    assert result.success and result.tracked == ["GP_1", "GP_2"] and not result.skipped
+
+
+def test_the_start_skips_a_guidepost_at_once_having_no_other_branch():
+    sim = ToySim()
+    result = run(sim, [box("GP_1", 400, ("COM_z", ">", 10.0))], skip_after=3)
+    assert result.success and result.skipped == ["GP_1"]
+    tries = DfsConfig().tries_per_node
+    assert result.nodes_expanded <= tries + 6  # one node's failing tries, then one motion
+
+
+def straight_motion(times_ms: tuple[int, ...]) -> LibraryMoves:
+    """One library motion: the legs straight from START to TARGET, its COM the toy's."""
+    legs = np.stack([START[LEGS[:, 0]] * (1 - t / 2000) for t in times_ms])[None]
+    com = toy_com(np.repeat(legs[0], 2, axis=1)[:, [0, 3, 1, 4, 2, 5]])[None, :, :2]
+    return LibraryMoves(times_ms, legs, com, (0,), np.array([True]))
+
+
+def run_with_library(sim: ToySim, guideposts: list[Guidepost], **settings):
+    config = DfsConfig(**settings)
+    lower, upper = np.radians([-120.0, 0.0, -60.0]), np.radians([0.0, 130.0, 30.0])
+    return search(sim, config, START, TARGET, LEGS, lower, upper, 2000, guideposts, ATTRS,
+                  target_com=toy_com(TARGET)[0, :2],
+                  hints=straight_motion((400, 800, 1200, 1600, 2000)))
+
+
+def test_a_guidepost_every_library_motion_misses_is_skipped_before_any_try():
+    result = run_with_library(ToySim(), [box("GP_2", 800, ("COM_z", ">", 10.0))])
+    assert result.success and result.skipped == ["GP_2"]
+    assert result.nodes_expanded == 6  # four levels, the last segment and the success test
+
+
+class StrayingSim(ToySim):
+    """The first child simulated ends far behind the feet (the robot sat back)."""
+
+    def segment(self, state, q_from, q_to, duration_s):
+        state, values, lost, q = super().segment(state, q_from, q_to, duration_s)
+        if len(self.segments) == 1:
+            values = {**values, "com_x_m": values["com_x_m"] - 0.3}
+        return state, values, lost, q
+
+
+def test_a_node_farther_from_standing_than_every_successful_motion_is_pruned():
+    sim = StrayingSim()
+    result = run_with_library(sim, [])
+    assert result.success
+    strayed = sim.segments[0]
+    assert not any(np.array_equal(q, strayed) for _, q in result.keyframes)
+    assert result.nodes_expanded == 7  # the stray child, then the library motion
+
+
+def test_library_moves_are_tried_first_while_the_seat_carries_the_pelvis():
+    sim = ToySim()
+    result = run_with_library(sim, [])
+    motion = straight_motion((400, 800, 1200, 1600))
+    np.testing.assert_allclose(np.stack([q[LEGS[:, 0]] for q in sim.segments[:4]]),
+                               motion.legs[0], atol=1e-12)
+    assert result.success and result.nodes_expanded == 6

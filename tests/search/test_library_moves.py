@@ -22,9 +22,15 @@ def ticks(n_motions: int = 3) -> pl.DataFrame:
     }).sample(fraction=1.0, shuffle=True, seed=1)  # row order must not matter
 
 
-def test_moves_hold_each_motions_keyframes_and_com_at_each_time():
+def labels(n_motions: int = 3) -> pl.DataFrame:
+    return pl.DataFrame({"episode": np.arange(n_motions)[::-1],
+                         "success": [True, False, True][:n_motions][::-1]})
+
+
+def test_moves_hold_each_motions_keyframes_com_and_label_at_each_time():
     table = ticks()
-    moves = library_hints(table, TIMES_MS)
+    moves = library_hints(table, labels(), TIMES_MS)
+    assert moves.episodes == (0, 1, 2) and moves.success.tolist() == [True, False, True]
     assert moves.times_ms == tuple(TIMES_MS)
     assert moves.legs.shape == (3, 3, 3) and moves.com.shape == (3, 3, 2)
     row = table.filter((pl.col("episode") == 2) & (pl.col("t_ms") == 800)).row(0, named=True)
@@ -36,7 +42,8 @@ def test_moves_hold_each_motions_keyframes_and_com_at_each_time():
 
 def test_motions_without_every_tick_are_left_out():
     table = ticks().filter(~((pl.col("episode") == 1) & (pl.col("t_ms") > 400)))  # unstable
-    moves = library_hints(table, TIMES_MS)
-    assert moves.legs.shape[0] == 2
+    moves = library_hints(table, labels(), TIMES_MS)
+    assert moves.legs.shape[0] == 2 and moves.episodes == (0, 2)
+    assert moves.success.tolist() == [True, True]
     kept = ticks().filter(pl.col("episode") == 2, pl.col("t_ms") == 1200)["com_z_m"][0]
     assert moves.com_at(1200)[1, 1] == kept

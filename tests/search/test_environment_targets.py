@@ -1,0 +1,73 @@
+"""What the search aims for in an environment other than the training one: the standing posture
+upright on this floor, the library retargeted to this seat, and the slip limit checked as the
+motion goes (pybullet worlds of the real HOAP-1 model)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from locomo.config import compose_config
+from locomo.episodes import standing_posture, world_for
+from locomo.motions.playback import play
+from locomo.motions.standup import middle_postures_deg, slipped
+from locomo.search.dfs import LibraryMoves
+from locomo.stages.search import played_in
+
+
+@pytest.fixture(scope="module")
+def parts():
+    cfg = compose_config(["+experiment=standup", "motion.n_motions=3"])
+    return (OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.train_env),
+            OmegaConf.to_object(cfg.motion))
+
+
+def env_like(train_env, **changes):
+    env = type(train_env).from_dict({**train_env.to_dict(), **changes})
+    env.validate()
+    return env
+
+
+@pytest.mark.parametrize("slope_deg", [-10.0, 10.0])
+def test_the_standing_target_on_a_slope_is_upright(parts, slope_deg):
+    robot, train_env, _ = parts
+    sloped = env_like(train_env, slope_deg=slope_deg)
+    flat_q, sloped_q = standing_posture(robot, train_env), standing_posture(robot, sloped)
+    ankles = [robot.joint_names.index(f"{side}_ankle_pitch") for side in ("l", "r")]
+    np.testing.assert_allclose(sloped_q[ankles] - flat_q[ankles], -math.radians(slope_deg))
+    others = np.setdiff1d(np.arange(len(flat_q)), ankles)
+    np.testing.assert_array_equal(sloped_q[others], flat_q[others])
+    world = world_for(robot, sloped, 0)
+    world.reset("standing")
+    held = play(world, [(0.0, sloped_q)], 1.0)
+    assert abs(math.degrees(held.values["body_pitch_rad"][-1])) < 2.0
+
+
+def test_library_motions_are_retargeted_to_the_searched_seat(parts):
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = LibraryMoves(times_ms, np.zeros((3, 3, 3)), np.zeros((3, 3, 2)), (0, 1, 2),
+                         np.array([True, False, True]))
+    same = played_in(moves, robot, train_env, train_env, library, 0)
+    np.testing.assert_allclose(same.com, 0.0, atol=1e-12)  # nothing to retarget
+    lower = played_in(moves, robot, train_env, env_like(train_env, chair_height_mm=100.0),
+                      library, 0)
+    np.testing.assert_allclose(lower.legs[:, 1], np.radians(middle_postures_deg(library)),
+                               atol=1e-9)  # through the same middle postures ...
+    np.testing.assert_allclose(lower.com[:, 1], 0.0, atol=2e-3)  # ... so the same COM there
+    assert np.all(lower.com[:, 0, 1] < -0.005)  # seated lower: expected lower at 400 ms
+    assert not np.allclose(lower.legs[:, 0], same.legs[:, 0])
+    assert lower.success.tolist() == [True, False, True] and lower.episodes == (0, 1, 2)
+
+
+def test_feet_that_moved_beyond_the_limit_have_slipped(parts):
+    test = parts[2].success
+    limit_m = test.max_foot_slip_mm / 1000
+    feet = {"feet_x_m": np.array([0.10, 0.10 + 0.6 * limit_m]),
+            "feet_y_m": np.array([0.0, 0.6 * limit_m])}
+    assert not slipped(feet, test, (0.10, 0.0))  # 0.85 of the limit
+    assert slipped(feet, test, (0.10 - 0.5 * limit_m, 0.0))  # measured from the start
+
