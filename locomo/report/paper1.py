@@ -63,9 +63,13 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
                                                                                    "evaluate")
     environments = {name: environment_metrics(name, searches[name], evaluations[name], learn)
                     for name in searches}
-    ablation = {name: {r["label"]: bool(r["success"]) for r in
-                       searches[name].table("searches").iter_rows(named=True)
-                       if r["label"] not in ("all", "unguided")} for name in searches}
+    subsets = {name: [r for r in searches[name].table("searches").iter_rows(named=True)
+                      if r["label"] not in ("all", "unguided")] for name in searches}
+    ablation = {name: {r["label"]: bool(r["success"]) for r in rows}
+                for name, rows in subsets.items()}
+    # A subset search can also succeed with every guidepost of it skipped: say which it met.
+    ablation_tracked = {name: {r["label"]: r["tracked"] for r in rows if r["success"]}
+                        for name, rows in subsets.items()}
     metrics = {
         "training": training_metrics(datasets["generate"]),
         "guideposts": guideposts,
@@ -73,6 +77,7 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
         "guidepost_consistency": learning["guidepost_consistency"],
         "environments": environments,
         "ablation": ablation,
+        "ablation_tracked": ablation_tracked,
     }
     return metrics, document(metrics, learning, evaluations, run_dir)
 
@@ -90,7 +95,7 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
         "every guidepost at once."))
     doc.add(Heading("Environments"), environment_table(metrics["environments"]))
     doc.add(Heading("Ablation: which guidepost subsets find a stand-up"),
-            ablation_table(metrics["ablation"]))
+            ablation_table(metrics["ablation"], metrics["ablation_tracked"]))
     figures = run_dir / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     ticks = {name: ds.table("ticks") for name, ds in evaluations.items()
@@ -140,11 +145,21 @@ def environment_table(environments: dict[str, dict[str, Any]]) -> Table:
     return Table("Search and evaluation per environment (guideposts learned once)", columns, rows)
 
 
-def ablation_table(ablation: dict[str, dict[str, bool]]) -> Table:
+def ablation_table(ablation: dict[str, dict[str, bool]],
+                   tracked: dict[str, dict[str, str]]) -> Table:
+    """One cell per environment and subset: no, or yes with the guideposts the motion met."""
     labels = sorted({label for runs in ablation.values() for label in runs})
-    rows = [[name] + [runs.get(label) for label in labels] for name, runs in ablation.items()]
-    return Table("Stand-up found when tracking only these guideposts", ["environment", *labels],
-                 rows)
+
+    def cell(name: str, label: str) -> str | None:
+        if label not in ablation[name]:
+            return None
+        if not ablation[name][label]:
+            return "no"
+        return f"yes ({tracked[name][label] or 'none met'})"
+
+    rows = [[name] + [cell(name, label) for label in labels] for name in ablation]
+    return Table("Stand-up found when tracking only these guideposts (and the guideposts the "
+                 "found motion met; the others were skipped)", ["environment", *labels], rows)
 
 
 def com_figure(ticks: dict[str, pl.DataFrame], run_dir: Path) -> Path:
