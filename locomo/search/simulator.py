@@ -4,6 +4,8 @@ COM predictor (feet planted flat on the floor), and the stand-up success test fo
 from __future__ import annotations
 
 import math
+import weakref
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,8 +44,42 @@ class FootPlantedCom:
         return np.stack([x_g[..., 0], z_g[..., 0], z_g[..., 1]], axis=-1)
 
 
+@dataclass
+class _Memo:
+    """What one world has simulated for searches with one success test, by what determines it
+    (the physics is deterministic from a restored state)."""
+
+    root: tuple[int, dict[str, float], np.ndarray] | None = None
+    segments: dict[tuple, tuple[int, dict[str, float], bool, np.ndarray]] = \
+        field(default_factory=dict)
+    accepted: dict[bytes, bool] = field(default_factory=dict)
+    states: set[int] = field(default_factory=set)  # the saved states held above
+    hits: int = 0
+
+
+# Per world, then per (success test, settle time, standing height); one world at a time.
+_MEMOS: weakref.WeakKeyDictionary[World, dict[str, _Memo]] = weakref.WeakKeyDictionary()
+MEMO_SEGMENTS = 2500  # saved states remembered (about 190 kB each for HOAP-1 on a chair)
+
+
+def _memo_for(world: World, context: str) -> _Memo:
+    """The world's memo; those of other worlds are dropped (a process searches one
+    environment at a time, and their saved states hold memory)."""
+    for other in [w for w in _MEMOS if w is not world]:
+        for memo in _MEMOS.pop(other).values():
+            for state in memo.states:
+                other.discard_state(state)
+    return _MEMOS.setdefault(world, {}).setdefault(context, _Memo())
+
+
 class WorldSegments:
-    """SegmentSimulator over one World (see locomo.search.dfs)."""
+    """SegmentSimulator over one World (see locomo.search.dfs).
+
+    Segments, the start and whole-motion tests are remembered per world: the searches of one
+    environment (all guideposts, the ablation subsets, the unguided baseline) share most of
+    their trees, and a worker process runs several of them in the same world. A remembered
+    result is the one the simulation gives (restoring a state makes it deterministic), so
+    results and node counts do not depend on which searches ran before in the process."""
 
     def __init__(self, world: World, robot: RobotSpec, slope_deg: float,
                  test: StandupSuccessConfig, standing_trunk_z_m: float, settle_s: float):
@@ -53,31 +89,53 @@ class WorldSegments:
         self.settle_s = settle_s
         self.predict_com = FootPlantedCom(robot, slope_deg)
         self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
+        self.memo = _memo_for(world, repr((test, settle_s, standing_trunk_z_m)))
 
     def root(self) -> tuple[int, dict[str, float], np.ndarray]:
-        values = self.world.reset("seated").as_dict()
-        values["trunk_z_m"] = float(self.world.base_pose()[2, 3] - values["feet_z_m"])
+        if self.memo.root is None:
+            values = self.world.reset("seated").as_dict()
+            values["trunk_z_m"] = float(self.world.base_pose()[2, 3] - values["feet_z_m"])
+            self.memo.root = (self.world.save_state(), values, self.world.joint_positions())
+            self.memo.states.add(self.memo.root[0])
+        state, values, q = self.memo.root
         self.feet_start_xy_m = (values["feet_x_m"], values["feet_y_m"])
-        return self.world.save_state(), values, self.world.joint_positions()
+        return state, dict(values), q.copy()
 
     def segment(self, state: int, q_from: np.ndarray, q_to: np.ndarray,
                 duration_s: float) -> tuple[int, dict[str, float], bool, np.ndarray]:
         """Play q_from -> q_to from a saved state; `lost` if the robot fell, its feet slipped
         beyond the success test's limit (the whole motion would fail it), or the simulation
         blew up (world.instability)."""
+        key = (state, q_from.tobytes(), q_to.tobytes(), duration_s)
+        if key in self.memo.segments:
+            self.memo.hits += 1
+            end_state, end, lost, q = self.memo.segments[key]
+            return end_state, dict(end), lost, q.copy()
         self.world.restore_state(state)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
         lost = fall_reason(recording.values, self.test) is not None \
             or slipped(recording.values, self.test, self.feet_start_xy_m) \
             or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
-        return self.world.save_state(), end, lost, recording.q[-1]
+        result = (self.world.save_state(), end, lost, recording.q[-1])
+        if len(self.memo.segments) < MEMO_SEGMENTS:
+            self.memo.segments[key] = result
+            self.memo.states.add(result[0])
+        return result[0], dict(end), lost, result[3].copy()
 
     def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool:
-        self.world.reset("seated")
-        duration_s = keyframes[-1][0] + self.settle_s
-        recording = play(self.world, keyframes, duration_s)
-        return classify(recording.values, self.test, self.standing_trunk_z_m).success
+        key = np.array([np.r_[t, q] for t, q in keyframes]).tobytes()
+        if key not in self.memo.accepted:
+            self.world.reset("seated")
+            duration_s = keyframes[-1][0] + self.settle_s
+            recording = play(self.world, keyframes, duration_s)
+            self.memo.accepted[key] = classify(recording.values, self.test,
+                                               self.standing_trunk_z_m).success
+        else:
+            self.memo.hits += 1
+        return self.memo.accepted[key]
 
     def release(self, state: int) -> None:
-        self.world.discard_state(state)
+        """Free a state unless it is remembered."""
+        if state not in self.memo.states:
+            self.world.discard_state(state)
