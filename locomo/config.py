@@ -104,6 +104,16 @@ RANGE_RULES: list[RangeRule] = [
     RangeRule("learner.max_depth", 1, None),
     RangeRule("learner.ccp_alpha", 0, None),
     RangeRule("learner.guideposts.min_support", 1, None),
+    RangeRule("search.step_ms", 0, None, low_open=True, unit="ms"),
+    RangeRule("search.step_deg", 0, None, low_open=True, unit="deg"),
+    RangeRule("search.reach", 1, None),
+    RangeRule("search.max_children", 1, None),
+    RangeRule("search.refine_steps", 0, None),
+    RangeRule("search.tries_per_node", 1, None),
+    RangeRule("search.node_budget", 1, None),
+    RangeRule("search.skip_after", 1, None),
+    RangeRule("search.out_of_reach_m", 0, None, unit="m"),
+    RangeRule("search.envelope_margin_m", 0, None, unit="m"),
 ]
 
 # Extra checks that need more than one value (e.g. slice times against the motion's duration);

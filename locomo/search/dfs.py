@@ -67,7 +67,10 @@ class LibraryMoves:
         return self.com[:, self.times_ms.index(t_ms)]
 
     def envelope(self, target_com: np.ndarray) -> dict[int, float]:
-        """At each time, the farthest a successful motion's expected COM is from target_com."""
+        """At each time, the farthest a successful motion's expected COM is from target_com
+        (nothing bounds a library without successes)."""
+        if not self.success.any():
+            return {}
         gone = np.linalg.norm(self.com[self.success] - target_com, axis=-1)
         return {t: float(gone[:, k].max()) for k, t in enumerate(self.times_ms)}
 

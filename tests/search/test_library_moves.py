@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import polars as pl
+import pytest
 
+from locomo.search.dfs import LibraryMoves
 from locomo.stages.search import library_hints
 
 TIMES_MS = [400, 800, 1200]
@@ -47,3 +49,13 @@ def test_motions_without_every_tick_are_left_out():
     assert moves.success.tolist() == [True, True]
     kept = ticks().filter(pl.col("episode") == 2, pl.col("t_ms") == 1200)["com_z_m"][0]
     assert moves.com_at(1200)[1, 1] == kept
+
+
+def test_the_envelope_is_the_farthest_success_from_the_target_at_each_time():
+    com = np.array([[[0.0, 0.2], [0.0, 0.23]], [[-0.1, 0.1], [0.0, 0.0]]])  # 2 motions, 2 times
+    moves = LibraryMoves((400, 800), np.zeros((2, 2, 3)), com, (0, 1), np.array([True, False]))
+    target = np.array([0.0, 0.24])
+    assert moves.envelope(target) == pytest.approx({400: 0.04, 800: 0.01})
+    failures_only = LibraryMoves((400, 800), np.zeros((2, 2, 3)), com, (0, 1),
+                                 np.array([False, False]))
+    assert failures_only.envelope(target) == {}
