@@ -207,18 +207,26 @@ def _expand(run: _Run, node: Node) -> Node | None:
     if t_next == run.level_ms[-1]:
         return _finish(run, node, t_next)
     guidepost = _due(run, t_next)
-    found = _try_children(run, node, t_next, guidepost)
-    if found is not None or guidepost is None or not run.settings.skip_unmet:
-        return found
-    # Mistracking recovery: backtrack (another branch may still meet the guidepost) until
-    # skip_after nodes have failed it, or at once where there is no other branch (the start);
-    # then go on without it. The skip holds for the rest of the search: other branches
-    # reaching this level would pay the same failing tries again.
+    found, met = _try_children(run, node, t_next, guidepost)
+    if found is not None or guidepost is None or met:
+        return found  # children that met the guidepost failed deeper: not a miss of it
+    if not _skip_now(run, node, guidepost):
+        return None
+    return _try_children(run, node, t_next, None)[0]
+
+
+def _skip_now(run: _Run, node: Node, guidepost: Guidepost) -> bool:
+    """Mistracking recovery, after no child of `node` met `guidepost`: backtrack (another
+    branch may still meet it) until skip_after nodes have failed it, or skip it at once where
+    there is no other branch (the start). The skip holds for the rest of the search: other
+    branches reaching this level would pay the same failing tries again."""
+    if not run.settings.skip_unmet:
+        return False
     run.misses[guidepost.name] = run.misses.get(guidepost.name, 0) + 1
     if node.parent is not None and run.misses[guidepost.name] < run.settings.skip_after:
-        return None
+        return False
     run.skipped.append(guidepost.name)
-    return _try_children(run, node, t_next, None)
+    return True
 
 
 def _out_of_reach(run: _Run) -> list[str]:
@@ -238,7 +246,10 @@ def _due(run: _Run, t_ms: int) -> Guidepost | None:
     return guidepost
 
 
-def _try_children(run: _Run, node: Node, t_next: int, guidepost: Guidepost | None) -> Node | None:
+def _try_children(run: _Run, node: Node, t_next: int,
+                  guidepost: Guidepost | None) -> tuple[Node | None, int]:
+    """The first complete motion through a child of `node`, and how many children met the
+    guidepost (were kept and searched on)."""
     subgoal = guidepost or _next_guidepost(run, t_next)
     kept, tries = 0, 0
     for q in _candidates(run, node, t_next, subgoal):
@@ -252,9 +263,9 @@ def _try_children(run: _Run, node: Node, t_next: int, guidepost: Guidepost | Non
         child.subgoal = subgoal.name if subgoal else None
         found = _expand(run, child)
         if found is not None:
-            return found
+            return found, kept
         run.sim.release(child.state)
-    return None
+    return None, kept
 
 
 def _next_guidepost(run: _Run, t_ms: int) -> Guidepost | None:
@@ -274,7 +285,7 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
     predicted = _predicted(run, node, _full(run, node, grid))
     grid_scores = _gaps(run, subgoal, predicted) + GRID_PENALTY_M + _unsupported(run, predicted)
     library = run.hints is not None and t_next in run.hints.times_ms
-    if library and not _lifted(run, node):
+    if library and not _lifted(run, node.values["trunk_z_m"]):
         # The planted-feet guess ignores the seat: while it carries the pelvis, extending a
         # joint tips the trunk back or lifts the feet instead of raising the COM.
         grid_scores = grid_scores + UNSUPPORTED_PENALTY
@@ -333,15 +344,16 @@ def _detour(run: _Run, node: Node) -> np.ndarray:
     return DETOUR_M_PER_RAD * np.linalg.norm(run.hints.legs_at(node.t_ms) - here, axis=1)
 
 
-def _lifted(run: _Run, node: Node) -> bool:
-    return node.values["trunk_z_m"] > run.seated_trunk_z_m + LIFT_OFF_M
+def _lifted(run: _Run, trunk_z_m: float | np.ndarray) -> bool | np.ndarray:
+    """Whether the trunk is above its seated height: the pelvis has left the seat."""
+    return trunk_z_m > run.seated_trunk_z_m + LIFT_OFF_M
 
 
 def _unsupported(run: _Run, predicted: np.ndarray) -> np.ndarray:
     """The planted-feet prediction holds only while the COM stays over the soles once the
     pelvis has left the seat; a candidate predicted to lift off with the COM outside falls."""
     heel, toe = run.sim.predict_com.support_x
-    lifted = predicted[:, 2] > run.seated_trunk_z_m + LIFT_OFF_M
+    lifted = _lifted(run, predicted[:, 2])
     x = predicted[:, 0]
     outside = (x < heel + SUPPORT_MARGIN_M) | (x > toe - SUPPORT_MARGIN_M)
     return np.where(lifted & outside, UNSUPPORTED_PENALTY, 0.0)
@@ -439,11 +451,10 @@ def _finish(run: _Run, node: Node, t_end: int) -> Node | None:
         run.sim.release(state)
         return None
     end = Node(t_end, run.target_q.copy(), state, values, q_measured, node)
-    if guidepost is not None and not guidepost.satisfied(_attrs(run, values)):
-        if not run.settings.skip_unmet:
-            run.sim.release(state)
-            return None
-        run.skipped.append(guidepost.name)
+    if guidepost is not None and not guidepost.satisfied(_attrs(run, values)) \
+            and not _skip_now(run, node, guidepost):
+        run.sim.release(state)
+        return None
     run.charge()
     if run.sim.accept([(n.t_ms / 1000, n.q) for n in end.path()]):
         return end

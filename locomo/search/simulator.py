@@ -65,11 +65,21 @@ MEMO_SEGMENTS = 2500  # saved states remembered (about 190 kB each for HOAP-1 on
 def _memo_for(world: World, context: str) -> _Memo:
     """The world's memo; those of other worlds are dropped (a process searches one
     environment at a time, and their saved states hold memory)."""
-    for other in [w for w in _MEMOS if w is not world]:
-        for memo in _MEMOS.pop(other).values():
-            for state in memo.states:
-                other.discard_state(state)
+    forget(keep=world)
     return _MEMOS.setdefault(world, {}).setdefault(context, _Memo())
+
+
+def forget(keep: World | None = None) -> None:
+    """Drop every memo (but `keep`'s) and free its saved states. A dropped memo is emptied
+    too: pybullet reuses freed state ids, so a stale memo would answer for other states."""
+    for world in [w for w in _MEMOS if w is not keep]:
+        for memo in _MEMOS.pop(world).values():
+            for state in memo.states:
+                world.discard_state(state)
+            memo.root = None
+            memo.segments.clear()
+            memo.accepted.clear()
+            memo.states.clear()
 
 
 class WorldSegments:

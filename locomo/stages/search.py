@@ -27,7 +27,7 @@ from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.config import DfsConfig
 from locomo.search.dfs import LibraryMoves, SearchResult, search
-from locomo.search.simulator import FootPlantedCom, WorldSegments
+from locomo.search.simulator import FootPlantedCom, WorldSegments, forget
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext, config_part
 from locomo.stages.generate import library_tasks
@@ -173,6 +173,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
              for label in runs]
     results = dict(zip(runs, parallel_map(run_search, tasks, ctx.workers,
                                           desc=f"search {ctx.environment}"), strict=True))
+    forget()  # the segments remembered here (workers=1) are of no use to later stages
     out.write_table("searches", pl.DataFrame([_row(k, r) for k, r in results.items()]))
     out.write_json("timing", {k: round(r.search_s, 3) for k, r in results.items()})
     pick = chosen(results)
@@ -186,13 +187,15 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 
 
 def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
-           library: StandupLibraryConfig) -> LibraryMoves:
+           library: StandupLibraryConfig) -> LibraryMoves | None:
     """Library moves played in the searched environment (see played_in) at every level time,
     every guidepost's time and the motion's end (the times the search orders candidates by)."""
     times = sorted({*levels, library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
     generated = ctx.inputs["generate"]
     ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
     trained = library_hints(ticks, generated.table("motions"), times)
+    if not trained.episodes:  # level times off the control ticks: no motion has them all
+        return None
     robot, train_env, env = (OmegaConf.to_object(ctx.cfg[k]) for k in ("robot", "train_env", "env"))
     return played_in(trained, robot, train_env, env, library, ctx.cfg.seed)
 
@@ -217,5 +220,5 @@ def check_ablation(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_ablation)
 
-STAGE = Stage(name="search", schema_version=3, inputs=("generate", "learn"), reads=reads,
+STAGE = Stage(name="search", schema_version=4, inputs=("generate", "learn"), reads=reads,
               build=build, per_environment=True)

@@ -160,7 +160,7 @@ def test_the_start_skips_a_guidepost_at_once_having_no_other_branch():
 def straight_motion(times_ms: tuple[int, ...]) -> LibraryMoves:
     """One library motion: the legs straight from START to TARGET, its COM the toy's."""
     legs = np.stack([START[LEGS[:, 0]] * (1 - t / 2000) for t in times_ms])[None]
-    com = toy_com(np.repeat(legs[0], 2, axis=1)[:, [0, 3, 1, 4, 2, 5]])[None, :, :2]
+    com = toy_com(np.repeat(legs[0], 2, axis=1))[None, :, :2]  # both legs alike (LEGS)
     return LibraryMoves(times_ms, legs, com, (0,), np.array([True]))
 
 
@@ -198,9 +198,12 @@ def test_a_node_farther_from_standing_than_every_successful_motion_is_pruned():
 
 
 def test_library_moves_are_tried_first_while_the_seat_carries_the_pelvis():
+    # GP_1 wants COM_z > 0.219 at 400 ms. The library motion is expected to miss it by 19 mm;
+    # a 45 deg knee step (reach 3) is predicted to miss by 0.4 mm, which would rank it first
+    # (grid guesses pay 10 mm) were the robot not still seated.
     sim = ToySim()
-    result = run_with_library(sim, [])
-    motion = straight_motion((400, 800, 1200, 1600))
-    np.testing.assert_allclose(np.stack([q[LEGS[:, 0]] for q in sim.segments[:4]]),
-                               motion.legs[0], atol=1e-12)
-    assert result.success and result.nodes_expanded == 6
+    result = run_with_library(sim, [box("GP_1", 400, ("COM_z", ">", 0.219))], reach=3,
+                              out_of_reach_m=0.05)
+    library_400 = straight_motion((400,)).legs[0, 0]
+    np.testing.assert_allclose(sim.segments[0][LEGS[:, 0]], library_400, atol=1e-12)
+    assert result.success

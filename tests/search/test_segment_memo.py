@@ -27,28 +27,41 @@ def memo_hits() -> int:
     return sum(m.hits for per_test in simulator._MEMOS.values() for m in per_test.values())
 
 
-def outcome(result) -> tuple:
-    return (result.success, result.nodes_expanded, result.budget_exhausted,
-            [(t, q.tobytes()) for t, q in result.keyframes])
+def recorded(monkeypatch) -> list:
+    """Every segment's start, end posture and what it gave, as the search saw it."""
+    seen = []
+    segment = simulator.WorldSegments.segment
+
+    def record(self, state, q_from, q_to, duration_s):
+        out = segment(self, state, q_from, q_to, duration_s)
+        seen.append((q_from.tobytes(), q_to.tobytes(), sorted(out[1].items()), out[2],
+                     out[3].tobytes()))
+        return out
+
+    monkeypatch.setattr(simulator.WorldSegments, "segment", record)
+    return seen
 
 
-def test_a_repeated_search_is_remembered_and_finds_the_same_motion():
+def test_a_repeated_search_is_remembered_and_sees_what_the_simulation_gives(monkeypatch):
     task = unguided_task()
-    simulator._MEMOS.clear()
+    simulator.forget()
+    seen = recorded(monkeypatch)
     first = run_search(task)
-    assert first.nodes_expanded == 20
-    hits = memo_hits()
+    assert first.nodes_expanded == 20 and len(seen) >= 15
+    simulated, hits = list(seen), memo_hits()
+    seen.clear()
     again = run_search(task)
-    assert outcome(again) == outcome(first)
+    assert seen == simulated and again.nodes_expanded == first.nodes_expanded
     assert memo_hits() - hits == again.nodes_expanded  # every segment and test remembered
-    simulator._MEMOS.clear()  # the same world, nothing remembered
-    fresh = run_search(task)
-    assert outcome(fresh) == outcome(first)
+    simulator.forget()  # the same world, nothing remembered: simulated afresh, the same
+    seen.clear()
+    run_search(task)
+    assert seen == simulated
 
 
 def test_searching_another_environment_frees_the_first_ones_memo():
     task = unguided_task()
-    simulator._MEMOS.clear()
+    simulator.forget()
     run_search(task)
     (first_world,) = list(simulator._MEMOS)
     kept = set(first_world._saved)
@@ -56,3 +69,5 @@ def test_searching_another_environment_frees_the_first_ones_memo():
     run_search(dataclasses.replace(task, env=higher))
     assert first_world not in simulator._MEMOS and len(simulator._MEMOS) == 1
     assert len(set(first_world._saved) & kept) < len(kept) - 15  # its states were discarded
+    simulator.forget()
+    assert not simulator._MEMOS
