@@ -50,7 +50,7 @@ class SearchTask:
     seed: int
     guideposts: tuple[dict, ...]  # records
     target: dict  # GP_F record: the COM of the standing target
-    hints: LibraryMoves | None = None  # see library_hints
+    hints: LibraryMoves | None = None  # see played_in
 
 
 def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
@@ -99,45 +99,53 @@ def run_search(task: SearchTask) -> SearchResult:
                   guideposts, attrs, target_com, task.hints)
 
 
-def library_hints(ticks: pl.DataFrame, motions: pl.DataFrame, times_ms: list[int]) -> LibraryMoves:
-    """The training motions as candidate keyframes: at each time, every motion's commanded leg
-    angles (rad) and the COM_x/COM_z it reached then in training, and its label (`motions`).
+@dataclass(frozen=True)
+class TrainingOutcomes:
+    """What the training motions did: at each of `times_ms`, the COM_x/COM_z each reached
+    (`com`: (n_motions, n_times, 2), m), and its label; `episodes` are the motions' indices
+    in the training library."""
+
+    times_ms: tuple[int, ...]
+    episodes: tuple[int, ...]
+    com: np.ndarray
+    success: np.ndarray
+
+
+def training_outcomes(ticks: pl.DataFrame, motions: pl.DataFrame,
+                      times_ms: list[int]) -> TrainingOutcomes:
+    """The COM each training motion reached at each time (`ticks`) and its label (`motions`).
     Motions ended early by an unstable simulation lack ticks and are left out."""
     at = ticks.filter(pl.col("t_ms").is_in(times_ms))
     complete = at.group_by("episode").len().filter(
         pl.col("len") == len(times_ms))["episode"].to_list()
     at = at.filter(pl.col("episode").is_in(complete)).sort("episode")
-    legs = [f"q_cmd_l_{j}_rad" for j in LEG_JOINTS]
-
-    def stacked(columns: list[str]) -> np.ndarray:
-        return np.stack([at.filter(pl.col("t_ms") == t).select(columns).to_numpy()
-                         for t in times_ms], axis=1)
-
+    com = np.stack([at.filter(pl.col("t_ms") == t).select(["com_x_m", "com_z_m"]).to_numpy()
+                    for t in times_ms], axis=1) if complete else np.zeros((0, len(times_ms), 2))
     episodes = tuple(sorted(complete))
     success = motions.filter(pl.col("episode").is_in(episodes)).sort("episode")["success"]
-    return LibraryMoves(tuple(times_ms), stacked(legs), stacked(["com_x_m", "com_z_m"]),
-                        episodes, success.to_numpy())
+    return TrainingOutcomes(tuple(times_ms), episodes, com, success.to_numpy())
 
 
-def played_in(moves: LibraryMoves, robot: RobotSpec, train_env: EnvConfig, env: EnvConfig,
-              library: StandupLibraryConfig, seed: int) -> LibraryMoves:
-    """The training motions retargeted to `env`: each motion's middle posture, reached from
-    this environment's seated posture and left for its standing posture (a lower seat starts
-    more flexed, a slope ends with the ankles turned). The COM each is expected to reach is
-    the training COM moved by the planted-feet kinematic difference between the posture here
-    and in training at that time: exact where both motions sit, a guess once they rise (a
-    lower seat holds the pelvis longer than the guess says)."""
-    times_s = np.array(moves.times_ms) / 1000
+def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
+              env: EnvConfig, library: StandupLibraryConfig, seed: int) -> LibraryMoves:
+    """The training motions as the search's moves in `env`, retargeted: each motion's middle
+    posture, reached from this environment's seated posture and left for its standing posture
+    (a lower seat starts more flexed, a slope ends with the ankles turned). The COM each is
+    expected to reach is the training COM moved by the planted-feet kinematic difference
+    between the posture here and in training at that time: exact where both motions sit, a
+    guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
+    times_s = np.array(trained.times_ms) / 1000
 
     def postures(where: EnvConfig) -> np.ndarray:  # (n_motions, n_times, n_joints)
         tasks = library_tasks(robot, where, library, seed)[1]
-        return np.stack([keyframe_trajectory(tasks[i].keyframes, times_s) for i in moves.episodes])
+        return np.stack([keyframe_trajectory(tasks[i].keyframes, times_s)
+                         for i in trained.episodes])
 
-    here, trained = postures(env), postures(train_env)
-    shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, trained)
+    here, as_trained = postures(env), postures(train_env)
+    shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
     left = [robot.joint_names.index(f"l_{j}") for j in LEG_JOINTS]
-    return LibraryMoves(moves.times_ms, here[..., left], moves.com + shift, moves.episodes,
-                        moves.success)
+    return LibraryMoves(trained.times_ms, here[..., left], trained.com + shift,
+                        trained.episodes, trained.success)
 
 
 def _planted_com(robot: RobotSpec, env: EnvConfig, q: np.ndarray) -> np.ndarray:
@@ -193,7 +201,7 @@ def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
     times = sorted({*levels, library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
     generated = ctx.inputs["generate"]
     ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
-    trained = library_hints(ticks, generated.table("motions"), times)
+    trained = training_outcomes(ticks, generated.table("motions"), times)
     if not trained.episodes:  # level times off the control ticks: no motion has them all
         return None
     robot, train_env, env = (OmegaConf.to_object(ctx.cfg[k]) for k in ("robot", "train_env", "env"))

@@ -14,8 +14,7 @@ from locomo.config import compose_config
 from locomo.episodes import standing_posture, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import middle_postures_deg, slipped
-from locomo.search.dfs import LibraryMoves
-from locomo.stages.search import played_in
+from locomo.stages.search import TrainingOutcomes, played_in
 
 
 @pytest.fixture(scope="module")
@@ -49,8 +48,8 @@ def test_the_standing_target_on_a_slope_is_upright(parts, slope_deg):
 def test_library_motions_are_retargeted_to_the_searched_seat(parts):
     robot, train_env, library = parts
     times_ms = (400, library.middle_at_ms, library.duration_ms)
-    moves = LibraryMoves(times_ms, np.zeros((3, 3, 3)), np.zeros((3, 3, 2)), (0, 1, 2),
-                         np.array([True, False, True]))
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
     same = played_in(moves, robot, train_env, train_env, library, 0)
     np.testing.assert_allclose(same.com, 0.0, atol=1e-12)  # nothing to retarget
     lower = played_in(moves, robot, train_env, env_like(train_env, chair_height_mm=100.0),

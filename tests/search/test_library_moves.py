@@ -1,4 +1,5 @@
-"""The training library as the search's move set: keyframes and the COM each motion reached."""
+"""The training library as the search's move set: the COM each motion reached and its label,
+and the envelope of the successful ones."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import polars as pl
 import pytest
 
 from locomo.search.dfs import LibraryMoves
-from locomo.stages.search import library_hints
+from locomo.stages.search import training_outcomes
 
 TIMES_MS = [400, 800, 1200]
 
@@ -19,7 +20,6 @@ def ticks(n_motions: int = 3) -> pl.DataFrame:
     t_ms = np.tile([*TIMES_MS, 1204], n_motions)  # a tick between the wanted times too
     return pl.DataFrame({
         "episode": episode, "t_ms": t_ms,
-        **{f"q_cmd_l_{j}_rad": rng.uniform(-2, 2, n) for j in ("hip_pitch", "knee", "ankle_pitch")},
         "com_x_m": rng.uniform(-0.05, 0.02, n), "com_z_m": rng.uniform(0.16, 0.24, n),
     }).sample(fraction=1.0, shuffle=True, seed=1)  # row order must not matter
 
@@ -29,26 +29,26 @@ def labels(n_motions: int = 3) -> pl.DataFrame:
                          "success": [True, False, True][:n_motions][::-1]})
 
 
-def test_moves_hold_each_motions_keyframes_com_and_label_at_each_time():
+def test_outcomes_hold_each_motions_com_and_label_at_each_time():
     table = ticks()
-    moves = library_hints(table, labels(), TIMES_MS)
-    assert moves.episodes == (0, 1, 2) and moves.success.tolist() == [True, False, True]
-    assert moves.times_ms == tuple(TIMES_MS)
-    assert moves.legs.shape == (3, 3, 3) and moves.com.shape == (3, 3, 2)
+    outcomes = training_outcomes(table, labels(), TIMES_MS)
+    assert outcomes.times_ms == tuple(TIMES_MS) and outcomes.com.shape == (3, 3, 2)
+    assert outcomes.episodes == (0, 1, 2) and outcomes.success.tolist() == [True, False, True]
     row = table.filter((pl.col("episode") == 2) & (pl.col("t_ms") == 800)).row(0, named=True)
-    np.testing.assert_array_equal(moves.legs_at(800)[2], [row["q_cmd_l_hip_pitch_rad"],
-                                                          row["q_cmd_l_knee_rad"],
-                                                          row["q_cmd_l_ankle_pitch_rad"]])
-    np.testing.assert_array_equal(moves.com_at(800)[2], [row["com_x_m"], row["com_z_m"]])
+    np.testing.assert_array_equal(outcomes.com[2, 1], [row["com_x_m"], row["com_z_m"]])
 
 
 def test_motions_without_every_tick_are_left_out():
     table = ticks().filter(~((pl.col("episode") == 1) & (pl.col("t_ms") > 400)))  # unstable
-    moves = library_hints(table, labels(), TIMES_MS)
-    assert moves.legs.shape[0] == 2 and moves.episodes == (0, 2)
-    assert moves.success.tolist() == [True, True]
+    outcomes = training_outcomes(table, labels(), TIMES_MS)
+    assert outcomes.episodes == (0, 2) and outcomes.success.tolist() == [True, True]
     kept = ticks().filter(pl.col("episode") == 2, pl.col("t_ms") == 1200)["com_z_m"][0]
-    assert moves.com_at(1200)[1, 1] == kept
+    assert outcomes.com[1, 2, 1] == kept
+
+
+def test_times_no_motion_has_give_no_outcomes():
+    outcomes = training_outcomes(ticks(), labels(), [400, 802])
+    assert outcomes.episodes == () and outcomes.com.shape == (0, 2, 2)
 
 
 def test_the_envelope_is_the_farthest_success_from_the_target_at_each_time():
