@@ -49,22 +49,26 @@ def plain(cfg: DictConfig) -> tuple[RobotSpec, EnvConfig, StandupLibraryConfig]:
     )
 
 
-def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
-                  seed: int) -> tuple[np.ndarray, list[StandupTask]]:
-    """The middle postures (deg) and one task per training motion."""
+def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
+                      seed: int) -> tuple[np.ndarray, list[list[tuple[float, np.ndarray]]]]:
+    """The middle postures (deg) and each training motion's keyframes in this environment:
+    from its seated posture through the middle posture to its standing posture."""
     names = robot.joint_names
     seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
     standing_q = with_held(standing_posture(robot, env), names, library.hold_deg)
-    trunk_z = standing_trunk_z(robot, env, seed)
     middles = middle_postures_deg(library)
+    return middles, [training_keyframes(seated_q, with_legs(seated_q, names, legs), standing_q,
+                                        library) for legs in middles]
+
+
+def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
+                  seed: int) -> tuple[np.ndarray, list[StandupTask]]:
+    """The middle postures (deg) and one task per training motion."""
+    middles, motions = library_keyframes(robot, env, library, seed)
+    trunk_z = standing_trunk_z(robot, env, seed)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
-    tasks = []
-    for legs in middles:
-        keyframes = training_keyframes(seated_q, with_legs(seated_q, names, legs), standing_q,
-                                       library)
-        tasks.append(StandupTask(robot, env, seed, freeze(keyframes), duration_s,
-                                 library.success, trunk_z))
-    return middles, tasks
+    return middles, [StandupTask(robot, env, seed, freeze(keyframes), duration_s,
+                                 library.success, trunk_z) for keyframes in motions]
 
 
 def standing_target(robot: RobotSpec, env: EnvConfig, seed: int,

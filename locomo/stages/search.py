@@ -30,7 +30,7 @@ from locomo.search.dfs import LibraryMoves, SearchResult, search
 from locomo.search.simulator import FootPlantedCom, WorldSegments, forget
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext, config_part
-from locomo.stages.generate import library_tasks
+from locomo.stages.generate import library_keyframes
 from locomo.stages.slice import column_for
 
 UNGUIDED = "unguided"
@@ -137,9 +137,8 @@ def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
     times_s = np.array(trained.times_ms) / 1000
 
     def postures(where: EnvConfig) -> np.ndarray:  # (n_motions, n_times, n_joints)
-        tasks = library_tasks(robot, where, library, seed)[1]
-        return np.stack([keyframe_trajectory(tasks[i].keyframes, times_s)
-                         for i in trained.episodes])
+        motions = library_keyframes(robot, where, library, seed)[1]
+        return np.stack([keyframe_trajectory(motions[i], times_s) for i in trained.episodes])
 
     here, as_trained = postures(env), postures(train_env)
     shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
@@ -174,7 +173,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     library, dfs = OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search)
     records = tuple(ctx.inputs["learn"].json("guideposts"))
     levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
-    hints = _hints(ctx, levels, records, library) if dfs.library_moves else None
+    hints = _hints(ctx, robot, env, library, levels, records) if dfs.library_moves else None
     runs = labels(dfs)
     target = ctx.inputs["learn"].json("target")
     tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints)
@@ -194,8 +193,8 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     out.write_json("search", {"environment": ctx.environment, "run": pick, **_row(pick, best)})
 
 
-def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
-           library: StandupLibraryConfig) -> LibraryMoves | None:
+def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
+           levels: list[int], guideposts: tuple[dict, ...]) -> LibraryMoves | None:
     """Library moves played in the searched environment (see played_in) at every level time,
     every guidepost's time and the motion's end (the times the search orders candidates by)."""
     times = sorted({*levels, library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
@@ -204,7 +203,7 @@ def _hints(ctx: StageContext, levels: list[int], guideposts: tuple[dict, ...],
     trained = training_outcomes(ticks, generated.table("motions"), times)
     if not trained.episodes:  # level times off the control ticks: no motion has them all
         return None
-    robot, train_env, env = (OmegaConf.to_object(ctx.cfg[k]) for k in ("robot", "train_env", "env"))
+    train_env = OmegaConf.to_object(ctx.cfg.train_env)
     return played_in(trained, robot, train_env, env, library, ctx.cfg.seed)
 
 
