@@ -63,13 +63,13 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
                                                                                    "evaluate")
     environments = {name: environment_metrics(name, searches[name], evaluations[name], learn)
                     for name in searches}
-    subsets = {name: [r for r in searches[name].table("searches").iter_rows(named=True)
-                      if r["label"] not in ("all", "unguided")] for name in searches}
+    guided = {name: [r for r in searches[name].table("searches").iter_rows(named=True)
+                     if r["label"] != "unguided"] for name in searches}
     ablation = {name: {r["label"]: bool(r["success"]) for r in rows}
-                for name, rows in subsets.items()}
-    # A subset search can also succeed with every guidepost of it skipped: say which it met.
+                for name, rows in guided.items()}
+    # A search can also succeed with every guidepost of it skipped: say which it met.
     ablation_tracked = {name: {r["label"]: r["tracked"] for r in rows if r["success"]}
-                        for name, rows in subsets.items()}
+                        for name, rows in guided.items()}
     metrics = {
         "training": training_metrics(datasets["generate"]),
         "guideposts": guideposts,

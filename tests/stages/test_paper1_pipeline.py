@@ -72,10 +72,12 @@ def test_metrics_layout(first_run):
         assert key in env
     assert env["guidepost_dataset_id"] == metrics["guidepost_dataset_id"]
     assert env["nodes_expanded"] <= 40 and env["unguided_nodes_expanded"] <= 40
-    assert set(metrics["ablation"]["chair_120"]) == {"GP_1"}
+    assert set(metrics["ablation"]["chair_120"]) == {"all", "GP_1"}
     tracked = metrics["ablation_tracked"]["chair_120"]
     assert set(tracked) == {k for k, ok in metrics["ablation"]["chair_120"].items() if ok}
-    assert all(set(filter(None, met.split("+"))) <= set(k.split("+")) for k, met in tracked.items())
+    learned = set(names[:-1])
+    assert all(set(filter(None, met.split("+"))) <= (learned if k == "all" else set(k.split("+")))
+               for k, met in tracked.items())
     assert (run_dir / "report.md").read_text().count("Table 1") >= 1
     assert (run_dir / "report.html").exists() and (run_dir / "metrics.json").exists()
 
