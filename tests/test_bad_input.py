@@ -116,6 +116,8 @@ CLI_CASES = [
                 "workers=-2 is out of range; allowed: >= 1"),
     locomo_case("n_motions_zero", (*STANDUP, "motion.n_motions=0"),
                 "motion.n_motions=0 is out of range; allowed: 1..100000"),
+    locomo_case("search_check_unknown", (*STANDUP, "search.check=guess"),
+                "search.check='guess' is not allowed; allowed: simulate, kinematic"),
     locomo_case("search_budget_zero", (*STANDUP, "search.node_budget=0"),
                 "search.node_budget=0 is out of range; allowed: >= 1"),
     locomo_case("search_margin_negative", (*STANDUP, "search.envelope_margin_m=-0.01"),

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+CHECKS = ("simulate", "kinematic")  # search.check: how nodes are checked
+
 
 @dataclass
 class DfsConfig:
@@ -25,7 +27,8 @@ class DfsConfig:
     tries_per_node: int = 16
     # Simulated segments (expanded nodes) allowed per search; the unguided baseline gets the same.
     node_budget: int = 400
-    # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted.
+    # simulate: nodes hold pybullet state; kinematic: COM from forward kinematics, feet planted
+    # (locomo.search.simulator.KinematicSegments); either way whole motions pass the physics.
     check: str = "simulate"
     # Mistracking recovery: a guidepost that no child can meet is skipped (and recorded)...
     skip_unmet: bool = True

@@ -149,3 +149,40 @@ class WorldSegments:
         """Free a state unless it is remembered."""
         if state not in self.memo.states:
             self.world.discard_state(state)
+
+
+class KinematicSegments:
+    """SegmentSimulator that checks nodes by forward kinematics (search.check = kinematic): a
+    node's state is its posture, its stability values those of the posture with the feet planted
+    flat (no dynamics, no chair contact), and it is lost once the pelvis has left the seat with
+    the COM outside the soles. Whole motions are still accepted by the physics' success test."""
+
+    def __init__(self, physics: WorldSegments, lift_off_m: float):
+        self.physics = physics
+        self.predict_com = physics.predict_com
+        self.lift_off_m = lift_off_m
+        self.seated_trunk_z_m = 0.0
+
+    def root(self) -> tuple[np.ndarray, dict[str, float], np.ndarray]:
+        q = self.physics.root()[2]
+        values = self._values(q)
+        self.seated_trunk_z_m = values["trunk_z_m"]
+        return q, values, q.copy()
+
+    def segment(self, state: np.ndarray, q_from: np.ndarray, q_to: np.ndarray,
+                duration_s: float) -> tuple[np.ndarray, dict[str, float], bool, np.ndarray]:
+        values = self._values(q_to)
+        heel, toe = self.predict_com.support_x
+        lifted = values["trunk_z_m"] > self.seated_trunk_z_m + self.lift_off_m
+        lost = lifted and not heel <= values["com_x_m"] <= toe
+        return q_to.copy(), values, lost, q_to.copy()
+
+    def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool:
+        return self.physics.accept(keyframes)
+
+    def release(self, state: np.ndarray) -> None:
+        pass
+
+    def _values(self, q: np.ndarray) -> dict[str, float]:
+        com_x, com_z, trunk_z = self.predict_com(q[None, :])[0]
+        return {"com_x_m": float(com_x), "com_z_m": float(com_z), "trunk_z_m": float(trunk_z)}

@@ -26,8 +26,8 @@ from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import LibraryMoves, SearchResult, search
-from locomo.search.simulator import FootPlantedCom, WorldSegments, forget
+from locomo.search.dfs import LIFT_OFF_M, LibraryMoves, SearchResult, search
+from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments, forget
 from locomo.sim.config import EnvConfig
 from locomo.stages.base import Stage, StageContext, config_part
 from locomo.stages.generate import library_keyframes
@@ -86,6 +86,8 @@ def run_search(task: SearchTask) -> SearchResult:
     world = world_for(robot, env, task.seed)
     sim = WorldSegments(world, robot, env.slope_deg, library.success,
                         standing_trunk_z(robot, env, task.seed), library.settle_ms / 1000)
+    if dfs.check == "kinematic":
+        sim = KinematicSegments(sim, LIFT_OFF_M)
     joints = leg_joint_indices(robot)
     limits = [robot.joint(names[j[0]]) for j in joints]
     lower = np.radians([j.lower_deg for j in limits])
