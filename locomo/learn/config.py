@@ -21,6 +21,10 @@ class GuidepostConfig:
     # independent = each tree's best success leaf (the paper); joint = the chain of leaves the
     # most successful training motions pass through, so the guideposts are consistent.
     selection: str = "joint"
+    # keep = every guidepost is a subgoal (the paper); unusable = a guidepost whose interval is
+    # narrower than twice the servos' RMS COM tracking error at its time (measured on the
+    # successful training motions) is marked unusable and skipped. docs/learn.md has the numbers.
+    narrow: str = "unusable"
 
 
 @dataclass

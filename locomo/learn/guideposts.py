@@ -6,14 +6,16 @@ its conditions, merged per attribute into the tightest interval (`COM_x > -0.035
 configurable (`raw` leaf accuracy as in the paper, `laplace`, or C4.5's `pessimistic` bound)
 and leaves below `min_support` cases are skipped, since raw accuracy favours tiny pure leaves.
 `selection="joint"` instead picks one success leaf per tree so that the most successful
-training motions pass through all of them.
+training motions pass through all of them. `narrow="unusable"` marks a guidepost whose interval
+is narrower than the servos can place the COM (given their tracking error) as unusable: it is
+kept for the record, and the choice, the consistency and the search leave it out.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 import numpy as np
@@ -25,6 +27,7 @@ from locomo.learn.tree import Condition, Leaf, LearnedTree, as_learned_tree
 
 MEASURES = ("raw", "laplace", "pessimistic")
 SELECTIONS = ("independent", "joint")
+NARROW_RULES = ("keep", "unusable")
 # Scores closer than this are ties (they differ by float noise only).
 SCORE_TIE = 1e-12
 
@@ -38,12 +41,17 @@ class GuidepostOptions:
     selection: str = "independent"
     success_class: Any = "success"
     confidence_factor: float = 0.25
+    # A success leaf whose interval on an attribute is narrower than the servos' COM tracking
+    # band at its time: `keep` it (the paper), or take it as `unusable` (see narrow_reason).
+    narrow: str = "keep"
 
     def __post_init__(self) -> None:
         if self.accuracy not in MEASURES:
             raise ValueError(f"guideposts.accuracy {self.accuracy!r} is not one of {MEASURES}")
         if self.selection not in SELECTIONS:
             raise ValueError(f"guideposts.selection {self.selection!r} is not one of {SELECTIONS}")
+        if self.narrow not in NARROW_RULES:
+            raise ValueError(f"guideposts.narrow {self.narrow!r} is not one of {NARROW_RULES}")
         if isinstance(self.min_support, bool) or not isinstance(self.min_support, int) or (
             self.min_support < 1
         ):
@@ -68,6 +76,8 @@ class Guidepost:
 
     `accuracy` is the value of the measure named by `measure` (for `raw`, successes/support);
     `support` is the number of training cases at the leaf, `successes` how many succeeded.
+    A `usable=False` guidepost is one the servos cannot track (`unusable_reason` says why):
+    the search skips it and consistency leaves it out.
     """
 
     name: str
@@ -77,20 +87,12 @@ class Guidepost:
     support: int
     successes: int
     measure: str = "raw"
+    usable: bool = True
+    unusable_reason: str | None = None
 
     def bounds(self) -> dict[str, tuple[float, float]]:
         """Numeric interval (low exclusive, high inclusive) per attribute; ±inf if open."""
-        intervals: dict[str, tuple[float, float]] = {}
-        for condition in self.conditions:
-            if condition.op == "=":
-                continue
-            low, high = intervals.get(condition.attr, (-math.inf, math.inf))
-            if condition.op == ">":
-                low = max(low, float(condition.value))
-            else:
-                high = min(high, float(condition.value))
-            intervals[condition.attr] = (low, high)
-        return intervals
+        return intervals(self.conditions)
 
     def satisfied(self, values: Mapping[str, float | str]) -> bool:
         """Whether a state's attribute values meet every condition."""
@@ -127,6 +129,8 @@ class Guidepost:
             "support": self.support,
             "successes": self.successes,
             "measure": self.measure,
+            "usable": self.usable,
+            "unusable_reason": self.unusable_reason,
         }
 
     @classmethod
@@ -139,9 +143,12 @@ class Guidepost:
                       str(c["value"]) if c["op"] == "=" else float(c["value"]))
             for c in record["conditions"]
         )
+        reason = record.get("unusable_reason")
+        # Records written before the narrow rule have no `usable`: all were tracked.
         return cls(str(record["name"]), int(record["t_ms"]), conditions,
                    float(record["accuracy"]), int(record["support"]),
-                   int(record["successes"]), str(record.get("measure", "raw")))
+                   int(record["successes"]), str(record.get("measure", "raw")),
+                   bool(record.get("usable", True)), None if reason is None else str(reason))
 
 
 RECORD_KEYS = ("name", "t_ms", "conditions", "accuracy", "support", "successes")
@@ -151,6 +158,35 @@ def _value(values: Mapping[str, float | str], attr: str) -> float | str:
     if attr not in values:
         raise ValueError(f"no value for attribute '{attr}' (have {sorted(values)})")
     return values[attr]
+
+
+def intervals(conditions: Sequence[Condition]) -> dict[str, tuple[float, float]]:
+    """Numeric interval (low exclusive, high inclusive) per attribute; ±inf if open."""
+    out: dict[str, tuple[float, float]] = {}
+    for condition in conditions:
+        if condition.op == "=":
+            continue
+        low, high = out.get(condition.attr, (-math.inf, math.inf))
+        if condition.op == ">":
+            low = max(low, float(condition.value))
+        else:
+            high = min(high, float(condition.value))
+        out[condition.attr] = (low, high)
+    return out
+
+
+def narrow_reason(conditions: Sequence[Condition], tracking_error_m: Mapping[str, float],
+                  t_ms: int) -> str | None:
+    """Why a box is no subgoal, or None. The servos reach a commanded COM within about ± its RMS
+    tracking error, so a box narrower than twice that error cannot be aimed at: which side of it
+    a motion lands on is servo lag, not the command. Attributes without a measured error (and
+    open intervals) are never narrow."""
+    for attr, (low, high) in intervals(conditions).items():
+        band_m = 2 * tracking_error_m.get(attr, 0.0)
+        if high - low < band_m:
+            return (f"{attr} interval {(high - low) * 1000:.2f} mm is narrower than the servos' "
+                    f"COM tracking band {band_m * 1000:.2f} mm (2 x RMS error) at {t_ms} ms")
+    return None
 
 
 def merge_conditions(conditions: Sequence[Condition]) -> tuple[Condition, ...]:
@@ -235,11 +271,15 @@ def extract_guideposts(
     slices_X: Sequence[Any] | None = None,
     y: Any = None,
     feature_names: Sequence[str] | None = None,
+    tracking_error_m: Mapping[int, Mapping[str, float]] | None = None,
 ) -> list[Guidepost]:
     """One guidepost per tree (one tree per time slice), named GP_1.. in slice order.
 
     `selection="joint"` needs the slices' training matrices `slices_X` (rows are the same
-    motions in the same order in every slice) and their labels `y`.
+    motions in the same order in every slice) and their labels `y`. `narrow="unusable"` needs
+    `tracking_error_m` (t_ms -> attribute -> RMS COM tracking error, m): each tree's guidepost
+    is then chosen among its trackable success leaves, and a tree with none gives its best leaf
+    marked unusable, which takes no part in the joint choice.
     """
     options = options or GuidepostOptions()
     learned = [as_learned_tree(tree) for tree in trees]
@@ -248,23 +288,51 @@ def extract_guideposts(
         raise ValueError(f"{len(times)} slice times for {len(learned)} trees")
     if any(later <= earlier for earlier, later in zip(times, times[1:], strict=False)):
         raise ValueError(f"slice times must increase: {times}")
-    candidates = []
-    for tree, t in zip(learned, times, strict=True):
-        paths = success_paths(tree, options)
-        if not paths:
-            raise ValueError(
-                f"the tree at t_ms={t} has no {options.success_class!r} leaf with at least "
-                f"{options.min_support} cases"
-            )
-        candidates.append(paths)
-    if options.selection == "joint":
-        if slices_X is None or y is None:
-            raise ValueError("selection 'joint' needs slices_X and y (the training slices)")
-        chosen = joint_choice(candidates, slices_X, y, feature_names, options.success_class)
+    if options.selection == "joint" and (slices_X is None or y is None):
+        raise ValueError("selection 'joint' needs slices_X and y (the training slices)")
+    if options.narrow != "keep" and tracking_error_m is None:
+        raise ValueError(f"narrow {options.narrow!r} needs tracking_error_m (the servos' COM "
+                         "tracking error per slice time)")
+    candidates = [_candidates(tree, t, options) for tree, t in zip(learned, times, strict=True)]
+    errors = tracking_error_m if options.narrow != "keep" else {}
+    trackable = [[p for p in paths if narrow_reason(p.conditions, errors.get(t, {}), t) is None]
+                 for paths, t in zip(candidates, times, strict=True)]
+    chosen = _choose(trackable, options, slices_X, y, feature_names)
+    guideposts = []
+    for s, t in enumerate(times):
+        name = f"GP_{s + 1}"
+        if s in chosen:
+            guideposts.append(_guidepost(name, t, chosen[s], options.accuracy))
+            continue
+        best = best_path(candidates[s])
+        reason = narrow_reason(best.conditions, errors.get(t, {}), t)
+        guideposts.append(replace(_guidepost(name, t, best, options.accuracy), usable=False,
+                                  unusable_reason=reason))
+    return guideposts
+
+
+def _choose(trackable: Sequence[Sequence[SuccessPath]], options: GuidepostOptions,
+            slices_X: Sequence[Any] | None, y: Any, feature_names: Sequence[str] | None
+            ) -> dict[int, SuccessPath]:
+    """Slice index -> its chosen leaf, for the slices with a trackable success leaf."""
+    tracked = [s for s, paths in enumerate(trackable) if paths]
+    if options.selection == "joint" and tracked:
+        assert slices_X is not None  # checked by extract_guideposts
+        picks = joint_choice([trackable[s] for s in tracked], [slices_X[s] for s in tracked], y,
+                             feature_names, options.success_class)
     else:
-        chosen = [best_path(paths) for paths in candidates]
-    return [_guidepost(f"GP_{i + 1}", t, path, options.accuracy)
-            for i, (t, path) in enumerate(zip(times, chosen, strict=True))]
+        picks = [best_path(trackable[s]) for s in tracked]
+    return dict(zip(tracked, picks, strict=True))
+
+
+def _candidates(tree: LearnedTree, t_ms: int, options: GuidepostOptions) -> list[SuccessPath]:
+    paths = success_paths(tree, options)
+    if not paths:
+        raise ValueError(
+            f"the tree at t_ms={t_ms} has no {options.success_class!r} leaf with at least "
+            f"{options.min_support} cases"
+        )
+    return paths
 
 
 def _guidepost(name: str, t_ms: int, path: SuccessPath, measure: str) -> Guidepost:
@@ -344,11 +412,12 @@ def guidepost_consistency(
     feature_names: Sequence[str] | None = None,
     success_class: Any = "success",
 ) -> int:
-    """How many successful training motions satisfy every guidepost at its slice."""
+    """How many successful training motions satisfy every usable guidepost at its slice."""
     n_rows = _check_slices(slices_X, len(guideposts))
     passing = success_mask(y, success_class, n_rows)
     for guidepost, data in zip(guideposts, slices_X, strict=True):
-        passing &= conditions_mask(guidepost.conditions, data, feature_names)
+        if guidepost.usable:
+            passing &= conditions_mask(guidepost.conditions, data, feature_names)
     return int(np.count_nonzero(passing))
 
 
@@ -373,7 +442,11 @@ GUIDEPOST_SCHEMA = {
     "support": pl.Int64,
     "successes": pl.Int64,
     "measure": pl.String,
+    "usable": pl.Boolean,
+    "unusable_reason": pl.String,
 }
+# Frames written before the narrow rule lack these; their guideposts were all tracked.
+OPTIONAL_COLUMNS = ("usable", "unusable_reason")
 
 
 def guideposts_to_frame(guideposts: Sequence[Guidepost]) -> pl.DataFrame:
@@ -382,7 +455,8 @@ def guideposts_to_frame(guideposts: Sequence[Guidepost]) -> pl.DataFrame:
     for guidepost in guideposts:
         common = {"name": guidepost.name, "t_ms": guidepost.t_ms, "accuracy": guidepost.accuracy,
                   "support": guidepost.support, "successes": guidepost.successes,
-                  "measure": guidepost.measure}
+                  "measure": guidepost.measure, "usable": guidepost.usable,
+                  "unusable_reason": guidepost.unusable_reason}
         if not guidepost.conditions:
             rows.append({**common, "position": None, "attr": None, "op": None,
                          "value": None, "category": None})
@@ -395,7 +469,8 @@ def guideposts_to_frame(guideposts: Sequence[Guidepost]) -> pl.DataFrame:
 
 
 def guideposts_from_frame(frame: pl.DataFrame) -> list[Guidepost]:
-    missing = [name for name in GUIDEPOST_SCHEMA if name not in frame.columns]
+    missing = [name for name in GUIDEPOST_SCHEMA
+               if name not in frame.columns and name not in OPTIONAL_COLUMNS]
     if missing:
         raise ValueError(f"guidepost frame lacks the columns {missing}")
     records: dict[str, dict[str, Any]] = {}

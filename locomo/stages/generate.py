@@ -1,7 +1,8 @@
 """generate: execute the training motion library on the robot in `train_env` and label each motion.
 
-Output tables: `motions` (one row per motion: middle posture, label, reason) and `ticks` (every
-control tick of every motion: stability values, commanded and measured joint angles).
+Output tables: `motions` (one row per motion: middle posture, label, reason), `ticks` (every
+control tick of every motion: stability values, commanded and measured joint angles) and
+`target` (GP_F: the COM of the standing posture every motion ends in, settled).
 """
 
 from __future__ import annotations
@@ -19,8 +20,8 @@ from locomo.episodes import (
     seated_posture,
     standing_posture,
     standing_trunk_z,
-    standing_values,
     ticks_frame,
+    world_for,
     write_episode,
 )
 from locomo.lake import DatasetWriter
@@ -49,13 +50,19 @@ def plain(cfg: DictConfig) -> tuple[RobotSpec, EnvConfig, StandupLibraryConfig]:
     )
 
 
+def final_posture(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig) -> np.ndarray:
+    """The posture every motion of the library ends in, as commanded: standing upright on this
+    floor with the library's held joints (the arms reaching forward)."""
+    return with_held(standing_posture(robot, env), robot.joint_names, library.hold_deg)
+
+
 def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
                       seed: int) -> tuple[np.ndarray, list[list[tuple[float, np.ndarray]]]]:
     """The middle postures (deg) and each training motion's keyframes in this environment:
     from its seated posture through the middle posture to its standing posture."""
     names = robot.joint_names
     seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
-    standing_q = with_held(standing_posture(robot, env), names, library.hold_deg)
+    standing_q = final_posture(robot, env, library)
     middles = middle_postures_deg(library)
     return middles, [training_keyframes(seated_q, with_legs(seated_q, names, legs), standing_q,
                                         library) for legs in middles]
@@ -73,8 +80,16 @@ def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfi
 
 def standing_target(robot: RobotSpec, env: EnvConfig, seed: int,
                     library: StandupLibraryConfig) -> pl.DataFrame:
-    """COM of the settled standing posture (GP_F) at the motion's end time."""
-    values = standing_values(robot, env, seed)
+    """GP_F at the motion's end time: the COM of the final posture, commanded from the settled
+    standing posture and held for the motions' settle time, as every motion ends. The robot's
+    named standing posture hangs the arms; held forward they move the COM 9 mm ahead and 5 mm
+    up, which is where the successful motions end. `trunk_z_m` is the success test's reference
+    height (the named standing posture's), unchanged so that the labels are too."""
+    world = world_for(robot, env, seed)
+    values = world.reset("standing")
+    world.set_joint_targets(final_posture(robot, env, library))
+    for _ in range(round(library.settle_ms / 1000 / world.control_dt_s)):
+        values = world.step()
     return pl.DataFrame({"t_ms": [library.duration_ms], "com_x_m": [values.com_x_m],
                          "com_z_m": [values.com_z_m], "trunk_z_m": [
                              standing_trunk_z(robot, env, seed)]})
@@ -102,7 +117,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                 write_episode(episode, r.recording, robot.joint_names)
 
 
-STAGE = Stage(name="generate", schema_version=4, inputs=(), reads=reads, build=build)
+STAGE = Stage(name="generate", schema_version=5, inputs=(), reads=reads, build=build)
 
 
 def benchmark_episode(task: StandupTask) -> pl.DataFrame:

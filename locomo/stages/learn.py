@@ -1,9 +1,10 @@
 """learn: one tree per time slice (C4.5 by default), one guidepost per tree, plus GP_F.
 
-Outputs: `guideposts.json` / `guideposts` table (GP_1.. and GP_F, the COM of the standing
-target), `trees` table (every node of every tree, with its slice's t_ms), `learning.json`
-(consistency: how many successful training motions satisfy every guidepost; the trees as J48
-text).
+Outputs: `guideposts.json` / `guideposts` table (GP_1.., each with `usable`), `target.json`
+(GP_F, the COM of the standing posture the motions end in), `trees` table (every node of every
+tree, with its slice's t_ms), `learning.json` (consistency: how many successful training motions
+satisfy every usable guidepost, also per narrow rule; the servos' COM tracking error; the mean
+final COM of the successful motions; the trees as J48 text).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
-from locomo.lake import DatasetWriter
+from locomo.lake import Dataset, DatasetWriter
 from locomo.learn import (
     GuidepostOptions,
     as_learned_tree,
@@ -27,8 +28,13 @@ from locomo.learn import (
     tree_to_frame,
 )
 from locomo.learn.c45 import C45Classifier, export_text
-from locomo.learn.guideposts import success_paths
+from locomo.learn.guideposts import NARROW_RULES, Guidepost, success_paths
+from locomo.robots.spec import RobotSpec
+from locomo.search.simulator import FootPlantedCom
 from locomo.stages.base import Stage, StageContext, config_part
+
+# The attributes the planted-feet kinematics gives, by their column in FootPlantedCom's output.
+KINEMATIC_ATTRIBUTES = {"COM_x": 0, "COM_z": 1}
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
@@ -36,8 +42,8 @@ def reads(cfg: DictConfig) -> dict[str, Any]:
 
 
 def final_guidepost(target: pl.DataFrame) -> dict[str, Any]:
-    """GP_F: the COM of the settled standing target posture (paper 1 Table 1). A point, not a
-    box, so it is a plain record beside the learned guideposts."""
+    """GP_F: the COM of the settled final posture of the motions (paper 1 Table 1). A point, not
+    a box, so it is a plain record beside the learned guideposts."""
     row = target.row(0, named=True)
     return {"name": "GP_F", "t_ms": int(row["t_ms"]), "conditions": [
         {"attr": "COM_x", "op": "=", "value": round(row["com_x_m"], 4)},
@@ -45,33 +51,88 @@ def final_guidepost(target: pl.DataFrame) -> dict[str, Any]:
     ]}
 
 
+def tracking_error_m(generated: Dataset, episodes: list[int], times_ms: list[int],
+                     attributes: list[str]) -> dict[int, dict[str, float]]:
+    """Per slice time and attribute, the RMS over `episodes` of the COM of the commanded posture
+    minus the COM of the posture reached, both by planted-feet kinematics: what the servos'
+    lag alone does to the COM (foot tilt and the seat's push are not the servos')."""
+    measured = [a for a in attributes if a in KINEMATIC_ATTRIBUTES]
+    if not measured or not episodes:
+        return {}
+    robot = RobotSpec.from_dict(generated.config["robot"])
+    names = robot.joint_names
+    planted = FootPlantedCom(robot, float(generated.config["train_env"]["slope_deg"]))
+    ticks = generated.lazy("ticks").filter(
+        pl.col("t_ms").is_in(times_ms) & pl.col("episode").is_in(episodes)).select(
+        "t_ms", *[f"q_cmd_{n}_rad" for n in names], *[f"q_{n}_rad" for n in names]).collect()
+    errors = {}
+    for t in times_ms:
+        at = ticks.filter(pl.col("t_ms") == t)
+        if at.is_empty():
+            continue
+        lag = (planted(at.select([f"q_cmd_{n}_rad" for n in names]).to_numpy())
+               - planted(at.select([f"q_{n}_rad" for n in names]).to_numpy()))
+        errors[t] = {a: float(np.sqrt(np.mean(lag[:, KINEMATIC_ATTRIBUTES[a]] ** 2)))
+                     for a in measured}
+    return errors
+
+
+def final_com_m(generated: Dataset, episodes: list[int]) -> dict[str, float]:
+    """Mean COM at the last tick (end of the settle time) of `episodes`: where they stand."""
+    last = generated.lazy("ticks").filter(pl.col("episode").is_in(episodes)).group_by(
+        "episode").agg(pl.col("com_x_m").sort_by("t_ms").last(),
+                       pl.col("com_z_m").sort_by("t_ms").last()).collect()
+    return {"COM_x": float(last["com_x_m"].mean()), "COM_z": float(last["com_z_m"].mean())}
+
+
 def build(ctx: StageContext, out: DatasetWriter) -> None:
     learner = OmegaConf.to_container(ctx.cfg.learner, resolve=True)
+    generated = ctx.inputs["generate"]
     table = ctx.inputs["slice"].table("slices")
     attributes = list(learner["slices"]["attributes"])
     times = sorted(table["t_ms"].unique().to_list())
     per_slice = [table.filter(pl.col("t_ms") == t).sort("episode") for t in times]
     slices_X = [np.column_stack([s[a].to_numpy() for a in attributes]) for s in per_slice]
     labels = per_slice[0]["label"].to_numpy()
+    successes = per_slice[0].filter(pl.col("label") == "success")["episode"].to_list()
+    errors = tracking_error_m(generated, successes, times, attributes)
     trees = fit_slice_trees(slices_X, labels, learner, feature_names=attributes)
     options = GuidepostOptions.from_mapping(learner["guideposts"])
     # A slice whose tree has no success leaf (with enough support) gives no guidepost; the
     # others keep the name of their slice (GP_<k> for the k-th instant).
     useful = [k for k, tree in enumerate(trees) if success_paths(as_learned_tree(tree), options)]
-    found = extract_guideposts([trees[k] for k in useful], [times[k] for k in useful], options,
-                               [slices_X[k] for k in useful], labels, attributes) if useful else []
-    guideposts = [replace(g, name=f"GP_{k + 1}") for k, g in zip(useful, found, strict=True)]
-    consistency = guidepost_consistency(guideposts, [slices_X[k] for k in useful], labels,
-                                        attributes) if guideposts else 0
+    useful_X = [slices_X[k] for k in useful]
+
+    def learned(rule: str) -> list[Guidepost]:
+        if not useful:
+            return []
+        found = extract_guideposts([trees[k] for k in useful], [times[k] for k in useful],
+                                   replace(options, narrow=rule), useful_X, labels, attributes,
+                                   errors)
+        return [replace(g, name=f"GP_{k + 1}") for k, g in zip(useful, found, strict=True)]
+
+    def consistency(found: list[Guidepost]) -> int:
+        return guidepost_consistency(found, useful_X, labels, attributes) if found else 0
+
+    guideposts = learned(options.narrow)
+    target = final_guidepost(generated.table("target"))
     out.write_json("guideposts", guideposts_to_records(guideposts))
-    out.write_json("target", final_guidepost(ctx.inputs["generate"].table("target")))
+    out.write_json("target", target)
     out.write_table("guideposts", guideposts_to_frame(guideposts))
     out.write_table("trees", pl.concat([
         tree_to_frame(tree).with_columns(pl.lit(t, dtype=pl.Int32).alias("t_ms"))
         for tree, t in zip(trees, times, strict=True)
     ]))
     out.write_json("learning", {
-        "guidepost_consistency": consistency,
+        "guidepost_consistency": consistency(guideposts),
+        # Before (keep: every guidepost, the paper) and after the narrow rule.
+        "guidepost_consistency_by_narrow_rule": {rule: consistency(learned(rule))
+                                                 for rule in NARROW_RULES},
+        "narrow_rule": options.narrow,
+        "unusable_guideposts": [g.name for g in guideposts if not g.usable],
+        "tracking_error_m": {str(t): e for t, e in errors.items()},
+        "final_com_of_successes_m": final_com_m(generated, successes) if successes else None,
+        "gp_f_m": {c["attr"]: c["value"] for c in target["conditions"]},
         "n_success": int((labels == "success").sum()),
         "n_motions": len(labels),
         "slices_without_guidepost": [times[k] for k in range(len(times)) if k not in useful],
@@ -87,5 +148,7 @@ def _tree_text(tree: Any, attributes: list[str]) -> str | None:
     return export_text(tree, attributes) if isinstance(tree, C45Classifier) else None
 
 
-STAGE = Stage(name="learn", schema_version=1, inputs=("generate", "slice"), reads=reads,
+# 2: guidepost records and frames carry `usable`/`unusable_reason` (the narrow rule);
+# learning.json the tracking error, the consistency per rule and the final COM.
+STAGE = Stage(name="learn", schema_version=2, inputs=("generate", "slice"), reads=reads,
               build=build)

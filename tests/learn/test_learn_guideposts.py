@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
 import polars as pl
 import pytest
 
+from locomo.learn.config import GuidepostConfig
 from locomo.learn.data import Feature
 from locomo.learn.guideposts import (
     Guidepost,
@@ -248,3 +250,74 @@ def test_consistency_reads_plain_arrays_by_feature_names() -> None:
     assert guidepost_consistency([guidepost], [matrix], labels, ["COM_x", "COM_z"]) == 1
     with pytest.raises(ValueError, match="feature_names are needed"):
         guidepost_consistency([guidepost], [matrix], labels)
+
+
+# The 2000 ms tree of the default library: a 0.4 mm success box where every motion is commanded
+# to the same posture. 0.27 mm is the servos' RMS COM_z tracking error measured there.
+NARROW_BOX = hand_tree(("COM_z", 0.2417, (30, 0), ("COM_z", 0.2421, (38, 106), (10, 2))))
+LAG_2000_MS = {2000: {"COM_x": 0.00083, "COM_z": 0.00027}}
+
+
+def test_a_box_narrower_than_the_tracking_band_is_unusable() -> None:
+    (kept,) = extract_guideposts([NARROW_BOX], [2000], GuidepostOptions(), None, None, None,
+                                 LAG_2000_MS)
+    assert kept.usable and kept.unusable_reason is None
+    unusable = GuidepostOptions(narrow="unusable")
+    (marked,) = extract_guideposts([NARROW_BOX], [2000], unusable, None, None, None, LAG_2000_MS)
+    assert not marked.usable
+    assert marked.conditions == kept.conditions and marked.support == 144
+    assert marked.unusable_reason == ("COM_z interval 0.40 mm is narrower than the servos' COM "
+                                      "tracking band 0.54 mm (2 x RMS error) at 2000 ms")
+    precise = {2000: {"COM_z": 0.0001}}  # a band of 0.2 mm: the box can be aimed at
+    (tracked,) = extract_guideposts([NARROW_BOX], [2000], unusable, None, None, None, precise)
+    assert tracked.usable
+
+
+def test_a_trackable_leaf_is_chosen_over_a_narrow_one() -> None:
+    tree = hand_tree(("COM_z", 0.2417, (0, 20), ("COM_z", 0.2421, (0, 40), (30, 0))))
+    (guidepost,) = extract_guideposts([tree], [2000], GuidepostOptions(narrow="unusable"),
+                                      None, None, None, LAG_2000_MS)
+    assert guidepost.usable and guidepost.conditions == (Condition("COM_z", "<=", 0.2417),)
+
+
+def test_an_unusable_guidepost_takes_no_part_in_the_joint_choice_or_consistency() -> None:
+    # Successes 0-5 pass the left leaf at 400 ms and the narrow box at 2000 ms; successes
+    # 10-17 pass the right leaf at 400 ms, then the 2000 ms failure leaf.
+    y = ["success" if i <= 5 or 10 <= i <= 17 else "failure" for i in range(20)]
+    slices = [pl.DataFrame({"COM_x": [-1.0 if i <= 9 else 1.0 for i in range(20)],
+                            "COM_z": [0.2] * 20}),
+              pl.DataFrame({"COM_x": [0.0] * 20,
+                            "COM_z": [0.2419 if i <= 5 else 0.25 for i in range(20)]})]
+    trees = [hand_tree(("COM_x", 0.0, (4, 6), (2, 8))),
+             hand_tree(("COM_z", 0.2421, ("COM_z", 0.2417, (1, 0), (0, 6)), (10, 8)))]
+    kept = extract_guideposts(trees, [400, 2000], GuidepostOptions(selection="joint"), slices,
+                              y, None, {400: {}, **LAG_2000_MS})
+    assert kept[0].conditions == (Condition("COM_x", "<=", 0.0),)
+    assert guidepost_consistency(kept, slices, y) == 6
+    options = GuidepostOptions(selection="joint", narrow="unusable")
+    ruled = extract_guideposts(trees, [400, 2000], options, slices, y, None,
+                               {400: {}, **LAG_2000_MS})
+    assert [g.usable for g in ruled] == [True, False]
+    assert ruled[0].conditions == (Condition("COM_x", ">", 0.0),)
+    assert guidepost_consistency(ruled, slices, y) == 8
+
+
+def test_usable_round_trips_and_older_records_are_usable() -> None:
+    (marked,) = extract_guideposts([NARROW_BOX], [2000], GuidepostOptions(narrow="unusable"),
+                                   None, None, None, LAG_2000_MS)
+    records = json.loads(json.dumps(guideposts_to_records([marked])))
+    assert records[0]["usable"] is False and "0.54 mm" in records[0]["unusable_reason"]
+    assert guideposts_from_records(records) == [marked]
+    assert guideposts_from_frame(guideposts_to_frame([marked])) == [marked]
+    old = {k: v for k, v in records[0].items() if k not in ("usable", "unusable_reason")}
+    assert guideposts_from_records([old])[0].usable
+    old_frame = guideposts_to_frame([marked]).drop("usable", "unusable_reason")
+    assert guideposts_from_frame(old_frame)[0].usable
+
+
+def test_the_learner_config_marks_narrow_guideposts_unusable() -> None:
+    assert GuidepostOptions.from_mapping(asdict(GuidepostConfig())).narrow == "unusable"
+    with pytest.raises(ValueError, match="guideposts.narrow 'widen'"):
+        GuidepostOptions(narrow="widen")
+    with pytest.raises(ValueError, match="needs tracking_error_m"):
+        extract_guideposts([NARROW_BOX], [2000], GuidepostOptions(narrow="unusable"))
