@@ -4,13 +4,16 @@ A page is data: a name, a repeat count, the page that follows it (`next`), the p
 when playing is cut short (`exit`), a playback speed and 1..7 steps. A step holds joint targets
 (a subset of the joints: the others keep their previous target, like Robotis' 0x4000 "keep"),
 a move time and a pause. Page libraries are YAML files (`conf/motion/pages/*.yaml`) with joint
-angles in degrees; in code everything is radians and seconds.
+angles in degrees; in code everything is radians and seconds. Pages imported from a Robotis
+motion file also carry its acceleration ramp (`accel_s`) and per-joint P gains (`p_gain`, from
+the slope bytes).
 
 The motion manager is a finite state machine ticked at the control period: per tick it
 interpolates linearly from the previous keyframe (the first one starts from the joint positions
 it is given) to the step's target, holds during the pause, then moves on to the next step, the
-repeat of the page, the next page, or finishes. Each tick it can check the ZMP (Eq. 5 values
-supplied by the world) and, on a violation, log it, stop, or jump to the page's exit page.
+repeat of the page, the next page, or finishes. A page with `accel_s` is played with Robotis'
+speed profile instead (locomo.motions.robotis_action). Each tick it can check the ZMP (Eq. 5
+values supplied by the world) and, on a violation, log it, stop, or jump to the page's exit page.
 """
 
 from __future__ import annotations
@@ -25,11 +28,23 @@ import numpy as np
 import yaml
 
 from locomo.motions.interpolation import lerp
+from locomo.motions.robotis_action import step_profile
 from locomo.motions.zmp import SupportPolygonCheck, ZmpCheck
 
 MAX_STEPS = 7  # Robotis action.h MAXNUM_STEP
 MAX_REPEAT = 255  # the repeat count is one byte in motion_4096.bin
 ZMP_ACTIONS = ("log", "stop", "exit")
+# Robotis JointData::P_GAIN_DEFAULT; a servo spec's kp_per_s is the servo at this gain.
+DEFAULT_P_GAIN = 32
+# The P gains a Robotis slope byte can give: (256 >> (slope >> 4)) << 2 (Action.cpp).
+P_GAINS = tuple(sorted({(256 >> nibble) << 2 for nibble in range(16)}))
+
+
+def kp_scale(p_gain: int) -> float:
+    """Factor on a servo's kp_per_s for a Robotis P gain. The MX-28's drive is proportional to
+    P gain x position error, as our servo's velocity command is to kp_per_s x error, so the
+    gain scales kp_per_s linearly and the default gain 32 leaves it as the robot spec has it."""
+    return p_gain / DEFAULT_P_GAIN
 
 
 class PageLibraryError(ValueError):
@@ -56,6 +71,11 @@ class Page:
     exit: str | None = None
     speed: float = 1.0
     robotis_page: int | None = None  # slot in motion_4096.bin (1..255), None = assign on export
+    # Robotis acceleration ramp of each move (s): None plays moves linearly (Algorithm 1); a
+    # time plays them with Robotis' speed profile (locomo.motions.robotis_action).
+    accel_s: float | None = None
+    # Robotis P gain per joint while the page plays (one of P_GAINS); joints not named: 32.
+    p_gain: Mapping[str, int] = field(default_factory=dict)
 
 
 def _check_page(page: Page, where: str, joint_names: frozenset[str], names: Iterable[str]) -> None:
@@ -74,6 +94,14 @@ def _check_page(page: Page, where: str, joint_names: frozenset[str], names: Iter
             raise PageLibraryError(f"{where}: {key}: unknown page '{target}'")
     if page.robotis_page is not None and not 1 <= page.robotis_page <= 255:
         raise PageLibraryError(f"{where}: robotis_page: {page.robotis_page} is outside 1..255")
+    if page.accel_s is not None and not (math.isfinite(page.accel_s) and page.accel_s >= 0.0):
+        raise PageLibraryError(f"{where}: accel_s: {page.accel_s!r} must be a time >= 0")
+    for joint, gain in page.p_gain.items():
+        if joint not in joint_names:
+            raise PageLibraryError(f"{where}: p_gain: unknown joint '{joint}'")
+        if isinstance(gain, bool) or not isinstance(gain, int) or gain not in P_GAINS:
+            raise PageLibraryError(f"{where}: p_gain: {joint}: {gain!r} is not a Robotis slope "
+                                   f"gain (one of {', '.join(map(str, P_GAINS))})")
     for index, step in enumerate(page.steps):
         _check_step(step, f"{where} step {index}", joint_names)
 
@@ -135,7 +163,7 @@ class PageLibrary:
 # ----------------------------------------------------------------------------- YAML loading
 
 _LIBRARY_KEYS = {"robot", "modes", "pages"}
-_PAGE_KEYS = {"repeat", "next", "exit", "speed", "robotis_page", "steps"}
+_PAGE_KEYS = {"repeat", "next", "exit", "speed", "robotis_page", "accel_s", "p_gain", "steps"}
 _STEP_KEYS = {"move_s", "pause_s", "joints_deg"}
 
 
@@ -185,6 +213,7 @@ def _parse_page(name: str, raw: Any, where: str) -> Page:
         isinstance(robotis_page, bool) or not isinstance(robotis_page, int)
     ):
         raise PageLibraryError(f"{where}: robotis_page: {robotis_page!r} is not an integer")
+    accel_s = raw.get("accel_s")
     return Page(
         name=name,
         steps=tuple(_parse_step(s, f"{where} step {i}") for i, s in enumerate(steps_raw)),
@@ -193,6 +222,8 @@ def _parse_page(name: str, raw: Any, where: str) -> Page:
         exit=raw.get("exit"),
         speed=_number(raw.get("speed", 1.0), f"{where}: speed"),
         robotis_page=robotis_page,
+        accel_s=None if accel_s is None else _number(accel_s, f"{where}: accel_s"),
+        p_gain=dict(_mapping(raw.get("p_gain", {}), f"{where}: p_gain")),
     )
 
 
@@ -234,6 +265,10 @@ def page_library_to_mapping(library: PageLibrary) -> dict[str, Any]:
         raw["speed"] = page.speed
         if page.robotis_page is not None:
             raw["robotis_page"] = page.robotis_page
+        if page.accel_s is not None:
+            raw["accel_s"] = page.accel_s
+        if page.p_gain:
+            raw["p_gain"] = dict(page.p_gain)
         raw["steps"] = [
             {
                 "move_s": step.move_s,
@@ -269,12 +304,38 @@ def step_ticks(step: Step, speed: float, tick_s: float) -> tuple[int, int]:
 
 @dataclass
 class _StepPlan:
+    """One step's commands: linear from start_q to target_q, then the pause; or, for a page
+    with a Robotis ramp, the rows of its Action::Process profile."""
+
     joints: tuple[str, ...]
     start_q: np.ndarray
     target_q: np.ndarray
     move_ticks: int
     pause_ticks: int
     ticks_done: int = 0
+    profile: np.ndarray | None = None  # (ticks, joints) Robotis profile rows
+    end_speed: np.ndarray | None = None  # rad/tick per joint at the end of a Robotis step
+
+    @property
+    def total_ticks(self) -> int:
+        if self.profile is not None:
+            return len(self.profile)
+        return self.move_ticks + self.pause_ticks
+
+    def command(self) -> np.ndarray:
+        """The targets of tick `ticks_done` (1-based) of the step."""
+        if self.profile is not None:
+            return self.profile[self.ticks_done - 1]
+        alpha = min(1.0, self.ticks_done / self.move_ticks)
+        return lerp(self.start_q, self.target_q, alpha)
+
+
+@dataclass
+class _RampState:
+    """Where the last Robotis step left each joint: its targets and its speed (rad/tick)."""
+
+    targets: dict[str, float]
+    speed: dict[str, float]
 
 
 @dataclass
@@ -295,6 +356,8 @@ class _PlayState:
     exiting: bool = False  # already on the exit path of a ZMP violation
     in_violation: bool = False
     finished: bool = True
+    ramp: _RampState | None = None  # set after a Robotis-profile step, None after others
+    p_gain: Mapping[str, int] = field(default_factory=dict)  # of the page playing
     events: list[MotionEvent] = field(default_factory=list)
 
 
@@ -356,6 +419,14 @@ class MotionManager:
         """Time since start() at the end of the last tick."""
         return self._ticks * self.tick_s
 
+    @property
+    def p_gains(self) -> dict[str, int]:
+        """Robotis P gain per joint of the page playing (after the end: the last page played),
+        which the servos should use (`kp_scale`). Robotis sets it from the page's slopes while
+        the page moves and keeps it afterwards; here it switches on the page's first tick."""
+        gains = self._state.p_gain
+        return {joint: gains.get(joint, DEFAULT_P_GAIN) for joint in self.library.joint_names}
+
     # --- control
     def start(self, page_name: str) -> None:
         """Play `page_name` from the joint positions given to the next tick."""
@@ -383,11 +454,8 @@ class MotionManager:
             return None
         plan = self._current_plan()
         plan.ticks_done += 1
-        alpha = min(1.0, plan.ticks_done / plan.move_ticks)
-        state.targets = dict(
-            zip(plan.joints, lerp(plan.start_q, plan.target_q, alpha).tolist(), strict=True)
-        )
-        if plan.ticks_done >= plan.move_ticks + plan.pause_ticks:
+        state.targets = dict(zip(plan.joints, plan.command().tolist(), strict=True))
+        if plan.ticks_done >= plan.total_ticks:
             self._finish_step()
         return dict(state.targets)
 
@@ -399,6 +467,7 @@ class MotionManager:
         state = self._state
         state.page, state.step_index, state.repeat_left = page, 0, page.repeat
         state.plan = None
+        state.p_gain = page.p_gain
         self._log("page_start", f"page={page.name} repeat={page.repeat}")
 
     def _current_plan(self) -> _StepPlan:
@@ -423,11 +492,58 @@ class MotionManager:
                 move_ticks=move_ticks,
                 pause_ticks=pause_ticks,
             )
+            if state.page.accel_s is not None:
+                self._plan_robotis_step(state.plan, step)
         return state.plan
+
+    def _plan_robotis_step(self, plan: _StepPlan, step: Step) -> None:
+        """Fill the plan with Action::Process' profile. Robotis plans each step from the
+        previous step's targets and speeds (from the commanded positions after other steps)."""
+        state = self._state
+        assert state.page is not None and state.targets is not None
+        ramp = state.ramp or _RampState(dict(state.targets), {})
+        start = {**state.targets, **ramp.targets}
+        target = {**start, **step.targets_rad}
+        following = self._following_step()
+        upcoming = target if following is None else {**target, **following.targets_rad}
+        joints = plan.joints
+        profile = step_profile(
+            last_q=plan.start_q,
+            start_q=np.array([start[j] for j in joints]),
+            target_q=np.array([target[j] for j in joints]),
+            next_q=np.array([upcoming[j] for j in joints]),
+            start_speed=np.array([ramp.speed.get(j, 0.0) for j in joints]),
+            move_ticks=plan.move_ticks,
+            accel_ticks=duration_ticks(state.page.accel_s or 0.0, self.tick_s),
+            pause_ticks=plan.pause_ticks,
+        )
+        plan.target_q = np.array([target[j] for j in joints])
+        plan.profile, plan.end_speed = profile.targets, profile.end_speed
+
+    def _following_step(self) -> Step | None:
+        """The step played after the current one (Robotis looks ahead to it to decide whether
+        a joint stops at the end of this step), or None when playing ends after it."""
+        state = self._state
+        assert state.page is not None
+        page = state.page
+        if state.step_index + 1 < len(page.steps):
+            return page.steps[state.step_index + 1]
+        if state.stop_requested:
+            name = page.exit
+        elif state.repeat_left > 1:
+            name = page.name
+        else:
+            name = page.next
+        return None if name is None else self.library[name].steps[0]
 
     def _finish_step(self) -> None:
         state = self._state
-        assert state.page is not None
+        assert state.page is not None and state.plan is not None
+        plan = state.plan
+        state.ramp = None
+        if plan.end_speed is not None:
+            state.ramp = _RampState(dict(zip(plan.joints, plan.target_q.tolist(), strict=True)),
+                                    dict(zip(plan.joints, plan.end_speed.tolist(), strict=True)))
         state.plan = None
         state.step_index += 1
         if state.step_index < len(state.page.steps):
@@ -470,5 +586,6 @@ class MotionManager:
                 self._log("stop", f"page={self.page} reason=zmp")
                 return False
             state.exiting = True
+            state.ramp = None  # the step was cut short: the exit starts from the commands
             self._go_to(exit_page, "exit", f"from={state.page.name} reason=zmp")
         return True

@@ -14,9 +14,18 @@ Timing (Robotis Action::Process, time-based schedule, one tick = 8 ms):
     move ticks  = max(1, (time * speed) >> 5)
     pause ticks = (pause << 5) // speed
 robots.md only gives the first rule; the pause rule is Robotis' (note it divides by speed).
-Robotis plays each move with acceleration ramps (`accel`); the motion manager interpolates
-linearly (paper 2, Algorithm 1). Speed-based pages cannot be converted to seconds without the
+Robotis plays each move with acceleration ramps of `accel` ticks; imported pages keep them
+(`Page.accel_s`) and the motion manager plays them as Action::Process does
+(locomo.motions.robotis_action). Speed-based pages cannot be converted to seconds without the
 previous pose, so only time-based pages convert to libraries.
+
+Compliance: the slope byte of each servo id sets its P gain, (256 >> (slope >> 4)) << 2
+(Action::Process; 0x55 gives the default 32); imported pages keep it (`Page.p_gain`).
+
+Loading follows Action::LoadFile / LoadPage: only the file size is checked; a page whose
+checksum fails (e.g. the all-zero page 0 of the stock file) is reset to a blank page, with a
+MotionFileWarning naming it (`read_motion_file(strict=True)` raises instead). Targets beyond the
+robot's joint limits are reported per page on import (a warning), or refused with `strict=True`.
 
 Positions: angle_deg = direction * (value - 2048) * 360 / 4096 + offset_deg (ServoMapping).
 """
@@ -25,13 +34,22 @@ from __future__ import annotations
 
 import math
 import struct
-from collections.abc import Iterable, Sequence
+import warnings
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from locomo.motions.pages import MAX_STEPS, Page, PageLibrary, Step, step_ticks
+from locomo.motions.pages import (
+    DEFAULT_P_GAIN,
+    MAX_STEPS,
+    Page,
+    PageLibrary,
+    Step,
+    duration_ticks,
+    step_ticks,
+)
 
 PAGE_COUNT = 256
 PAGE_SIZE = 512
@@ -49,12 +67,17 @@ UNITS_PER_TURN = 4096
 CENTER = 2048
 ROBOTIS_TICK_S = 0.008
 
+_LIMIT_TOLERANCE_DEG = 1e-9  # float noise of the unit conversion, not a margin
 _RESERVED_OFFSETS = (14, 17, 18, 19, 21, 23, 27, 28, 29, 30, 63)
 _STEP_FORMAT = struct.Struct(f"<{MAX_JOINTS}HBB")
 
 
 class MotionFileError(ValueError):
     """A motion file or a conversion is invalid; the message names the file/page."""
+
+
+class MotionFileWarning(UserWarning):
+    """Loading went on as Robotis does (bad pages blanked, targets the servos will clip)."""
 
 
 @dataclass(frozen=True)
@@ -132,16 +155,21 @@ def pack_page(page: BinPage) -> bytes:
     return bytes(data)
 
 
-def unpack_page(data: bytes, index: int, source: str) -> BinPage:
-    """Parse one page; bad checksum or step count raise MotionFileError naming the page."""
-    name = data[0:NAME_SIZE].split(b"\0", 1)[0].decode("latin-1")
-    where = f"{source}: page {index} ('{name}')"
+def page_problem(data: bytes) -> str | None:
+    """Why Robotis could not play these page bytes (bad checksum, too many steps), or None."""
     if sum(data) & 0xFF != 0xFF:
-        raise MotionFileError(
-            f"{where}: bad checksum (bytes sum to 0x{sum(data) & 0xFF:02X}, not 0xFF)"
-        )
+        return f"bad checksum (bytes sum to 0x{sum(data) & 0xFF:02X}, not 0xFF)"
     if data[20] > MAX_STEPS:
-        raise MotionFileError(f"{where}: step count {data[20]} exceeds {MAX_STEPS}")
+        return f"step count {data[20]} exceeds {MAX_STEPS}"
+    return None
+
+
+def unpack_page(data: bytes, index: int, source: str) -> BinPage:
+    """Parse one page; a page_problem raises MotionFileError naming the page."""
+    name = data[0:NAME_SIZE].split(b"\0", 1)[0].decode("latin-1")
+    problem = page_problem(data)
+    if problem is not None:
+        raise MotionFileError(f"{source}: page {index} ('{name}'): {problem}")
     steps = []
     for step_index in range(MAX_STEPS):
         start = 64 * (step_index + 1)
@@ -155,16 +183,27 @@ def unpack_page(data: bytes, index: int, source: str) -> BinPage:
     )  # fmt: skip
 
 
-def read_motion_file(path: str | Path) -> list[BinPage]:
-    """All 256 pages of a motion file."""
+def read_motion_file(path: str | Path, strict: bool = False) -> list[BinPage]:
+    """All 256 pages of a motion file. As Robotis' LoadPage, a bad page (checksum, or a step
+    count over 7) becomes a blank page, with one MotionFileWarning naming every such page;
+    strict=True raises MotionFileError instead."""
     path = Path(path)
     data = path.read_bytes()
     if len(data) != FILE_SIZE:
         raise MotionFileError(f"{path}: size {len(data)} bytes, a motion file has {FILE_SIZE}")
-    return [
-        unpack_page(data[i * PAGE_SIZE : (i + 1) * PAGE_SIZE], i, str(path))
-        for i in range(PAGE_COUNT)
-    ]
+    pages, blanked = [], []
+    for index in range(PAGE_COUNT):
+        raw = data[index * PAGE_SIZE : (index + 1) * PAGE_SIZE]
+        problem = page_problem(raw)
+        if problem is None or strict:
+            pages.append(unpack_page(raw, index, str(path)))
+            continue
+        pages.append(blank_page())
+        blanked.append(f"{index} ({'all zeros' if not any(raw) else problem})")
+    if blanked:
+        warnings.warn(f"{path}: pages reset to blank pages, as Robotis' LoadPage does: "
+                      f"{'; '.join(blanked)}", MotionFileWarning, stacklevel=2)
+    return pages
 
 
 def write_motion_file(path: str | Path, pages: Sequence[BinPage]) -> None:
@@ -182,6 +221,20 @@ def move_ticks(time: int, speed: int) -> int:
 
 def pause_ticks(pause: int, speed: int) -> int:
     return (pause << 5) // speed
+
+
+# ----------------------------------------------------------------------------- compliance
+
+
+def p_gain_from_slope(slope: int) -> int:
+    """Robotis P gain of a slope byte (Action::Process): its high nibble halves it per step."""
+    return (256 >> (slope >> 4)) << 2
+
+
+def slope_for_p_gain(p_gain: int) -> int:
+    """The slope byte giving this P gain, both nibbles alike as Robotis' tools write them."""
+    nibble = next(n for n in range(16) if p_gain_from_slope(n << 4) == p_gain)
+    return nibble << 4 | nibble
 
 
 _SPEEDS = np.arange(1, 256)
@@ -304,14 +357,32 @@ def _page_to_bin(
             except MotionFileError as error:
                 raise MotionFileError(f"{where} step {index}: {error}") from None
         steps.append(BinStep(positions=tuple(positions), pause=pauses[index], time=times[index]))
-    blank = blank_page()
     return BinPage(
         name_bytes=name_bytes.ljust(NAME_SIZE, b"\0"), repeat=page.repeat,
-        schedule=TIME_BASE_SCHEDULE, step_count=len(steps), speed=speed, accel=DEFAULT_ACCEL,
+        schedule=TIME_BASE_SCHEDULE, step_count=len(steps), speed=speed,
+        accel=_accel_byte(page, tick_s, where),
         next_page=slots[page.next] if page.next else 0,
-        exit_page=slots[page.exit] if page.exit else 0, slopes=blank.slopes,
+        exit_page=slots[page.exit] if page.exit else 0, slopes=_slopes(page, servos),
         steps=tuple(steps) + (BLANK_STEP,) * (MAX_STEPS - len(steps)),
     )  # fmt: skip
+
+
+def _accel_byte(page: Page, tick_s: float, where: str) -> int:
+    """The page's ramp in ticks; a linear page gets 0, with which Action::Process moves at
+    constant speed (it then only holds one tick between a step's sections)."""
+    if page.accel_s is None:
+        return 0
+    ticks = duration_ticks(page.accel_s, tick_s)
+    if ticks > 255:
+        raise MotionFileError(f"{where}: accel_s {page.accel_s} s is {ticks} ticks, over 255")
+    return ticks
+
+
+def _slopes(page: Page, servos: dict[str, ServoMapping]) -> tuple[int, ...]:
+    slopes = list(blank_page().slopes)
+    for joint, gain in page.p_gain.items():
+        slopes[servos[joint].servo_id] = slope_for_p_gain(gain)
+    return tuple(slopes)
 
 
 def library_to_bin(
@@ -365,13 +436,26 @@ def _bin_step_to_step(
     )
 
 
+def _p_gains(page: BinPage, mapping: Sequence[ServoMapping]) -> dict[str, int]:
+    """P gain of each mapped joint whose slope does not give the default."""
+    gains = {servo.name: p_gain_from_slope(page.slopes[servo.servo_id]) for servo in mapping}
+    return {joint: gain for joint, gain in gains.items() if gain != DEFAULT_P_GAIN}
+
+
 def bin_to_library(
     pages: Sequence[BinPage],
     mapping: Sequence[ServoMapping],
     tick_s: float = ROBOTIS_TICK_S,
     source: str = "<motion file>",
+    joint_limits_deg: Mapping[str, tuple[float, float]] | None = None,
+    strict: bool = False,
 ) -> PageLibrary:
-    """Library of the non-empty pages 1..255 (time-based only); links to empty pages end play."""
+    """Library of the non-empty pages 1..255 (time-based only); links to empty pages end play.
+
+    Pages keep their ramps (`accel_s`) and slopes (`p_gain`). With joint_limits_deg (joint ->
+    (lower, upper) deg), targets beyond them are reported: one MotionFileWarning per page, or a
+    MotionFileError with strict=True.
+    """
     _check_mapping(mapping)
     names = _library_names(pages)
     library: dict[str, Page] = {}
@@ -391,8 +475,64 @@ def bin_to_library(
         library[name] = Page(
             name=name, steps=steps, repeat=page.repeat, next=names.get(page.next_page),
             exit=names.get(page.exit_page), speed=1.0, robotis_page=index,
+            accel_s=page.accel * tick_s, p_gain=_p_gains(page, mapping),
         )  # fmt: skip
-    return PageLibrary(pages=library, joint_names=tuple(m.name for m in mapping), source=source)
+    result = PageLibrary(pages=library, joint_names=tuple(m.name for m in mapping), source=source)
+    if joint_limits_deg is not None:
+        _report_limits(result, joint_limits_deg, strict)
+    return result
+
+
+@dataclass(frozen=True)
+class LimitViolation:
+    """A step target beyond its joint's limits (the servos clip it)."""
+
+    page: str
+    robotis_page: int | None
+    step: int
+    joint: str
+    value_deg: float
+    lower_deg: float
+    upper_deg: float
+
+    def __str__(self) -> str:
+        side = f"> {self.upper_deg:g}" if self.value_deg > self.upper_deg else (
+            f"< {self.lower_deg:g}")
+        return f"step {self.step} {self.joint} {self.value_deg:.2f} deg {side}"
+
+
+def limit_violations(
+    library: PageLibrary, joint_limits_deg: Mapping[str, tuple[float, float]]
+) -> list[LimitViolation]:
+    """Every step target outside its joint's (lower, upper) limits, in page and step order."""
+    found = []
+    for name, page in library.pages.items():
+        for index, step in enumerate(page.steps):
+            for joint, angle in step.targets_rad.items():
+                lower, upper = joint_limits_deg[joint]
+                value = math.degrees(angle)
+                if not lower - _LIMIT_TOLERANCE_DEG <= value <= upper + _LIMIT_TOLERANCE_DEG:
+                    found.append(LimitViolation(name, page.robotis_page, index, joint, value,
+                                                lower, upper))
+    return found
+
+
+def _report_limits(
+    library: PageLibrary, joint_limits_deg: Mapping[str, tuple[float, float]], strict: bool
+) -> None:
+    by_page: dict[str, list[LimitViolation]] = {}
+    for violation in limit_violations(library, joint_limits_deg):
+        by_page.setdefault(violation.page, []).append(violation)
+    for name, found in by_page.items():
+        where = f"{library.source}: page {found[0].robotis_page} ('{name}')"
+        if strict:
+            first = found[0]
+            raise MotionFileError(
+                f"{where} step {first.step}: {first.joint} target {first.value_deg:.2f} deg is "
+                f"beyond the joint limits {first.lower_deg:g}..{first.upper_deg:g} deg"
+            )
+        warnings.warn(f"{where}: targets beyond the joint limits (the servos clip them): "
+                      f"{'; '.join(map(str, found))}", MotionFileWarning, stacklevel=3)
 
 
 def export_motion_file(
@@ -405,6 +545,13 @@ def export_motion_file(
 
 
 def import_motion_file(
-    path: str | Path, mapping: Iterable[ServoMapping], tick_s: float = ROBOTIS_TICK_S
+    path: str | Path,
+    mapping: Iterable[ServoMapping],
+    tick_s: float = ROBOTIS_TICK_S,
+    joint_limits_deg: Mapping[str, tuple[float, float]] | None = None,
+    strict: bool = False,
 ) -> PageLibrary:
-    return bin_to_library(read_motion_file(path), list(mapping), tick_s, source=str(path))
+    """read_motion_file (bad pages blanked, as Robotis does) + bin_to_library (strict: targets
+    beyond joint_limits_deg raise)."""
+    return bin_to_library(read_motion_file(path), list(mapping), tick_s, str(path),
+                          joint_limits_deg, strict)

@@ -41,10 +41,18 @@ class ServoBank:
                 force=self.max_torque[i], positionGain=self._kp[i], velocityGain=self._kd[i],
                 maxVelocity=self.max_velocity[i], physicsClientId=self._client)
 
-    def command(self, targets: np.ndarray) -> None:
-        """New position targets (rad, spec order), clipped to the joint limits."""
+    def command(self, targets: np.ndarray, kp_scale: np.ndarray | None = None) -> None:
+        """New position targets (rad, spec order), clipped to the joint limits.
+
+        kp_scale (spec order; None = 1): compliance for this command, a factor on each servo's
+        kp_per_s, e.g. a Robotis P gain relative to its default (locomo.motions.pages.kp_scale).
+        Every command sets the gains, so a command without it restores the spec's. A lower gain
+        makes the servo follow more slowly; it does not make it sag under a static load, since
+        the velocity-constraint motor holds any load up to max_torque_nm at zero error.
+        """
         self.targets = np.clip(np.asarray(targets, dtype=float), self.lower, self.upper)
+        gains = self._kp if kp_scale is None else (np.asarray(self._kp) * kp_scale).tolist()
         p.setJointMotorControlArray(
             self._body, self._ids, p.POSITION_CONTROL, targetPositions=self.targets.tolist(),
-            forces=self.max_torque, positionGains=self._kp, velocityGains=self._kd,
+            forces=self.max_torque, positionGains=gains, velocityGains=self._kd,
             physicsClientId=self._client)

@@ -88,6 +88,11 @@ ERROR_CASES = [
     ("pages.rest.robotis_page", 300, "page 'rest': robotis_page: 300 is outside 1..255"),
     ("modes.hop", "jump", "modes: hop: unknown page 'jump'"),
     ("version", 2, "unknown key 'version'"),
+    (f"{WAVE}.accel_s", -0.1, "page 'wave': accel_s: -0.1 must be a time >= 0"),
+    (f"{WAVE}.accel_s", "slow", "page 'wave': accel_s: 'slow' is not a number"),
+    (f"{WAVE}.p_gain", {"tail": 8}, "page 'wave': p_gain: unknown joint 'tail'"),
+    (f"{WAVE}.p_gain", {"r_elbow": 20}, "page 'wave': p_gain: r_elbow: 20 is not a Robotis"),
+    (f"{WAVE}.p_gain", {"r_elbow": 8.0}, "page 'wave': p_gain: r_elbow: 8.0 is not a Robotis"),
 ]
 
 
@@ -112,16 +117,32 @@ def test_not_yaml_is_a_one_line_error(tmp_path: Path) -> None:
     assert "\n" not in str(error.value)
 
 
+def test_ramps_and_p_gains_load_and_default_to_linear_and_32(tmp_path: Path) -> None:
+    data = _edited(f"{WAVE}.accel_s", 0.256)
+    data["pages"]["wave"]["p_gain"] = {"r_shoulder_roll": 8}
+    library = load_page_library(_write(tmp_path, data), DARWIN_OP_JOINT_NAMES)
+    assert library["wave"].accel_s == 0.256 and library["wave"].p_gain == {"r_shoulder_roll": 8}
+    assert library["rest"].accel_s is None and library["rest"].p_gain == {}
+    manager = MotionManager(library, tick_s=0.008)
+    assert set(manager.p_gains.values()) == {32}
+    manager.start("wave")
+    manager.tick(dict.fromkeys(DARWIN_OP_JOINT_NAMES, 0.0))
+    assert manager.p_gains["r_shoulder_roll"] == 8 and manager.p_gains["l_shoulder_roll"] == 32
+
+
 def test_save_and_load_round_trip(tmp_path: Path) -> None:
-    library = load_page_library(_write(tmp_path, VALID), DARWIN_OP_JOINT_NAMES)
+    data = _edited(f"{WAVE}.accel_s", 0.128)
+    data["pages"]["wave"]["p_gain"] = {"r_elbow": 64}
+    _write(tmp_path, data)
+    library = load_page_library(_write(tmp_path, data), DARWIN_OP_JOINT_NAMES)
     save_page_library(library, tmp_path / "again.yaml")
     again = load_page_library(tmp_path / "again.yaml", DARWIN_OP_JOINT_NAMES)
     assert again.pages.keys() == library.pages.keys() and again.modes == library.modes
     for name, page in library.pages.items():
         other = again[name]
-        assert (other.repeat, other.next, other.exit, other.speed) == (
-            page.repeat, page.next, page.exit, page.speed
-        )  # fmt: skip
+        assert (other.repeat, other.next, other.exit, other.speed, other.accel_s,
+                other.p_gain) == (page.repeat, page.next, page.exit, page.speed, page.accel_s,
+                                  page.p_gain)  # fmt: skip
         for step, step_again in zip(page.steps, other.steps, strict=True):
             assert step_again.targets_rad == pytest.approx(step.targets_rad)
             assert (step_again.move_s, step_again.pause_s) == (step.move_s, step.pause_s)

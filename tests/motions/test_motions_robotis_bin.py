@@ -11,13 +11,14 @@ import pytest
 from motions_helpers import PAGES_YAML, darwin_like_mapping
 
 from locomo.motions import DARWIN_OP_JOINT_NAMES
-from locomo.motions.pages import Page, PageLibrary, Step, load_page_library, step_ticks
+from locomo.motions.pages import P_GAINS, Page, PageLibrary, Step, load_page_library, step_ticks
 from locomo.motions.robotis_bin import (
     FILE_SIZE,
     KEEP,
     PAGE_SIZE,
     TIME_BASE_SCHEDULE,
     MotionFileError,
+    MotionFileWarning,
     ServoMapping,
     angle_to_position,
     bin_to_library,
@@ -27,10 +28,12 @@ from locomo.motions.robotis_bin import (
     import_motion_file,
     library_to_bin,
     move_ticks,
+    p_gain_from_slope,
     pack_page,
     pause_ticks,
     position_to_angle_rad,
     read_motion_file,
+    slope_for_p_gain,
     unpack_page,
     write_motion_file,
 )
@@ -69,7 +72,7 @@ def test_page_layout_matches_action_h() -> None:
     assert data[15] == 3  # repeat
     assert data[16] == TIME_BASE_SCHEDULE
     assert data[20] == 2  # step count
-    assert data[24] == 32  # accel (Robotis default)
+    assert data[24] == 0  # accel: no ramps, Action::Process moves linear pages at constant speed
     assert data[25] == 1 and data[26] == 1  # next / exit: 'rest' took the first free slot
     assert data[32] == 0x55 and data[52] == 0x55 and data[53] == 0  # slopes of ids 0..20
     speed = data[22]
@@ -207,7 +210,7 @@ def test_bad_checksum_names_the_page(darwin: PageLibrary, tmp_path: Path) -> Non
     data[9 * PAGE_SIZE + 100] ^= 0x01
     path.write_bytes(bytes(data))
     with pytest.raises(MotionFileError) as error:
-        read_motion_file(path)
+        read_motion_file(path, strict=True)
     assert str(error.value).startswith(f"{path}: page 9 ('walk_ready'): bad checksum")
     assert "\n" not in str(error.value)
 
@@ -256,3 +259,58 @@ def test_conversion_errors(tmp_path: Path) -> None:
         library_to_bin(_small_library(), unmapped, TICK)
     with pytest.raises(MotionFileError, match="unique"):
         library_to_bin(_small_library(), [*mapping, mapping[0]], TICK)
+
+
+def test_slopes_are_p_gains_as_action_process_computes_them() -> None:
+    assert [p_gain_from_slope(s) for s in (0x44, 0x55, 0x66, 0x77)] == [64, 32, 16, 8]
+    assert p_gain_from_slope(0x57) == 32  # only the CW nibble sets the gain
+    for gain in P_GAINS:
+        assert p_gain_from_slope(slope_for_p_gain(gain)) == gain
+    assert slope_for_p_gain(8) == 0x77
+
+
+def test_ramps_and_p_gains_survive_export_and_import() -> None:
+    mapping = darwin_like_mapping()
+    library = _small_library()
+    wave = library["wave"]
+    pages = dict(library.pages)
+    pages["wave"] = Page(**{**wave.__dict__, "accel_s": 0.256, "p_gain": {"r_elbow": 8}})
+    binary = library_to_bin(PageLibrary(pages, library.joint_names, "small"), mapping, TICK)
+    assert binary[20].accel == 32 and binary[1].accel == 0  # 'rest' is linear: no ramp
+    assert binary[20].slopes[5] == 0x77 and binary[20].slopes[1] == 0x55  # r_elbow is id 5
+    again = bin_to_library(binary, mapping, TICK)
+    assert again["wave"].accel_s == pytest.approx(0.256) and again["wave"].p_gain == {
+        "r_elbow": 8}
+    assert again["rest"].accel_s == 0.0 and again["rest"].p_gain == {}
+
+
+def test_bad_pages_become_blank_pages_with_one_warning(tmp_path: Path) -> None:
+    data = bytearray(pack_page(blank_page()) * 256)
+    data[0:PAGE_SIZE] = bytes(PAGE_SIZE)  # unused, all zeros (the stock file's page 0)
+    data[7 * PAGE_SIZE + 100] ^= 0x01  # damaged: checksum off by one
+    path = tmp_path / "m.bin"
+    path.write_bytes(bytes(data))
+    with pytest.warns(MotionFileWarning) as caught:
+        pages = read_motion_file(path)
+    assert len(caught) == 1
+    assert str(caught[0].message) == (
+        f"{path}: pages reset to blank pages, as Robotis' LoadPage does: 0 (all zeros); "
+        "7 (bad checksum (bytes sum to 0x00, not 0xFF))")
+    assert pages[0] == blank_page() and pages[7] == blank_page()
+    with pytest.raises(MotionFileError, match=r"page 0 \(''\): bad checksum"):
+        read_motion_file(path, strict=True)
+
+
+def test_targets_beyond_the_limits_warn_per_page_or_raise_when_strict() -> None:
+    mapping = darwin_like_mapping()
+    pages = library_to_bin(_small_library(), mapping, TICK)
+    limits = dict.fromkeys(DARWIN_OP_JOINT_NAMES, (-80.0, 80.0))
+    with pytest.warns(MotionFileWarning) as caught:
+        bin_to_library(pages, mapping, TICK, "small.bin", limits)
+    assert [str(w.message) for w in caught] == [
+        "small.bin: page 20 ('wave'): targets beyond the joint limits (the servos clip them): "
+        "step 0 r_shoulder_pitch -90.00 deg < -80"]
+    with pytest.raises(MotionFileError) as error:
+        bin_to_library(pages, mapping, TICK, "small.bin", limits, strict=True)
+    assert str(error.value) == ("small.bin: page 20 ('wave') step 0: r_shoulder_pitch target "
+                                "-90.00 deg is beyond the joint limits -80..80 deg")

@@ -1,0 +1,267 @@
+"""Play motion pages on the DARwIn-OP model and say whether it ends standing.
+
+    python -m locomo.motions.play FILE_OR_LIBRARY --page NAME [--page NAME ...]
+        [--from standing|prone|supine] [OVERRIDE ...] [--json] [--rrd FILE] [--strict]
+
+FILE_OR_LIBRARY is a Robotis motion file (`*.bin`, imported with the model's servo table and
+joint limits: bad pages become blank pages and the played pages' targets beyond the limits are
+reported, as warnings on stderr; `--strict` refuses such targets), a YAML page library, or the
+name of one in `conf/motion/pages/`. The pages play in order from the posture, each to the end
+of its next-chain, in paper 2's world (`+experiment=paper2`: the DARwIn-OP on a flat floor, 1 ms
+physics) with the Hydra overrides given (e.g. `env.friction=1.0`); then the last targets are
+held for `--hold-s`. Each page's Robotis P gains scale the servos' kp_per_s (pages.kp_scale) and
+its `accel` ramps are played as Action::Process plays them (robotis_action).
+
+The outcome is judged as the locomote stage judges its basic runs (mode_metrics.mode_summary):
+`ended_standing` and `time_to_stand_s` (from the start), and `fell`: going down after having
+stood, or a physics blow-up. Exit codes: 0 ended standing, 1 not, 2 bad input (one line).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from locomo.motions.locomotion import START_POSTURES, LocomotionConfig, PageRunConfig
+from locomo.motions.mode_metrics import mode_summary
+from locomo.motions.pages import (
+    MotionManager,
+    PageLibrary,
+    PageLibraryError,
+    kp_scale,
+    load_page_library,
+)
+from locomo.motions.robotis_bin import (
+    MotionFileError,
+    ServoMapping,
+    import_motion_file,
+    limit_violations,
+)
+from locomo.motions.runner import Trace, support_check
+from locomo.robots.kinematics import pose, quaternion_to_matrix
+from locomo.robots.spec import RobotSpec
+from locomo.sim.config import EnvConfig
+from locomo.sim.world import World
+
+PAGES_DIR = Path(__file__).resolve().parents[2] / "conf" / "motion" / "pages"
+EXPERIMENT = "+experiment=paper2"
+REPORTED = ("ended_standing", "fell", "time_to_stand_s", "blown_up", "down_on_way_back",
+            "final_trunk_up_z", "final_trunk_front_z", "final_com_height_fraction",
+            "peak_upright_height_fraction")
+
+
+class PlayInputError(ValueError):
+    """Bad command-line input (file, page, override); the message is one line."""
+
+
+@dataclass
+class Played:
+    """What a run played: the trace columns and the pages the chains went through."""
+
+    columns: dict[str, np.ndarray]
+    chain: list[str]
+
+
+def model_servos(robot: RobotSpec) -> tuple[list[ServoMapping], dict[str, tuple[float, float]]]:
+    """The robot's Robotis servo table and joint limits (deg), for importing motion files."""
+    mapping = [ServoMapping(j.name, j.servo_id, j.servo_direction, j.servo_offset_deg)
+               for j in robot.joints]
+    return mapping, {j.name: (j.lower_deg, j.upper_deg) for j in robot.joints}
+
+
+def library_path(source: str) -> Path:
+    """A motion file (*.bin), a YAML library, or a library name in conf/motion/pages/."""
+    path = Path(source)
+    if not path.exists() and (PAGES_DIR / f"{source}.yaml").exists():
+        path = PAGES_DIR / f"{source}.yaml"
+    if not path.is_file():
+        raise PlayInputError(f"{source}: no such motion file or page library")
+    return path
+
+
+def load_library(source: str, robot: RobotSpec, control_dt_s: float,
+                 strict: bool = False) -> PageLibrary:
+    """The pages of library_path(source); a motion file is imported for the robot."""
+    path = library_path(source)
+    if path.suffix == ".bin":
+        mapping, limits = model_servos(robot)
+        # Not strict, the limits are reported for the pages played only (see _run).
+        return import_motion_file(path, mapping, control_dt_s, limits if strict else None,
+                                  strict)
+    return load_page_library(path, robot.joint_names)
+
+
+def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
+         hold_s: float) -> Played:
+    """Reset to the posture, play each page's chain in turn (one manager tick per control
+    tick, the servos at the page's P gains), then hold the last targets for hold_s."""
+    names = world.robot.joint_names
+    trace = Trace(names)
+    world.reset(posture)
+    manager = MotionManager(library, world.control_dt_s)
+    q_cmd = dict(zip(names, world.joint_positions().tolist(), strict=True))
+    for page in pages:
+        manager.start(page)
+        while True:
+            segment, step = manager.page or "", manager.step_index
+            targets = manager.tick(q_cmd)
+            if targets is None:
+                break
+            q_cmd = targets
+            _tick(world, manager, trace, q_cmd, segment, step)
+    for _ in range(round(hold_s / world.control_dt_s)):
+        _tick(world, manager, trace, q_cmd, "hold", 0)
+    chain = [segment for segment in dict.fromkeys(trace.columns["segment"]) if segment != "hold"]
+    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, chain)
+
+
+def _tick(world: World, manager: MotionManager, trace: Trace, q_cmd: dict[str, float],
+          segment: str, step: int) -> None:
+    names = world.robot.joint_names
+    gains = manager.p_gains
+    world.servos.command(np.array([q_cmd[j] for j in names]),
+                         np.array([kp_scale(gains[j]) for j in names]))
+    values = world.step()
+    inside, margin = support_check(world, values)
+    trace.add(world, values, q_cmd, segment, step, -1, inside, margin)
+
+
+def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: float,
+            standing_com_z_m: float) -> dict[str, Any]:
+    summary = mode_summary(played.columns, run, motion.fall, dt_s, motion.body_length_m,
+                           standing_com_z_m, motion.min_flight_s)
+    return {"pages": list(run.pages), "from": run.start_posture, "played": played.chain,
+            "duration_s": float(played.columns["t_s"][-1]),
+            **{key: summary[key] for key in REPORTED}}
+
+
+def write_rrd(played: Played, robot: RobotSpec, env: EnvConfig, name: str, path: Path) -> None:
+    """The run as a rerun replay (locomo.viz)."""
+    from locomo.viz.episode import Episode
+    from locomo.viz.recording import write_rrd as write_episode
+
+    columns = played.columns
+    q = np.stack([columns[f"q_{j}_rad"] for j in robot.joint_names], axis=1)
+    base = np.stack([pose(np.array([x, y, z]), quaternion_to_matrix((qx, qy, qz, qw)))
+                     for x, y, z, qx, qy, qz, qw in zip(
+                         *(columns[k] for k in ("trunk_x_m", "trunk_y_m", "trunk_world_z_m",
+                                                "trunk_qx", "trunk_qy", "trunk_qz", "trunk_qw")),
+                         strict=True)])
+    values = {k: v.astype(float) for k, v in columns.items()
+              if v.dtype.kind in "biuf" and not k.startswith("q_")}
+    write_episode(Episode("play", "play", name, robot, env.slope_deg, columns["t_s"], q, base,
+                          values), path)
+
+
+def parser() -> argparse.ArgumentParser:
+    cli = argparse.ArgumentParser(
+        prog="python -m locomo.motions.play",
+        description="Play motion pages on the DARwIn-OP model; exit 0 if it ends standing, "
+                    "1 if not, 2 on bad input.")
+    cli.add_argument("library", metavar="FILE_OR_LIBRARY",
+                     help="motion_4096.bin file, YAML page library, or conf/motion/pages name")
+    cli.add_argument("--page", action="append", required=True, metavar="NAME",
+                     help="page to play (repeat for several; each runs its next-chain)")
+    cli.add_argument("--from", dest="posture", default="standing", choices=START_POSTURES)
+    cli.add_argument("--hold-s", type=float, default=PageRunConfig().hold_s,
+                     help="seconds the last targets are held before judging (default %(default)s)")
+    cli.add_argument("--strict", action="store_true",
+                     help="refuse a motion file with targets beyond the joint limits")
+    cli.add_argument("--json", action="store_true", help="print one JSON object")
+    cli.add_argument("--rrd", type=Path, metavar="FILE", help="write a rerun replay")
+    cli.add_argument("overrides", nargs="*", metavar="OVERRIDE",
+                     help="Hydra overrides of paper 2's config, e.g. env.friction=1.0")
+    return cli
+
+
+def _compose(overrides: Sequence[str]) -> tuple[RobotSpec, EnvConfig, LocomotionConfig]:
+    from locomo.config import compose_config, validate
+
+    try:
+        cfg = compose_config([EXPERIMENT, *overrides])
+        validate(cfg)
+        return (OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
+                OmegaConf.to_object(cfg.motion))
+    except Exception as error:  # Hydra and OmegaConf raise many types for a bad override
+        raise PlayInputError(f"overrides: {_first_line(error)}") from None
+
+
+def _first_line(error: BaseException) -> str:
+    return (str(error).strip().splitlines() or [type(error).__name__])[0]
+
+
+def _check_pages(library: PageLibrary, pages: Sequence[str]) -> None:
+    for page in pages:
+        if page not in library:
+            shown = ", ".join(repr(name) for name in list(library.pages)[:12])
+            raise PlayInputError(f"{library.source}: no page {page!r} (have {shown}, ...)")
+
+
+def _run(args: argparse.Namespace) -> dict[str, Any]:
+    if not (math.isfinite(args.hold_s) and args.hold_s >= 0.0):
+        raise PlayInputError(f"--hold-s: {args.hold_s} must be a time >= 0")
+    library_path(args.library)  # before the slow composition
+    robot, env, motion = _compose(args.overrides)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        library = load_library(args.library, robot, robot.control_dt_s, args.strict)
+    _check_pages(library, args.page)
+    notes = [str(w.message) for w in caught]
+    run = PageRunConfig(pages=list(args.page), start_posture=args.posture, hold_s=args.hold_s)
+    with World(robot, env) as world:
+        standing_com_z_m = world.reset("standing").com_z_m
+        played = play(world, library, run.pages, run.start_posture, run.hold_s)
+        result = outcome(played, run, motion, world.control_dt_s, standing_com_z_m)
+    _, limits = model_servos(robot)
+    clipped = [v for v in limit_violations(library, limits) if v.page in played.chain]
+    result["clipped_targets"] = [
+        {"page": v.page, "step": v.step, "joint": v.joint, "value_deg": v.value_deg,
+         "lower_deg": v.lower_deg, "upper_deg": v.upper_deg} for v in clipped]
+    for page in dict.fromkeys(v.page for v in clipped):
+        found = "; ".join(str(v) for v in clipped if v.page == page)
+        notes.append(f"{library.source}: page '{page}': targets beyond the joint limits (the "
+                     f"servos clip them): {found}")
+    result["warnings"] = notes
+    if args.rrd is not None:
+        write_rrd(played, robot, env, " + ".join(run.pages), args.rrd)
+    return result
+
+
+def _print(result: dict[str, Any], as_json: bool) -> None:
+    for note in result["warnings"]:
+        print(f"warning: {note}", file=sys.stderr)
+    if as_json:
+        print(json.dumps(result))
+        return
+    stand = result["time_to_stand_s"]
+    verdict = "ended standing" if result["ended_standing"] else "did not end standing"
+    when = f" (standing after {stand:.2f} s)" if stand is not None else ""
+    print(f"{' -> '.join(result['played'])} from {result['from']}: {verdict}{when}, "
+          f"{'fell' if result['fell'] else 'no fall'}; final trunk up axis z "
+          f"{result['final_trunk_up_z']:.2f}, COM at {result['final_com_height_fraction']:.0%} "
+          "of its standing height")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parser().parse_intermixed_args(argv)
+    try:
+        result = _run(args)
+    except (PlayInputError, MotionFileError, PageLibraryError) as error:
+        print(f"error: {_first_line(error)}", file=sys.stderr)
+        return 2
+    _print(result, args.json)
+    return 0 if result["ended_standing"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

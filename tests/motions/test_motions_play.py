@@ -1,0 +1,71 @@
+"""`python -m locomo.motions.play`: bad input exits 2 in one line; a page library plays; the
+servos take each page's P gains (compliance)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from locomo.motions.pages import kp_scale
+from locomo.motions.play import main
+from locomo.robots.spec import load_robot_spec
+from locomo.sim.config import load_env_config
+from locomo.sim.world import World
+
+HEAD_PAN = 18  # spec joint index
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["nowhere.bin", "--page", "x"], "error: nowhere.bin: no such motion file or page library"),
+    (["darwin_op", "--page", "fly"], "error: "),
+    (["darwin_op", "--page", "walk_ready", "env.friction=lots"], "error: overrides: "),
+    (["darwin_op", "--page", "walk_ready", "env.friction=-1"], "error: overrides: "),
+    (["darwin_op", "--page", "walk_ready", "--hold-s", "-1"], "error: --hold-s: -1.0 must be"),
+])
+def test_bad_input_exits_2_with_one_line(argv: list[str], message: str,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and err.startswith(message)
+
+
+def test_an_unknown_page_is_named(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["darwin_op", "--page", "fly"]) == 2
+    assert "no page 'fly' (have 'init', 'walk_ready'" in capsys.readouterr().err
+
+
+def test_a_page_library_by_name_plays_and_reports_in_json(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    rrd = tmp_path / "walk_ready.rrd"
+    code = main(["darwin_op", "--page", "walk_ready", "--json", "--hold-s", "0.2",
+                 "--rrd", str(rrd)])
+    result = json.loads(capsys.readouterr().out)
+    assert code == 0
+    assert {"pages", "ended_standing", "fell", "time_to_stand_s"} <= set(result)
+    assert result["ended_standing"] is True and result["fell"] is False
+    assert result["clipped_targets"] == [] and result["warnings"] == []
+    assert rrd.stat().st_size > 0
+
+
+def _head_after(world: World, scale: np.ndarray | None, ticks: int = 10) -> float:
+    world.reset("standing")
+    targets = world.servos.targets.copy()
+    targets[HEAD_PAN] += 0.5
+    for _ in range(ticks):
+        world.servos.command(targets, scale)
+        world.step()
+    return float(world.joint_positions()[HEAD_PAN])
+
+
+def test_the_default_p_gain_is_the_spec_servo_and_a_lower_gain_follows_slower() -> None:
+    robot = load_robot_spec("darwin_op")
+    with World(robot, load_env_config("flat")) as world:
+        spec = _head_after(world, None)
+        default = _head_after(world, np.full(len(robot.joints), kp_scale(32)))
+        soft = _head_after(world, np.full(len(robot.joints), kp_scale(8)))
+        again = _head_after(world, None)  # a command without a scale restores the spec gains
+    assert default == spec == again
+    assert 0.0 < soft < 0.6 * spec  # the head pan starts at 0 rad, standing
