@@ -18,19 +18,32 @@ from locomo.lake import Lake, Materialized
 from locomo.parallel import default_workers
 from locomo.stages import Stage, StageContext, get_stage
 
+# Paper 1's training chair (conf/train_env/chair.yaml): a name compares with it by default.
+TRAIN_CHAIR_HEIGHT_MM, TRAIN_SLOPE_DEG = 120.0, 0.0
 
-def environment_name(chair_height_mm: float, slope_deg: float) -> str:
-    """`chair_<mm>` on a flat floor, `slope_<±deg>` otherwise (the paper-1 metrics names)."""
-    if slope_deg == 0:
-        return f"chair_{chair_height_mm:g}"
-    return f"slope_{slope_deg:+g}"
+
+def environment_name(chair_height_mm: float, slope_deg: float,
+                     train_chair_height_mm: float = TRAIN_CHAIR_HEIGHT_MM,
+                     train_slope_deg: float = TRAIN_SLOPE_DEG) -> str:
+    """The environment named by each geometry key (chair height, slope) that differs from the
+    training environment's: `chair_<mm>`, `slope_<±deg>` or both (`chair_100_slope_+7.5`), so
+    no two cells of a chair x slope map share a name; the training environment is `chair_<mm>`.
+    """
+    parts = []
+    if chair_height_mm != train_chair_height_mm:
+        parts.append(f"chair_{chair_height_mm:g}")
+    if slope_deg != train_slope_deg:
+        parts.append(f"slope_{slope_deg:+g}")
+    return "_".join(parts) or f"chair_{chair_height_mm:g}"
 
 
 def environments(cfg: DictConfig) -> dict[str, DictConfig]:
-    """The environments the experiment evaluates: `cfg.environments`, or just `cfg.env`."""
+    """The environments the experiment evaluates: `cfg.environments` (named there), or just
+    `cfg.env`, named against `cfg.train_env`."""
     if not cfg.get("environments"):
-        env = cfg.env
-        return {environment_name(env.chair_height_mm, env.slope_deg): env}
+        env, train = cfg.env, cfg.train_env
+        return {environment_name(env.chair_height_mm, env.slope_deg, train.chair_height_mm,
+                                 train.slope_deg): env}
     out = {}
     for name, overrides in cfg.environments.items():
         env = cfg.env.copy()

@@ -9,7 +9,8 @@ import polars as pl
 from locomo.lake import Lake
 from locomo.sweep.manifest import OK
 
-STAGE, SCHEMA_VERSION = "sweep", 1
+# Version 2: the environment, robust success and guided/unguided/blind search columns.
+STAGE, SCHEMA_VERSION = "sweep", 2
 
 
 def register_summary(lake: Lake, frame: pl.DataFrame, experiment: str) -> str:

@@ -26,17 +26,25 @@ from locomo.sweep.manifest import (
 SCHEMA: dict[str, pl.DataType] = {
     "job": pl.Int64(),
     "overrides": pl.String(),
+    "environment": pl.String(),
     "chair_height_mm": pl.Float64(),
     "slope_deg": pl.Float64(),
     "success": pl.Boolean(),
+    "robust_success_rate": pl.Float64(),
     "nodes_expanded": pl.Int64(),
+    "guided_nodes_expanded": pl.Int64(),
     "unguided_nodes_expanded": pl.Int64(),
+    "unguided_success": pl.Boolean(),
+    "blind_nodes_expanded": pl.Int64(),
+    "blind_success": pl.Boolean(),
     "search_s": pl.Float64(),
     "status": pl.String(),
     "error": pl.String(),
     "search_dataset_id": pl.String(),
     "evaluate_dataset_id": pl.String(),
 }
+# Columns not read from the keys of the job's environment entry in metrics.json.
+JOB_KEYS = ("job", "overrides", "environment", "status", "error")
 # Swept environment keys, in the order a plot prefers them as its x axis.
 SWEPT_KEYS = ("slope_deg", "chair_height_mm")
 NOT_REPORTED = "the job did not report (killed, or crashed before its end)"
@@ -78,21 +86,24 @@ def job_row(num: int, overrides: list[str],
 
 
 def _environment_values(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The columns from the job's one environment; a key the job's metrics lack (written by an
+    older locomo) stays null."""
     environments = metrics.get("environments") or {}
     if len(environments) != 1:  # not a one-environment job: nothing to put in the columns
         return {}
-    env = next(iter(environments.values()))
-    return {key: env.get(key) for key in ("chair_height_mm", "slope_deg", "success",
-                                          "nodes_expanded", "unguided_nodes_expanded",
-                                          "search_s", "search_dataset_id", "evaluate_dataset_id")}
+    ((name, env),) = environments.items()
+    values = {key: env.get(key) for key in SCHEMA if key not in JOB_KEYS}
+    return values | {"environment": name}
+
+
+def swept_columns(frame: pl.DataFrame) -> list[str]:
+    """The environment keys that vary across the jobs, in SWEPT_KEYS order."""
+    return [key for key in SWEPT_KEYS if frame[key].drop_nulls().n_unique() > 1]
 
 
 def swept_column(frame: pl.DataFrame) -> str:
-    """The environment key that varies across the jobs (a plot's x axis), else `job`."""
-    for key in SWEPT_KEYS:
-        if frame[key].drop_nulls().n_unique() > 1:
-            return key
-    return "job"
+    """The first environment key that varies across the jobs (a plot's x axis), else `job`."""
+    return next(iter(swept_columns(frame)), "job")
 
 
 def varying_overrides(frame: pl.DataFrame) -> list[str]:

@@ -1,5 +1,6 @@
 """Sweeps run as a user runs them (`python -m locomo +experiment=slope ...` in a subprocess) on a
-tiny paper-1 setup: 8 training motions, a 6-node search budget, two or three slopes."""
+tiny paper-1 setup: 8 training motions, a 6-node search budget, two or three slopes (or a 2x2
+chair x slope map)."""
 
 from __future__ import annotations
 
@@ -13,8 +14,8 @@ from pathlib import Path
 import polars as pl
 
 REPO = Path(__file__).resolve().parents[2]
-TINY = ("+experiment=slope", "motion.n_motions=8", "learner.guideposts.min_support=1",
-        "search.node_budget=6", "search.ablation=[all]", "viz.rerun=false")
+TINY = ("motion.n_motions=8", "learner.guideposts.min_support=1", "search.node_budget=6",
+        "search.ablation=[all]", "viz.rerun=false")
 SLOPES = "env.slope_deg=0,5"
 SHARED_STAGES = ("generate", "slice", "learn")
 TIMEOUT_S = 300
@@ -36,10 +37,12 @@ class SweepRun:
         return self.stdout + self.stderr
 
 
-def run_sweep(lake: Path, sweep_dir: Path, *overrides: str) -> SweepRun:
+def run_sweep(lake: Path, sweep_dir: Path, *overrides: str, experiment: str = "slope"
+              ) -> SweepRun:
     env = {k: v for k, v in os.environ.items()
            if k not in ("LOCOMO_LAKE", "LOCOMO_PARALLEL_JOBS", "LOCOMO_EXECUTOR", "RAY_ADDRESS")}
-    command = [sys.executable, "-m", "locomo", *TINY, f"lake.root={lake}",
+    command = [sys.executable, "-m", "locomo", f"+experiment={experiment}", *TINY,
+               f"lake.root={lake}",
                f"hydra.sweep.dir={sweep_dir}", *overrides]
     done = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True,
                           timeout=TIMEOUT_S)

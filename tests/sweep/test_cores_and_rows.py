@@ -1,5 +1,6 @@
 """Pure parts of a sweep: each job's share of the cores per launcher, and summary rows for
-jobs that failed or never reported."""
+jobs that failed or never reported, the robust and baseline columns (null from older metrics)
+and the swept keys."""
 
 from __future__ import annotations
 
@@ -11,7 +12,13 @@ from omegaconf import OmegaConf
 
 from locomo.sweep.cores import JOBLIB_LAUNCHER, RAY_LAUNCHER, concurrent_jobs
 from locomo.sweep.manifest import JobRecord, read_manifest, write_job_record, write_manifest
-from locomo.sweep.rows import NOT_REPORTED, summary_frame, swept_column, varying_overrides
+from locomo.sweep.rows import (
+    NOT_REPORTED,
+    summary_frame,
+    swept_column,
+    swept_columns,
+    varying_overrides,
+)
 
 
 @pytest.mark.parametrize(("launcher", "n_sweep_jobs", "cores", "expected"), [
@@ -59,3 +66,41 @@ def test_rows_for_ok_failed_unreported_and_stale_jobs(tmp_path: Path) -> None:
     assert frame["error"].to_list() == [None, "RuntimeError: sim exploded", NOT_REPORTED]
     assert swept_column(frame) == "chair_height_mm"
     assert varying_overrides(frame) == [f"env.chair_height_mm={h}" for h in (80, 90, 100)]
+
+
+MAP_ENV = {"success": True, "search_s": 2.0, "reason": "success", "nodes_expanded": 9,
+           "unguided_nodes_expanded": 400, "unguided_success": False}
+
+
+def test_rows_carry_robust_success_and_the_baselines(tmp_path: Path) -> None:
+    cells = [(100, 7.5), (140, 7.5)]
+    overrides = [[f"env.chair_height_mm={h}", f"env.slope_deg={s}"] for h, s in cells]
+    sweep_id = write_manifest(tmp_path, overrides)
+    new = MAP_ENV | {"chair_height_mm": 100, "slope_deg": 7.5, "robust_success_rate": 0.75,
+                     "guided_nodes_expanded": 15, "blind_nodes_expanded": 150,
+                     "blind_success": False, "blind_node_budget": 150}
+    old = MAP_ENV | {"chair_height_mm": 140, "slope_deg": 7.5}  # metrics of an older locomo
+    job(tmp_path, 0, overrides[0], "ok", sweep_id, {"environments": {"chair_100_slope_+7.5": new}})
+    job(tmp_path, 1, overrides[1], "ok", sweep_id, {"environments": {"slope_+7.5": old}})
+    first, second = summary_frame(tmp_path).iter_rows(named=True)
+    assert {k: first[k] for k in ("environment", "robust_success_rate", "guided_nodes_expanded",
+                                  "blind_nodes_expanded", "blind_success", "unguided_success")
+            } == {"environment": "chair_100_slope_+7.5", "robust_success_rate": 0.75,
+                  "guided_nodes_expanded": 15, "blind_nodes_expanded": 150,
+                  "blind_success": False, "unguided_success": False}
+    assert second["environment"] == "slope_+7.5" and second["nodes_expanded"] == 9
+    assert [second[k] for k in ("robust_success_rate", "guided_nodes_expanded",
+                                "blind_nodes_expanded", "blind_success")] == [None] * 4
+
+
+def test_two_swept_keys(tmp_path: Path) -> None:
+    cells = [(h, s) for h in (100, 140) for s in (0, 7.5)]
+    sweep_id = write_manifest(tmp_path, [[f"env.chair_height_mm={h}", f"env.slope_deg={s}"]
+                                         for h, s in cells])
+    for num, (h, s) in enumerate(cells):
+        job(tmp_path, num, [], "ok", sweep_id, {"environments": {
+            f"cell{num}": MAP_ENV | {"chair_height_mm": h, "slope_deg": s}}})
+    frame = summary_frame(tmp_path)
+    assert swept_columns(frame) == ["slope_deg", "chair_height_mm"]
+    assert swept_columns(frame.filter(frame["chair_height_mm"] == 100)) == ["slope_deg"]
+    assert swept_column(frame) == "slope_deg"

@@ -28,7 +28,12 @@ def test_summary_has_one_row_per_job(finished_sweep: SweepRun) -> None:
     for row in summary.iter_rows(named=True):
         env = next(iter(job_metrics(finished_sweep, row["job"])["environments"].values()))
         assert row["nodes_expanded"] == env["nodes_expanded"] > 0
-        assert row["unguided_nodes_expanded"] == env["unguided_nodes_expanded"]
+        assert row["guided_nodes_expanded"] == env["guided_nodes_expanded"] > 0
+        assert row["blind_nodes_expanded"] == env["blind_nodes_expanded"] > 0
+        for key in ("unguided_nodes_expanded", "unguided_success", "blind_success",
+                    "robust_success_rate"):
+            assert row[key] == env[key], key
+        assert row["environment"] == ("chair_120" if row["slope_deg"] == 0 else "slope_+5")
         assert row["success"] == env["success"]
         assert row["search_s"] == env["search_s"]
         assert row["chair_height_mm"] == env["chair_height_mm"] == 120

@@ -1,16 +1,20 @@
 """The sweep experiments and launchers compose (no jobs run): the default joblib launcher and
-locomo sweeper, the swept values (and their command-line override), Ray and SLURM."""
+locomo sweeper, the swept values (and their command-line override), the generalisation map's 25
+jobs and their environment names, Ray and SLURM."""
 
 from __future__ import annotations
 
 import pytest
+from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.utils import JobStatus
 from hydra.plugins.launcher import Launcher
 from hydra.types import RunMode
 from hydra.utils import instantiate
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import compose_config
+from locomo.pipeline import environment_name, environments
 
 
 def compose_hydra(*overrides: str) -> DictConfig:
@@ -34,6 +38,45 @@ def test_sweep_experiments_are_multiruns(experiment: str, key: str, values: str)
     # ablation is paper1's).
     assert list(cfg.search.ablation) == ["all"] and cfg.search.run_unguided
     assert list(cfg.pipeline) == ["generate", "slice", "learn", "search", "evaluate"]
+
+
+def sweep_jobs(cfg: DictConfig) -> list[list[str]]:
+    """The jobs' overrides, as the sweeper expands the experiment's params."""
+    params = [f"{key}={values}" for key, values in cfg.hydra.sweeper.params.items()]
+    (jobs,) = BasicSweeper.split_arguments(OverridesParser.create().parse_overrides(params), None)
+    return jobs
+
+
+def test_generalisation_is_a_map_of_25_named_cells() -> None:
+    cfg = compose_hydra("+experiment=generalisation")
+    assert cfg.hydra.mode == RunMode.MULTIRUN and cfg.experiment == "generalisation"
+    assert cfg.hydra.sweeper._target_ == "hydra_plugins.locomo_sweeper.sweeper.LocomoSweeper"
+    assert list(cfg.search.ablation) == ["all"] and cfg.search.run_blind
+    jobs = sweep_jobs(cfg)
+    assert len(jobs) == 25
+    job_cfg = compose_config(["+experiment=generalisation"])
+    names = []
+    for job in jobs:  # each job's config is the experiment's with its overrides (one compose)
+        (name,) = environments(OmegaConf.merge(job_cfg, OmegaConf.from_dotlist(job)))
+        names.append(name)
+    assert len(set(names)) == 25
+    assert {"chair_120", "chair_80", "slope_-15", "slope_+7.5", "chair_100_slope_+7.5",
+            "chair_160_slope_-7.5"} <= set(names)
+
+
+def test_environment_names_against_the_training_environment() -> None:
+    assert environment_name(100, 7.5) == "chair_100_slope_+7.5"
+    assert environment_name(140, 7.5) == "chair_140_slope_+7.5"
+    assert environment_name(120, -15) == "slope_-15"
+    assert environment_name(120, 0) == "chair_120"
+    # Trained on a 100 mm chair: that one is the training environment, 120 mm differs.
+    assert environment_name(100, 0, 100, 0) == "chair_100"
+    trained_100 = ["+experiment=standup", "train_env.chair_height_mm=100"]
+    assert list(environments(compose_config([*trained_100, "env.chair_height_mm=100",
+                                             "env.slope_deg=5"]))) == ["slope_+5"]
+    # Paper 1 names its environments itself.
+    assert list(environments(compose_config(["+experiment=paper1"]))) == [
+        "chair_100", "chair_120", "chair_140", "slope_+10", "slope_-10"]
 
 
 def test_ray_launcher_composes_and_instantiates() -> None:
