@@ -184,14 +184,24 @@ def parser() -> argparse.ArgumentParser:
     return cli
 
 
-def _compose(overrides: Sequence[str]) -> tuple[RobotSpec, EnvConfig, LocomotionConfig]:
+@dataclass(frozen=True)
+class Setup:
+    """What the composed config says to play on."""
+
+    robot: RobotSpec
+    env: EnvConfig
+    motion: LocomotionConfig
+    seed: int  # of the world (env.init_noise_deg)
+
+
+def _compose(overrides: Sequence[str]) -> Setup:
     from locomo.config import compose_config, validate
 
     try:
         cfg = compose_config([EXPERIMENT, *overrides])
         validate(cfg)
-        return (OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
-                OmegaConf.to_object(cfg.motion))
+        return Setup(OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
+                     OmegaConf.to_object(cfg.motion), int(cfg.seed))
     except Exception as error:  # Hydra and OmegaConf raise many types for a bad override
         raise PlayInputError(f"overrides: {_first_line(error)}") from None
 
@@ -211,17 +221,18 @@ def _run(args: argparse.Namespace) -> dict[str, Any]:
     if not (math.isfinite(args.hold_s) and args.hold_s >= 0.0):
         raise PlayInputError(f"--hold-s: {args.hold_s} must be a time >= 0")
     library_path(args.library)  # before the slow composition
-    robot, env, motion = _compose(args.overrides)
+    setup = _compose(args.overrides)
+    robot, env = setup.robot, setup.env
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         library = load_library(args.library, robot, robot.control_dt_s, args.strict)
     _check_pages(library, args.page)
     notes = [str(w.message) for w in caught]
     run = PageRunConfig(pages=list(args.page), start_posture=args.posture, hold_s=args.hold_s)
-    with World(robot, env) as world:
+    with World(robot, env, seed=setup.seed) as world:
         standing_com_z_m = world.reset("standing").com_z_m
         played = play(world, library, run.pages, run.start_posture, run.hold_s)
-        result = outcome(played, run, motion, world.control_dt_s, standing_com_z_m)
+        result = outcome(played, run, setup.motion, world.control_dt_s, standing_com_z_m)
     _, limits = model_servos(robot)
     clipped = [v for v in limit_violations(library, limits) if v.page in played.chain]
     result["clipped_targets"] = [
