@@ -11,7 +11,8 @@
 #   angle_deg = servo_direction * (value - 2048) * 360 / 4096 + servo_offset_deg
 # Limits are the Robotis Kinematics CW/CCW limits mapped the same way (docs/robots.md explains the
 # derivation: Robotis walking-module IK signs for the legs; 45 deg shoulder-roll and 90 deg elbow
-# zero of the Robotis arm).
+# zero of the Robotis arm), except the hip pitch extension: 34 deg instead of 29, because ROBOTIS'
+# own stock motion file commands up to 33.5 deg on the real robot (page 11 'b up', 91 'lie up').
 defaults:
   - /schema/robot/robot@_here_
 name: darwin_op
@@ -361,7 +362,7 @@ joints:
   axis: [0.0, 1.0, 0.0]
   origin_xyz_m: [0.0, 0.0, 0.0]
   lower_deg: -100.0
-  upper_deg: 29.0
+  upper_deg: 34.0
   servo:
     max_torque_nm: 2.5
     max_velocity_rad_s: 5.76
@@ -376,7 +377,7 @@ joints:
   axis: [0.0, 1.0, 0.0]
   origin_xyz_m: [0.0, 0.0, 0.0]
   lower_deg: -100.0
-  upper_deg: 29.0
+  upper_deg: 34.0
   servo:
     max_torque_nm: 2.5
     max_velocity_rad_s: 5.76

@@ -26,8 +26,8 @@ from locomo.robots.spec import load_robot_spec
 STOCK = Path(__file__).resolve().parents[3] / "shared" / "reference" / "robotis" / "motion_4096.bin"
 TICK_S = 0.008
 # Pages (slot: name) with targets beyond the model's limits (conf/robot/darwin_op.yaml).
-BEYOND_LIMITS = {10: "f up", 11: "b up", 18: "mul2", 19: "mul3", 25: "d2_25", 39: "d2_39",
-                 54: "int", 90: "lie down", 91: "lie up"}
+BEYOND_LIMITS = {10: "f up", 19: "mul3", 25: "d2_25", 39: "d2_39", 54: "int", 90: "lie down",
+                 91: "lie up"}
 
 
 @pytest.fixture(scope="module")
@@ -84,8 +84,8 @@ def test_targets_beyond_the_joint_limits_are_reported_per_page(servos) -> None:
     messages = [str(w.message) for w in caught[1:]]
     assert [m.split(": targets")[0] for m in messages] == [
         f"stock: page {slot} ('{name}')" for slot, name in BEYOND_LIMITS.items()]
-    b_up = messages[1]
-    assert "step 2 r_hip_pitch 30.67 deg > 29; step 2 l_hip_pitch 32.87 deg > 29" in b_up
+    f_up = messages[0]
+    assert "step 1 r_hip_pitch -100.81 deg < -100; step 2 r_knee 130.52 deg > 130" in f_up
     with pytest.raises(MotionFileError) as error:
         bin_to_library(pages, mapping, TICK_S, "stock", limits, strict=True)
     assert str(error.value) == ("stock: page 10 ('f up') step 0: l_elbow target -160.66 deg is "
@@ -100,3 +100,19 @@ def test_sit_down_then_stand_up_ends_standing(capsys: pytest.CaptureFixture[str]
     assert result["ended_standing"] is True and result["fell"] is False
     assert 0.0 < result["time_to_stand_s"] < 2.5
     assert math.isclose(result["duration_s"], (128 + 128) * TICK_S + 1.0, abs_tol=1e-6)
+
+
+def test_b_up_stands_the_model_up_from_lying_face_up(capsys: pytest.CaptureFixture[str]) -> None:
+    """Once the model's hip pitch extends as far as the page asks (33.5 deg)."""
+    code = main([str(STOCK), "--page", "b up", "--from", "supine", "--json"])
+    result = json.loads(capsys.readouterr().out)
+    assert code == 0 and result["ended_standing"] is True
+    assert result["time_to_stand_s"] < 4.5 and result["clipped_targets"] == []
+
+
+@pytest.mark.xfail(strict=True, reason="in the deep squat the model's COM is on its toe edge "
+                   "and its hands short of the floor (docs/motions.md); it stands with hands "
+                   "reaching 20 mm further")
+def test_f_up_stands_the_model_up_from_lying_face_down(capsys: pytest.CaptureFixture[str]) -> None:
+    code = main([str(STOCK), "--page", "f up", "--from", "prone", "--json"])
+    assert code == 0 and json.loads(capsys.readouterr().out)["ended_standing"] is True
