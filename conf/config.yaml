@@ -9,6 +9,8 @@ defaults:
   - motion: standup
   - learner: c45
   - search: dfs
+  # Perturbed worlds: an acceptance set for searches and tuning, an evaluation set to report.
+  - perturbations: default
   # Where a stage's episodes run: local (process pool) or ray (executor=ray).
   - executor: local
   - _self_

@@ -43,6 +43,7 @@ class LocomoConfig:
     motion: Any = MISSING
     learner: Any = MISSING
     search: Any = MISSING
+    perturbations: Any = MISSING
     experiment: str = "none"
     pipeline: list[str] = field(default_factory=list)
     # Environment name -> overrides of `env` keys; empty = just `env` (see locomo.pipeline).
@@ -81,10 +82,15 @@ class RangeRule:
         return self.high is None or value <= self.high
 
 
+# The steepest floor either way; EnvConfig.validate applies it too (it lives here, not in
+# locomo.sim, whose import loads pybullet).
+MAX_SLOPE_DEG = 30.0
+
+
 def _env_rules(group: str) -> list[RangeRule]:
     return [
         RangeRule(f"{group}.chair_height_mm", 40, 300, unit="mm"),
-        RangeRule(f"{group}.slope_deg", -30, 30, unit="deg"),
+        RangeRule(f"{group}.slope_deg", -MAX_SLOPE_DEG, MAX_SLOPE_DEG, unit="deg"),
         RangeRule(f"{group}.friction", 0, None, low_open=True),
     ]
 
@@ -114,6 +120,9 @@ RANGE_RULES: list[RangeRule] = [
     RangeRule("search.skip_after", 1, None),
     RangeRule("search.out_of_reach_m", 0, None, unit="m"),
     RangeRule("search.envelope_margin_m", 0, None, unit="m"),
+    RangeRule("search.blind_budget_factor", 1, None),
+    RangeRule("search.accept_max_foot_slip_mm", 0, None, unit="mm"),
+    RangeRule("search.accept_both_feet_off_ticks", 0, None),
 ]
 
 # Extra checks that need more than one value (e.g. slice times against the motion's duration);
@@ -156,7 +165,8 @@ def check_environments(cfg: DictConfig) -> None:
 
 
 def check_lake_root(cfg: DictConfig) -> None:
-    """lake.root must be a writable folder (or creatable): checked before anything else runs."""
+    """lake.root must be a writable folder (or creatable): checked before anything else runs,
+    by making it and writing a probe file there (the run writes there next)."""
     from locomo.lake import LakeError
     from locomo.lake.lake import check_root
 
@@ -164,7 +174,7 @@ def check_lake_root(cfg: DictConfig) -> None:
     if root is None:
         return
     try:
-        check_root(Path(str(root)).expanduser().absolute())
+        check_root(Path(str(root)).expanduser().absolute(), write_probe=True)
     except LakeError as error:
         raise ConfigError(f"lake.root: {error}") from None
 
@@ -207,9 +217,24 @@ def import_stage_checks() -> None:
         get_stage(name)
 
 
+def check_perturbations(cfg: DictConfig) -> None:
+    """The perturbation suite perturbs, keeps the control tick whole and keeps its acceptance
+    and evaluation sets disjoint (locomo.sim.perturb.check_suite)."""
+    from locomo.sim.perturb import PerturbationError, check_suite
+
+    if _lookup(cfg, "perturbations") is None or _lookup(cfg, "robot.control_dt_s") is None:
+        return
+    try:
+        check_suite(OmegaConf.to_object(cfg.perturbations), cfg.robot.control_dt_s,
+                    cfg.env.physics.time_step_s)
+    except PerturbationError as error:
+        raise ConfigError(str(error)) from None
+
+
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError (one line, naming the key) on the first bad value."""
     check_ranges(cfg, RANGE_RULES)
+    check_perturbations(cfg)
     check_lake_root(cfg)
     check_choices(cfg)
     check_motion(cfg)
@@ -249,8 +274,10 @@ def _group_schemas() -> list[tuple[str, str, type]]:
     from locomo.robots.spec import RobotSpec
     from locomo.search.config import DfsConfig
     from locomo.sim.config import EnvConfig
+    from locomo.sim.perturb import PerturbationSuite
 
     return [
+        ("perturbations", "suite", PerturbationSuite),
         ("robot", "robot", RobotSpec),
         ("env", "env", EnvConfig),
         ("learner", "c45", C45LearnerConfig),

@@ -9,19 +9,20 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 import polars as pl
 
 from locomo.motions.playback import Recording, play
-from locomo.motions.standup import Outcome, StandupSuccessConfig, classify
+from locomo.motions.standup import Outcome, StandupSuccessConfig, classify, margins
 from locomo.robots import postures as named
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
+from locomo.sim.perturb import Perturbation, perturbed
 from locomo.sim.stability import StabilityValues
 from locomo.sim.world import World
 
@@ -76,6 +77,39 @@ def run_standup(task: StandupTask) -> StandupResult:
         return StandupResult(first_ticks(recording, kept), Outcome(False, SIM_UNSTABLE))
     return StandupResult(recording, classify(recording.values, task.success,
                                              task.standing_trunk_z_m))
+
+
+@dataclass(frozen=True)
+class ReplayOutcome:
+    """A stand-up episode's outcome and its success-test margins (see standup.margins)."""
+
+    success: bool
+    reason: str
+    margins: dict[str, float | int]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"success": self.success, "reason": self.reason, "margins": self.margins}
+
+
+def replay_standup(task: StandupTask) -> ReplayOutcome:
+    """Run the task and keep only its outcome and margins (cheap to return from a worker)."""
+    result = run_standup(task)
+    return ReplayOutcome(result.outcome.success, result.outcome.reason,
+                         margins(result.recording.values, task.standing_trunk_z_m))
+
+
+def perturbed_task(task: StandupTask, perturbation: Perturbation) -> StandupTask:
+    """The same motion in the perturbed world, judged against that world's standing height."""
+    robot, env, seed = perturbed(task.robot, task.env, task.seed, perturbation)
+    return replace(task, robot=robot, env=env, seed=seed,
+                   standing_trunk_z_m=standing_trunk_z(robot, env, seed))
+
+
+def replay_perturbed(job: tuple[StandupTask, Perturbation]) -> ReplayOutcome:
+    """replay_standup of the task in the perturbed world (for a worker: the perturbed world is
+    built and settled there)."""
+    task, perturbation = job
+    return replay_standup(perturbed_task(task, perturbation))
 
 
 def first_ticks(recording: Recording, n: int) -> Recording:

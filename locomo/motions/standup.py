@@ -72,11 +72,6 @@ def with_held(q: np.ndarray, joint_names: list[str], hold_deg: dict[str, float])
     return out
 
 
-def legs_deg_of(q: np.ndarray, joint_names: list[str]) -> np.ndarray:
-    """The left leg's hip, knee, ankle pitch (deg) of a posture (legs are symmetric here)."""
-    return np.degrees([q[joint_names.index(f"l_{j}")] for j in LEG_JOINTS])
-
-
 def training_keyframes(
     seated_q: np.ndarray, middle_q: np.ndarray, standing_q: np.ndarray,
     library: StandupLibraryConfig,
@@ -134,3 +129,24 @@ def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
     if abs(end["body_pitch_rad"]) > upright or abs(end["body_roll_rad"]) > upright or touching:
         return Outcome(False, "not_upright")
     return Outcome(True, "success")
+
+
+def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float) -> dict[str, float | int]:
+    """How far a stand-up episode was from failing each part of the success test (the test
+    itself is `classify`): the final trunk pitch and roll, the final hip height as a fraction of
+    the standing one, the largest foot slip, the largest trunk pitch at any tick, and the ticks
+    with both feet off the floor."""
+    if not len(values["t_s"]):
+        return {}
+    slip = np.hypot(values["feet_x_m"] - values["feet_x_m"][0],
+                    values["feet_y_m"] - values["feet_y_m"][0])
+    airborne = ~(values["floor_l_foot"] | values["floor_r_foot"])
+    return {
+        "final_trunk_pitch_deg": round(math.degrees(float(values["body_pitch_rad"][-1])), 3),
+        "final_trunk_roll_deg": round(math.degrees(float(values["body_roll_rad"][-1])), 3),
+        "max_trunk_pitch_deg": round(math.degrees(float(np.abs(values["body_pitch_rad"]).max())),
+                                     3),
+        "hip_height_ratio": round(float(values["trunk_z_m"][-1]) / standing_trunk_z_m, 4),
+        "max_foot_slip_mm": round(float(slip.max()) * 1000, 2),
+        "both_feet_off_ticks": int(airborne.sum()),
+    }

@@ -13,10 +13,12 @@ from omegaconf import DictConfig
 from PIL import Image
 
 from locomo.lake import Dataset
+from locomo.learn.guideposts import Guidepost
 from locomo.report.document import Document, Figure, Heading, Table, Text
 from locomo.report.style import label, new_figure, save
 
 REFERENCE = Path(__file__).parent / "reference" / "paper1_table1.csv"
+BASELINES = ("unguided", "blind")  # search runs that are not guided (see stages/search.py)
 
 
 def per_environment(datasets: dict[str, Dataset], stage: str) -> dict[str, Dataset]:
@@ -40,13 +42,23 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
     chosen = search.json("search")
     outcome = evaluate.json("outcome")
     unguided = runs.get("unguided", {})
+    blind = runs.get("blind", {})
+    guided = int(chosen.get("guided_nodes", chosen["nodes_expanded"]))
     return {
         "chair_height_mm": env["chair_height_mm"], "slope_deg": env["slope_deg"],
         "success": bool(outcome["success"]), "reason": outcome["reason"],
         "search_run": chosen["run"], "tracked": chosen["tracked"], "skipped": chosen["skipped"],
         "nodes_expanded": int(chosen["nodes_expanded"]),
+        "guided_nodes_expanded": guided,
         "unguided_nodes_expanded": int(unguided.get("nodes_expanded", 0)),
         "unguided_success": bool(unguided.get("success", False)),
+        "blind_nodes_expanded": int(blind.get("nodes_expanded", 0)),
+        "blind_success": bool(blind.get("success", False)),
+        "blind_node_budget": blind.get("node_budget"),
+        "robust_success_rate": outcome.get("robust_success_rate"),
+        "robust": {k: {"success": r["success"], "reason": r["reason"]}
+                   for k, r in outcome.get("robust", {}).items()},
+        "margins": outcome.get("margins", {}),
         "search_s": float(search.json("timing")[chosen["run"]]),
         "final_body_pitch_deg": outcome["final_body_pitch_deg"],
         "guidepost_dataset_id": learn.id, "search_dataset_id": search.id,
@@ -64,7 +76,7 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
     environments = {name: environment_metrics(name, searches[name], evaluations[name], learn)
                     for name in searches}
     guided = {name: [r for r in searches[name].table("searches").iter_rows(named=True)
-                     if r["label"] != "unguided"] for name in searches}
+                     if r["label"] not in BASELINES] for name in searches}
     ablation = {name: {r["label"]: bool(r["success"]) for r in rows}
                 for name, rows in guided.items()}
     # A search can also succeed with every guidepost of it skipped: say which it met.
@@ -94,6 +106,14 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
         f"Consistency: {metrics['guidepost_consistency']} successful training motions satisfy "
         "every guidepost at once."))
     doc.add(Heading("Environments"), environment_table(metrics["environments"]))
+    doc.add(Heading("Robustness: the motions in held-out perturbed worlds"),
+            Text("Each found motion replayed from the seated start in every world of the "
+                 "perturbation suite's evaluation set (never used to search or accept); "
+                 "`success` above is the nominal outcome."),
+            robustness_table(metrics["environments"]),
+            margins_table(metrics["environments"]))
+    doc.add(Heading("Baselines: guided, library-unguided and blind search"),
+            baseline_table(metrics["environments"]))
     doc.add(Heading("Ablation: which guidepost subsets find a stand-up"),
             ablation_table(metrics["ablation"], metrics["ablation_tracked"]))
     figures = run_dir / "figures"
@@ -117,18 +137,29 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
             doc.add(Figure(f"{name}: the generated motion at "
                            + ", ".join(str(v) for v in ds.table("snapshots")["t_ms"]) + " ms",
                            path))
-    doc.add(Heading("Trees (J48 text)", 3))
-    for t_ms, text in learning["trees_text"].items():
-        if text:
-            doc.add(Text(f"t = {t_ms} ms:\n{text}"))
+    doc.add(Heading("Trees (J48 text)", 3), *tree_texts(learning["trees_text"]))
     return doc
+
+
+def tree_texts(trees_text: dict[str, str]) -> list[Text]:
+    """One text per learned tree, in time order: the JSON keys are strings, and as text
+    "1200" comes before "400"."""
+    in_time_order = sorted(trees_text.items(), key=lambda item: int(item[0]))
+    return [Text(f"t = {t_ms} ms:\n{text}") for t_ms, text in in_time_order if text]
+
+
+def guidepost_text(record: dict[str, Any]) -> str:
+    """A guidepost record's conditions as Guidepost.describe writes them; GP_F, a point and
+    not a leaf, has no leaf statistics."""
+    no_leaf = {"accuracy": float("nan"), "support": 0, "successes": 0}
+    return Guidepost.from_record(no_leaf | record).describe()
 
 
 def table1(guideposts: list[dict[str, Any]]) -> Table:
     paper = pl.read_csv(REFERENCE)
     rows = []
     for g in guideposts:
-        ours = ", ".join(f"{c['attr']} {c['op']} {c['value']:.3f}" for c in g["conditions"])
+        ours = guidepost_text(g)
         ref = paper.filter(pl.col("guidepost") == g["name"])
         theirs = ", ".join(f"{r['attribute']} {r['op']} {r['value']}" for r in
                            ref.iter_rows(named=True))
@@ -143,6 +174,46 @@ def environment_table(environments: dict[str, dict[str, Any]]) -> Table:
                "final_body_pitch_deg"]
     rows = [[name] + [e[c] for c in columns[1:]] for name, e in environments.items()]
     return Table("Search and evaluation per environment (guideposts learned once)", columns, rows)
+
+
+def robustness_table(environments: dict[str, dict[str, Any]]) -> Table:
+    """One row per environment: the robust success rate and each perturbation's outcome."""
+    names = list(dict.fromkeys(k for e in environments.values() for k in e["robust"]))
+
+    def cell(r: dict[str, Any] | None) -> str | None:
+        return None if r is None else "ok" if r["success"] else r["reason"]
+
+    rows = [[name, e["robust_success_rate"]] + [cell(e["robust"].get(k)) for k in names]
+            for name, e in environments.items()]
+    return Table("Outcome under each evaluation perturbation (ok, or the failure reason)",
+                 ["environment", "robust_success_rate", *names], rows)
+
+
+def margins_table(environments: dict[str, dict[str, Any]]) -> Table:
+    """The nominal replay's success-test margins per environment."""
+    keys = list(dict.fromkeys(k for e in environments.values() for k in e["margins"]))
+    rows = [[name] + [e["margins"].get(k) for k in keys] for name, e in environments.items()]
+    return Table("Nominal margins of the evaluated motions", ["environment", *keys], rows)
+
+
+def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
+    """Guided (every search tried up to the one the motion came from) against the
+    library-unguided search (library moves and envelope, no guideposts) and the blind search
+    (joint-space grid only), exactly as measured."""
+    columns = ["environment", "guided_success", "guided_nodes", "library_unguided_success",
+               "library_unguided_nodes", "blind_success", "blind_nodes", "blind_budget",
+               "blind_over_guided"]
+    rows = []
+    for name, e in environments.items():
+        ratio = e["blind_nodes_expanded"] / e["guided_nodes_expanded"] \
+            if e["success"] and e["guided_nodes_expanded"] else None
+        rows.append([name, e["success"], e["guided_nodes_expanded"], e["unguided_success"],
+                     e["unguided_nodes_expanded"], e["blind_success"],
+                     e["blind_nodes_expanded"], e["blind_node_budget"],
+                     None if ratio is None else round(ratio, 1)])
+    return Table("Nodes (simulated segments and whole-motion replays, nominal and perturbed) "
+                 "per search; blind_over_guided >= 10 where guided succeeds is paper 1's claim "
+                 "(a blind search failing within its budget gives a lower bound)", columns, rows)
 
 
 def ablation_table(ablation: dict[str, dict[str, bool]],

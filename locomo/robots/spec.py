@@ -141,6 +141,10 @@ class RobotSpec:
     feet: list[FootSpec]
     hands: list[HandSpec]
     imu_xyz_m: list[float] = field(default_factory=_zeros)
+    # Perturbations of the built model (locomo.sim.perturb): every link's mass and inertia, and
+    # every servo's torque limit (not its motor damping), scaled by these factors.
+    mass_scale: float = 1.0
+    torque_scale: float = 1.0
 
     @classmethod
     def from_dict(cls, data: object) -> RobotSpec:
@@ -178,6 +182,8 @@ class RobotSpec:
     def validate(self) -> None:
         """Raise SchemaError (one line naming the key) if the spec is not a valid robot."""
         _check_positive("control_dt_s", self.control_dt_s)
+        _check_positive("mass_scale", self.mass_scale)
+        _check_positive("torque_scale", self.torque_scale)
         _check_links(self.links)
         link_names = {link.name for link in self.links}
         if self.trunk_link not in link_names:

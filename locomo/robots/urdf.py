@@ -45,7 +45,8 @@ def urdf_text(spec: RobotSpec) -> str:
     extra = _contact_geoms(spec)
     parts = [f"<robot name={quoteattr(spec.name)}>"]
     for link in spec.links:
-        parts.append(_link_xml(link.name, link.mass_kg, link.com_xyz_m, link.inertia_diag_kgm2,
+        parts.append(_link_xml(link.name, link.mass_kg * spec.mass_scale, link.com_xyz_m,
+                               [i * spec.mass_scale for i in link.inertia_diag_kgm2],
                                [*link.geoms, *extra.get(link.name, [])]))
     for joint in spec.joints:
         parts.append(
@@ -56,7 +57,7 @@ def urdf_text(spec: RobotSpec) -> str:
             f'    <axis xyz="{_vec(_unit(joint.axis))}"/>\n'
             f'    <limit lower="{math.radians(joint.lower_deg)!r}" '
             f'upper="{math.radians(joint.upper_deg)!r}" '
-            f'effort="{joint.servo.max_torque_nm!r}" '
+            f'effort="{joint.servo.max_torque_nm * spec.torque_scale!r}" '
             f'velocity="{joint.servo.max_velocity_rad_s!r}"/>\n'
             f'    <dynamics damping="{motor_damping(joint.servo)!r}" friction="0"/>\n'
             "  </joint>"

@@ -46,4 +46,20 @@ class DfsConfig:
             "all", "GP_1", "GP_2", "GP_3", "GP_4", "GP_5", "GP_1+GP_3+GP_4", "GP_1+GP_2",
         ]
     )
+    # The library-unguided baseline: no guideposts, but the library's moves and envelope.
     run_unguided: bool = True
+    # The blind baseline (paper 1's exploding search space): no library moves, no guideposts,
+    # no training envelope; grid children ordered by their planted-feet kinematic distance to
+    # this environment's standing COM. Its budget is max(node_budget, blind_budget_factor x the
+    # guided search's nodes) where guided succeeded, so a blind search failing within it shows
+    # guided is that much cheaper; node_budget where guided failed.
+    run_blind: bool = True
+    blind_budget_factor: float = 10.0
+    # Robust acceptance: a whole motion must also pass the success test in every world of the
+    # perturbation suite's acceptance set (each replay costs a node), and nominally keep its
+    # feet within accept_max_foot_slip_mm and never have both feet off the floor for more than
+    # accept_both_feet_off_ticks ticks (stricter than the shared success test, which the
+    # training labels keep).
+    robust_acceptance: bool = True
+    accept_max_foot_slip_mm: float = 15.0
+    accept_both_feet_off_ticks: int = 0

@@ -26,7 +26,7 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -43,7 +43,8 @@ class SegmentSimulator(Protocol):
     def segment(self, state: Any, q_from: np.ndarray, q_to: np.ndarray,
                 duration_s: float) -> tuple[Any, dict[str, float], bool, np.ndarray]: ...
     def predict_com(self, q: np.ndarray) -> np.ndarray: ...
-    def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool: ...
+    def accept(self, keyframes: list[tuple[float, np.ndarray]],
+               charge: Callable[[], None]) -> bool: ...
     def release(self, state: Any) -> None: ...
 
 
@@ -455,8 +456,7 @@ def _finish(run: _Run, node: Node, t_end: int) -> Node | None:
             and not _skip_now(run, node, guidepost):
         run.sim.release(state)
         return None
-    run.charge()
-    if run.sim.accept([(n.t_ms / 1000, n.q) for n in end.path()]):
+    if run.sim.accept([(n.t_ms / 1000, n.q) for n in end.path()], run.charge):
         return end
     run.sim.release(state)
     return None

@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from locomo.motions.playback import play
-from locomo.motions.standup import StandupSuccessConfig, classify, fall_reason, slipped
+from locomo.motions.standup import StandupSuccessConfig, fall_reason, slipped
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.spec import RobotSpec
+from locomo.search.acceptance import RobustAcceptance
 from locomo.sim.world import World
 
 
@@ -52,7 +54,7 @@ class _Memo:
     root: tuple[int, dict[str, float], np.ndarray] | None = None
     segments: dict[tuple, tuple[int, dict[str, float], bool, np.ndarray]] = \
         field(default_factory=dict)
-    accepted: dict[bytes, bool] = field(default_factory=dict)
+    accepted: dict[bytes, tuple[int, bool]] = field(default_factory=dict)  # (replays, verdict)
     states: set[int] = field(default_factory=set)  # the saved states held above
     hits: int = 0
 
@@ -92,14 +94,15 @@ class WorldSegments:
     results and node counts do not depend on which searches ran before in the process."""
 
     def __init__(self, world: World, robot: RobotSpec, slope_deg: float,
-                 test: StandupSuccessConfig, standing_trunk_z_m: float, settle_s: float):
+                 test: StandupSuccessConfig, acceptance: RobustAcceptance):
         self.world = world
         self.test = test
-        self.standing_trunk_z_m = standing_trunk_z_m
-        self.settle_s = settle_s
+        self.acceptance = acceptance
         self.predict_com = FootPlantedCom(robot, slope_deg)
         self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
-        self.memo = _memo_for(world, repr((test, settle_s, standing_trunk_z_m)))
+        self.memo = _memo_for(world, repr((test, acceptance.settle_s,
+                                           acceptance.task.standing_trunk_z_m,
+                                           acceptance.nominal, acceptance.perturbations)))
 
     def root(self) -> tuple[int, dict[str, float], np.ndarray]:
         if self.memo.root is None:
@@ -114,8 +117,9 @@ class WorldSegments:
     def segment(self, state: int, q_from: np.ndarray, q_to: np.ndarray,
                 duration_s: float) -> tuple[int, dict[str, float], bool, np.ndarray]:
         """Play q_from -> q_to from a saved state; `lost` if the robot fell, its feet slipped
-        beyond the success test's limit (the whole motion would fail it), or the simulation
-        blew up (world.instability)."""
+        beyond the success test's limit (the whole motion would fail it), the stretch breaks
+        the acceptance's nominal margins (no motion through it can be accepted), or the
+        simulation blew up (world.instability)."""
         key = (state, q_from.tobytes(), q_to.tobytes(), duration_s)
         if key in self.memo.segments:
             self.memo.hits += 1
@@ -125,6 +129,7 @@ class WorldSegments:
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
         lost = fall_reason(recording.values, self.test) is not None \
             or slipped(recording.values, self.test, self.feet_start_xy_m) \
+            or self.acceptance.nominal.broken_by(recording.values, self.feet_start_xy_m) \
             or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
         result = (self.world.save_state(), end, lost, recording.q[-1])
@@ -133,17 +138,26 @@ class WorldSegments:
             self.memo.states.add(result[0])
         return result[0], dict(end), lost, result[3].copy()
 
-    def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool:
+    def accept(self, keyframes: list[tuple[float, np.ndarray]],
+               charge: Callable[[], None]) -> bool:
+        """Robust acceptance (locomo.search.acceptance): `charge` pays one node before each
+        replay, remembered verdicts included, so node counts do not depend on the memo."""
         key = np.array([np.r_[t, q] for t, q in keyframes]).tobytes()
-        if key not in self.memo.accepted:
-            self.world.reset("seated")
-            duration_s = keyframes[-1][0] + self.settle_s
-            recording = play(self.world, keyframes, duration_s)
-            self.memo.accepted[key] = classify(recording.values, self.test,
-                                               self.standing_trunk_z_m).success
-        else:
+        if key in self.memo.accepted:
             self.memo.hits += 1
-        return self.memo.accepted[key]
+            replays, verdict = self.memo.accepted[key]
+            for _ in range(replays):
+                charge()
+            return verdict
+        replays = 0
+        for check in self.acceptance.replays(keyframes):
+            charge()
+            replays += 1
+            if not check():
+                self.memo.accepted[key] = (replays, False)
+                return False
+        self.memo.accepted[key] = (replays, True)
+        return True
 
     def release(self, state: int) -> None:
         """Free a state unless it is remembered."""
@@ -177,8 +191,9 @@ class KinematicSegments:
         lost = lifted and not heel <= values["com_x_m"] <= toe
         return q_to.copy(), values, lost, q_to.copy()
 
-    def accept(self, keyframes: list[tuple[float, np.ndarray]]) -> bool:
-        return self.physics.accept(keyframes)
+    def accept(self, keyframes: list[tuple[float, np.ndarray]],
+               charge: Callable[[], None]) -> bool:
+        return self.physics.accept(keyframes, charge)
 
     def release(self, state: np.ndarray) -> None:
         pass

@@ -25,7 +25,7 @@ class ServoBank:
         servos = [j.servo for j in spec.joints]
         self.lower = np.radians([j.lower_deg for j in spec.joints])
         self.upper = np.radians([j.upper_deg for j in spec.joints])
-        self.max_torque = [s.max_torque_nm for s in servos]
+        self.max_torque = [s.max_torque_nm * spec.torque_scale for s in servos]
         self._kp = [s.kp_per_s * time_step_s for s in servos]
         self._kd = [s.kd for s in servos]
         self.max_velocity = [s.max_velocity_rad_s for s in servos]

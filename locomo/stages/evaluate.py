@@ -1,7 +1,11 @@
-"""evaluate: execute the found stand-up motion in its environment with the same success test.
+"""evaluate: execute the found stand-up motion in its environment with the same success test,
+nominally and in every world of the perturbation suite's evaluation set (held out: nothing is
+accepted or tuned on it).
 
 Outputs: `ticks` (every control tick: stability values, joint commands and angles), `outcome.json`
-(success, reason, final body pitch), `snapshots` (PNG frames from pybullet's TinyRenderer, for
+(nominal success, reason, final body pitch and margins; `robust`: per evaluation perturbation its
+success, reason and margins; `robust_success_rate`), `robust` table (the same, one row per
+perturbation), `snapshots` (PNG frames from pybullet's TinyRenderer, for
 the report's strips) and one MCAP episode (`episodes/standup.mcap`).
 """
 
@@ -17,7 +21,9 @@ from omegaconf import DictConfig, OmegaConf
 from PIL import Image
 
 from locomo.episodes import (
+    ReplayOutcome,
     StandupTask,
+    replay_perturbed,
     run_standup,
     standing_trunk_z,
     ticks_frame,
@@ -26,6 +32,8 @@ from locomo.episodes import (
 )
 from locomo.lake import DatasetWriter
 from locomo.motions.interpolation import keyframe_trajectory
+from locomo.motions.standup import margins
+from locomo.parallel import parallel_map
 from locomo.sim.world import Camera
 from locomo.stages.base import Stage, StageContext
 from locomo.stages.search import reads as search_reads
@@ -34,7 +42,8 @@ SNAPSHOT_TIMES_MS = (0, 400, 800, 1200, 1600, 2000, 3000)
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return search_reads(cfg)
+    return {**search_reads(cfg),
+            "evaluation": OmegaConf.to_container(cfg.perturbations.evaluation, resolve=True)}
 
 
 def keyframes_of(motion: pl.DataFrame, joint_names: list[str]) -> list[tuple[float, np.ndarray]]:
@@ -47,9 +56,13 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
     library = OmegaConf.to_object(cfg.motion)
     motion = ctx.inputs["search"].table("motion")
+    suite = OmegaConf.to_object(cfg.perturbations).evaluation
     if motion.is_empty():
         out.write_json("outcome", {"success": False, "reason": "no_motion_found",
-                                   "final_body_pitch_deg": None})
+                                   "final_body_pitch_deg": None, "margins": {},
+                                   "robust_success_rate": 0.0,
+                                   "robust": {k: {"success": False, "reason": "no_motion_found",
+                                                  "margins": {}} for k in suite}})
         return
     keyframes = keyframes_of(motion, robot.joint_names)
     duration_s = keyframes[-1][0] + library.settle_ms / 1000
@@ -57,15 +70,31 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                        duration_s, library.success, standing_trunk_z(robot, env, cfg.seed))
     result = run_standup(task)
     rec = result.recording
+    robust = robust_outcomes(task, suite, ctx.workers)
     out.write_table("ticks", ticks_frame(0, rec, robot.joint_names))
     out.write_json("outcome", {
         "success": result.outcome.success, "reason": result.outcome.reason,
         "final_body_pitch_deg": math.degrees(float(rec.values["body_pitch_rad"][-1]))
         if len(rec.t_s) else None,  # an episode unstable from its first tick keeps no ticks
+        "margins": margins(rec.values, task.standing_trunk_z_m),
+        "robust_success_rate": round(sum(r.success for r in robust.values()) / len(robust), 4)
+        if robust else None,
+        "robust": {k: r.as_dict() for k, r in robust.items()},
     })
+    out.write_table("robust", pl.DataFrame([
+        {"perturbation": k, "success": r.success, "reason": r.reason, **r.margins}
+        for k, r in robust.items()]))
     out.write_table("snapshots", snapshots(task, keyframes))
     with out.mcap_episode("standup") as episode:
         write_episode(episode, rec, robot.joint_names)
+
+
+def robust_outcomes(task: StandupTask, suite: dict[str, Any],
+                    workers: int) -> dict[str, ReplayOutcome]:
+    """The motion replayed, from the seated start, in each perturbed world of `suite`."""
+    jobs = [(task, p) for p in suite.values()]
+    return dict(zip(suite, parallel_map(replay_perturbed, jobs, workers, desc="robust replays"),
+                    strict=True))
 
 
 def snapshots(task: StandupTask, keyframes: list[tuple[float, np.ndarray]]) -> pl.DataFrame:
@@ -96,5 +125,5 @@ def _png(rgb: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-STAGE = Stage(name="evaluate", schema_version=3, inputs=("search",), reads=reads, build=build,
+STAGE = Stage(name="evaluate", schema_version=4, inputs=("search",), reads=reads, build=build,
               per_environment=True)

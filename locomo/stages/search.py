@@ -1,16 +1,20 @@
 """search: guidepost-tracking depth-first search for a stand-up motion in one environment.
 
 Runs the search with all guideposts (mistracking recovery on), with each guidepost subset of the
-ablation, and without guideposts (the unguided baseline, same budget and success test). Uses the
-learned guideposts as they are: no re-learning per environment.
-Outputs: `searches` table (one row per run), `motion` table (keyframes of the chosen motion),
-`search.json` (the chosen run's summary).
+ablation, the library-unguided baseline (no guideposts; library moves and training envelope) and
+the blind baseline (no guideposts, no library, no envelope: paper 1's search in joint space), all
+with the same success test, limits, pruning and robust acceptance. Uses the learned guideposts as
+they are: no re-learning per environment.
+Outputs: `searches` table (one row per run), `keyframes` table (every successful run's keyframes,
+by `label`), `motion` table (keyframes of the chosen motion), `search.json` (the chosen run's
+summary, the guided node count and the blind budget).
 """
 
 from __future__ import annotations
 
+import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -18,26 +22,41 @@ import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import CROSS_CHECKS, ConfigError
-from locomo.episodes import seated_posture, standing_posture, standing_trunk_z, world_for
+from locomo.episodes import (
+    StandupTask,
+    seated_posture,
+    standing_posture,
+    standing_trunk_z,
+    world_for,
+)
 from locomo.lake import DatasetWriter
 from locomo.learn import Guidepost, guideposts_from_records
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.motions.standup import LEG_JOINTS, SIDES, StandupLibraryConfig, with_held
 from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
+from locomo.search.acceptance import NominalMargins, RobustAcceptance
 from locomo.search.config import DfsConfig
 from locomo.search.dfs import LIFT_OFF_M, LibraryMoves, SearchResult, search
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments, forget
 from locomo.sim.config import EnvConfig
+from locomo.sim.perturb import Perturbation
 from locomo.stages.base import Stage, StageContext, config_part
 from locomo.stages.generate import library_keyframes
 from locomo.stages.slice import column_for
 
-UNGUIDED = "unguided"
+UNGUIDED = "unguided"  # the library-unguided baseline (metric keys keep this name)
+BLIND = "blind"
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    return config_part(cfg, "robot", "train_env", "env", "motion", "search", "seed")
+    return {**config_part(cfg, "robot", "train_env", "env", "motion", "search", "seed"),
+            "acceptance": OmegaConf.to_container(cfg.perturbations.acceptance, resolve=True)}
+
+
+def acceptance_set(cfg: DictConfig) -> tuple[Perturbation, ...]:
+    """The perturbation suite's acceptance worlds, in config order."""
+    return tuple(OmegaConf.to_object(cfg.perturbations).acceptance.values())
 
 
 @dataclass(frozen=True)
@@ -51,10 +70,11 @@ class SearchTask:
     guideposts: tuple[dict, ...]  # records
     target: dict  # GP_F record: the COM of the standing target
     hints: LibraryMoves | None = None  # see played_in
+    acceptance: tuple[Perturbation, ...] = ()  # the suite's acceptance set (see acceptance.py)
 
 
 def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
-    if label == UNGUIDED:
+    if label in (UNGUIDED, BLIND):
         return []
     if label == "all":
         return guideposts
@@ -64,8 +84,8 @@ def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
 
 def unlearned(guideposts: list[Guidepost], label: str) -> list[str]:
     """Guideposts an ablation subset names that learning did not produce (a slice whose tree
-    had no success leaf): such a subset is not searched."""
-    if label in ("all", UNGUIDED):
+    had no success leaf) or marked unusable: such a subset is not searched."""
+    if label in ("all", UNGUIDED, BLIND):
         return []
     known = {g.name for g in guideposts}
     return [name for name in label.split("+") if name not in known]
@@ -77,15 +97,15 @@ def leg_joint_indices(robot: RobotSpec) -> np.ndarray:
 
 
 def run_search(task: SearchTask) -> SearchResult:
-    learned = guideposts_from_records(list(task.guideposts))
+    # A guidepost learning marked unusable (narrower than the servos can track) is no subgoal.
+    learned = [g for g in guideposts_from_records(list(task.guideposts)) if g.usable]
     missing = unlearned(learned, task.label)
     if missing:
         return SearchResult(False, 0, 0, 0.0, skipped=missing)
     robot, env, library, dfs = task.robot, task.env, task.library, task.settings
     names = robot.joint_names
     world = world_for(robot, env, task.seed)
-    sim = WorldSegments(world, robot, env.slope_deg, library.success,
-                        standing_trunk_z(robot, env, task.seed), library.settle_ms / 1000)
+    sim = WorldSegments(world, robot, env.slope_deg, library.success, _acceptance(task))
     if dfs.check == "kinematic":
         sim = KinematicSegments(sim, LIFT_OFF_M)
     joints = leg_joint_indices(robot)
@@ -97,8 +117,21 @@ def run_search(task: SearchTask) -> SearchResult:
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
+    if task.label == BLIND:  # no training knowledge: the standing COM of this environment
+        target_com = sim.predict_com(target[None, :])[0, :2]
     return search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
                   guideposts, attrs, target_com, task.hints)
+
+
+def _acceptance(task: SearchTask) -> RobustAcceptance:
+    robot, env, library, dfs = task.robot, task.env, task.library, task.settings
+    nominal = StandupTask(robot, env, task.seed, (), 0.0, library.success,
+                          standing_trunk_z(robot, env, task.seed))
+    if not dfs.robust_acceptance:
+        return RobustAcceptance(nominal, library.settle_ms / 1000)
+    return RobustAcceptance(nominal, library.settle_ms / 1000, task.acceptance,
+                            NominalMargins(dfs.accept_max_foot_slip_mm,
+                                           dfs.accept_both_feet_off_ticks))
 
 
 @dataclass(frozen=True)
@@ -155,18 +188,38 @@ def _planted_com(robot: RobotSpec, env: EnvConfig, q: np.ndarray) -> np.ndarray:
 
 
 def labels(dfs: DfsConfig) -> list[str]:
-    runs = list(dict.fromkeys(["all", *dfs.ablation]))
+    """The runs searched side by side: the guided ones in fallback order, then the
+    library-unguided baseline (the blind one runs after them: its budget depends on them)."""
+    runs = fallback_order(dfs)
     return runs + [UNGUIDED] if dfs.run_unguided else runs
 
 
-def chosen(results: dict[str, SearchResult]) -> str:
-    """The environment's motion: the all-guidepost search, else the successful subset that
-    tracks the most guideposts (the mistracking recovery)."""
-    if results["all"].success:
-        return "all"
-    ok = [k for k, r in results.items() if r.success and k != UNGUIDED]
-    return max(ok, key=lambda k: (len(results[k].tracked), -results[k].nodes_expanded),
-               default="all")
+def fallback_order(dfs: DfsConfig) -> list[str]:
+    """The guided searches in the order the environment's motion is taken from: all guideposts,
+    then the ablation subsets naming the most guideposts first (config order among equals)."""
+    subsets = [k for k in dict.fromkeys(dfs.ablation) if k != "all"]
+    return ["all", *sorted(subsets, key=lambda k: -len(k.split("+")))]
+
+
+def chosen(results: dict[str, SearchResult], order: list[str]) -> str:
+    """The environment's motion: the first successful guided search in fallback order."""
+    return next((k for k in order if results[k].success), "all")
+
+
+def guided_nodes(results: dict[str, SearchResult], order: list[str], pick: str) -> int:
+    """What the guided search cost: the nodes of every search tried up to and including the
+    one the motion came from (all of them when none succeeded)."""
+    tried = order[:order.index(pick) + 1] if results[pick].success else order
+    return sum(results[k].nodes_expanded for k in tried)
+
+
+def blind_budget(dfs: DfsConfig, guided: int, guided_success: bool) -> int:
+    """max(node_budget, blind_budget_factor x the guided nodes) where guided succeeded, so a
+    blind search failing within it shows guided is that much cheaper; node_budget where guided
+    failed (no ratio to test: both get the same budget as the library-unguided search)."""
+    if not guided_success:
+        return dfs.node_budget
+    return max(dfs.node_budget, math.ceil(dfs.blind_budget_factor * guided))
 
 
 def build(ctx: StageContext, out: DatasetWriter) -> None:
@@ -178,21 +231,43 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     hints = _hints(ctx, robot, env, library, levels, records) if dfs.library_moves else None
     runs = labels(dfs)
     target = ctx.inputs["learn"].json("target")
-    tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints)
-             for label in runs]
+    accept = acceptance_set(cfg)
+    tasks = [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints,
+                        accept) for label in runs]
     results = dict(zip(runs, parallel_map(run_search, tasks, ctx.workers,
                                           desc=f"search {ctx.environment}"), strict=True))
+    order = fallback_order(dfs)
+    pick = chosen(results, order)
+    guided = guided_nodes(results, order, pick)
+    budgets = {k: dfs.node_budget for k in runs}
+    if dfs.run_blind:
+        budgets[BLIND] = blind_budget(dfs, guided, results[pick].success)
+        blind = replace(dfs, node_budget=budgets[BLIND])
+        results[BLIND] = parallel_map(run_search, [SearchTask(
+            BLIND, robot, env, library, blind, cfg.seed, records, target, None, accept)], 1,
+            desc=f"blind search {ctx.environment}")[0]
     forget()  # the segments remembered here (workers=1) are of no use to later stages
-    out.write_table("searches", pl.DataFrame([_row(k, r) for k, r in results.items()]))
+    out.write_table("searches", pl.DataFrame([_row(k, r) | {"node_budget": budgets[k]}
+                                              for k, r in results.items()]))
     out.write_json("timing", {k: round(r.search_s, 3) for k, r in results.items()})
-    pick = chosen(results)
+    out.write_table("keyframes", pl.concat([_keyframes(robot, r.keyframes, k)
+                                            for k, r in results.items()]))
     best = results[pick]
-    out.write_table("motion", pl.DataFrame({
-        "t_ms": [round(t * 1000) for t, _ in best.keyframes],
-        **{f"{name}_rad": [float(q[j]) for _, q in best.keyframes]
+    out.write_table("motion", _keyframes(robot, best.keyframes).drop("label"))
+    out.write_json("search", {"environment": ctx.environment, "run": pick, **_row(pick, best),
+                              "guided_nodes": guided, "fallback_order": order})
+
+
+def _keyframes(robot: RobotSpec, keyframes: list[tuple[float, np.ndarray]],
+               label: str = "") -> pl.DataFrame:
+    """Keyframes as rows: t_ms and one column per joint (rad); none for a failed run."""
+    return pl.DataFrame({
+        "label": [label] * len(keyframes),
+        "t_ms": [round(t * 1000) for t, _ in keyframes],
+        **{f"{name}_rad": [float(q[j]) for _, q in keyframes]
            for j, name in enumerate(robot.joint_names)},
-    }) if best.success else pl.DataFrame({"t_ms": pl.Series([], dtype=pl.Int64)}))
-    out.write_json("search", {"environment": ctx.environment, "run": pick, **_row(pick, best)})
+    }, schema={"label": pl.String, "t_ms": pl.Int64,
+               **{f"{name}_rad": pl.Float64 for name in robot.joint_names}})
 
 
 def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
@@ -229,5 +304,5 @@ def check_ablation(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_ablation)
 
-STAGE = Stage(name="search", schema_version=4, inputs=("generate", "learn"), reads=reads,
+STAGE = Stage(name="search", schema_version=5, inputs=("generate", "learn"), reads=reads,
               build=build, per_environment=True)

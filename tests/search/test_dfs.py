@@ -53,7 +53,8 @@ class ToySim:
         self.segments.append(q_to.copy())
         return q_to.copy(), self._values(q_to), False, q_to.copy()
 
-    def accept(self, keyframes):
+    def accept(self, keyframes, charge):
+        charge()
         return self.accept_if(keyframes)
 
     def release(self, state):

@@ -7,7 +7,8 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
-from locomo.episodes import standing_posture, standing_trunk_z, world_for
+from locomo.episodes import StandupTask, standing_posture, standing_trunk_z, world_for
+from locomo.search.acceptance import RobustAcceptance
 from locomo.search.dfs import LIFT_OFF_M
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments
 from locomo.stages.search import SearchTask, run_search
@@ -26,8 +27,10 @@ def test_kinematic_nodes_are_the_planted_feet_posture_and_step_no_physics():
     cfg, robot, env = parts()
     world = world_for(robot, env, 0)
     library = OmegaConf.to_object(cfg.motion)
+    nominal = StandupTask(robot, env, 0, (), 0.0, library.success,
+                          standing_trunk_z(robot, env, 0))
     physics = WorldSegments(world, robot, env.slope_deg, library.success,
-                            standing_trunk_z(robot, env, 0), 1.0)
+                            RobustAcceptance(nominal, 1.0))
     sim = KinematicSegments(physics, LIFT_OFF_M)
     q_seated, values, _ = sim.root()
     planted = FootPlantedCom(robot, env.slope_deg)
@@ -55,9 +58,9 @@ def test_a_kinematic_search_simulates_only_whole_motions(monkeypatch):
     def no_segments(*args):
         raise AssertionError("a kinematic search simulated a segment")
 
-    def counted(self, keyframes):
+    def counted(self, keyframes, charge):
         tested.append(len(keyframes))
-        return accept(self, keyframes)
+        return accept(self, keyframes, charge)
 
     monkeypatch.setattr(WorldSegments, "segment", no_segments)
     monkeypatch.setattr(WorldSegments, "accept", counted)

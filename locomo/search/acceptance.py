@@ -1,0 +1,85 @@
+"""Robust acceptance of a whole stand-up motion found by the search.
+
+A complete path is accepted only if its motion passes the shared success test nominally, meets
+the search's stricter nominal margins (foot slip, ticks with both feet off the floor), and
+passes the success test again in every world of the perturbation suite's acceptance set. The
+replays run in order and stop at the first failure; each one costs the search a node.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from locomo.episodes import Keyframes, ReplayOutcome, StandupTask, perturbed_task, replay_standup
+from locomo.sim.perturb import Perturbation
+
+
+@dataclass(frozen=True)
+class NominalMargins:
+    """Limits on the nominal replay beyond the shared success test (None = no limit)."""
+
+    max_foot_slip_mm: float | None = None
+    max_both_feet_off_ticks: int | None = None
+
+    def hold(self, outcome: ReplayOutcome) -> bool:
+        m = outcome.margins
+        return self._within(m["max_foot_slip_mm"], m["both_feet_off_ticks"])
+
+    def broken_by(self, values: dict[str, np.ndarray], start_xy_m: tuple[float, float]) -> bool:
+        """Whether a stretch of a motion (per-tick stability values) already breaks the limits:
+        the search prunes such a segment, since no motion through it can be accepted. With a
+        tick limit above 0 a stretch only shows ticks, not the path's total, so only 0 is a
+        limit a segment can decide."""
+        slip_mm = 1000 * np.hypot(values["feet_x_m"] - start_xy_m[0],
+                                  values["feet_y_m"] - start_xy_m[1]).max()
+        airborne = int((~(values["floor_l_foot"] | values["floor_r_foot"])).sum())
+        if self.max_both_feet_off_ticks not in (None, 0):
+            airborne = 0
+        return not self._within(slip_mm, airborne)
+
+    def _within(self, slip_mm: float, airborne_ticks: int) -> bool:
+        if self.max_foot_slip_mm is not None and slip_mm > self.max_foot_slip_mm:
+            return False
+        return self.max_both_feet_off_ticks is None \
+            or airborne_ticks <= self.max_both_feet_off_ticks
+
+
+@dataclass
+class RobustAcceptance:
+    """The acceptance test of one search: `task` is the nominal episode (its keyframes and
+    duration are replaced by each motion tested, which then rests `settle_s`), `perturbations`
+    the acceptance set."""
+
+    task: StandupTask
+    settle_s: float
+    perturbations: tuple[Perturbation, ...] = ()
+    nominal: NominalMargins = field(default_factory=NominalMargins)
+    _worlds: dict[int, StandupTask] = field(default_factory=dict)
+
+    def replays(self, keyframes: list[tuple[float, np.ndarray]]) -> Iterator[Callable[[], bool]]:
+        """One check per replay, nominal first: call each (after paying for it) until one
+        fails."""
+        motion = _frozen(keyframes)
+        duration_s = keyframes[-1][0] + self.settle_s
+        nominal = replace(self.task, keyframes=motion, duration_s=duration_s)
+
+        def check_nominal() -> bool:
+            outcome = replay_standup(nominal)
+            return outcome.success and self.nominal.hold(outcome)
+
+        yield check_nominal
+        for k in range(len(self.perturbations)):
+            yield lambda k=k: replay_standup(replace(self._world(k), keyframes=motion,
+                                                     duration_s=duration_s)).success
+
+    def _world(self, k: int) -> StandupTask:
+        if k not in self._worlds:  # the perturbed world's standing height, once per search
+            self._worlds[k] = perturbed_task(self.task, self.perturbations[k])
+        return self._worlds[k]
+
+
+def _frozen(keyframes: list[tuple[float, np.ndarray]]) -> Keyframes:
+    return tuple((float(t), tuple(np.asarray(q, dtype=float).tolist())) for t, q in keyframes)

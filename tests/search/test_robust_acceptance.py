@@ -1,0 +1,80 @@
+"""Robust acceptance: a whole motion passes nominally, within the stricter nominal margins, and
+in every acceptance world; each replay costs a node, remembered verdicts included."""
+
+from __future__ import annotations
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from locomo.config import compose_config
+from locomo.episodes import ReplayOutcome, StandupTask, world_for
+from locomo.search import acceptance
+from locomo.search.acceptance import NominalMargins, RobustAcceptance
+from locomo.search.simulator import WorldSegments, forget
+from locomo.sim.perturb import Perturbation, perturbed
+
+GOOD = {"max_foot_slip_mm": 3.0, "both_feet_off_ticks": 0}
+LOW_FRICTION, HEAVY = Perturbation(friction_scale=0.5), Perturbation(mass_scale=1.2)
+STRICT = NominalMargins(15.0, 0)
+
+
+def segments(perturbations, nominal=STRICT) -> WorldSegments:
+    cfg = compose_config(["+experiment=standup"])
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
+    motion = OmegaConf.to_object(cfg.motion)
+    task = StandupTask(robot, env, 0, (), 0.0, motion.success, 0.2)
+    return WorldSegments(world_for(robot, env, 0), robot, env.slope_deg, motion.success,
+                         RobustAcceptance(task, 1.0, tuple(perturbations), nominal))
+
+
+def fake_replays(monkeypatch, verdict):
+    """replay_standup answering verdict(task) without simulating; records each world asked."""
+    asked = []
+
+    def replay(task):
+        asked.append((task.env.friction, task.robot.mass_scale))
+        return verdict(task)
+
+    monkeypatch.setattr(acceptance, "replay_standup", replay)
+    monkeypatch.setattr(acceptance, "perturbed_task", lambda task, p: StandupTask(
+        *perturbed(task.robot, task.env, task.seed, p)[:2], task.seed, (), 0.0,
+        task.success, task.standing_trunk_z_m))
+    return asked
+
+
+def motion(offset: float = 0.0):
+    return [(0.0, np.zeros(20) + offset), (2.0, np.ones(20) * 0.1)]
+
+
+def test_replays_run_nominal_first_stop_at_the_first_failure_and_each_costs_a_node(monkeypatch):
+    asked = fake_replays(monkeypatch, lambda t: ReplayOutcome(t.env.friction > 0.5, "x", GOOD))
+    sim = segments([HEAVY, LOW_FRICTION, Perturbation(torque_scale=0.5)])
+    paid = []
+    assert sim.accept(motion(), lambda: paid.append(1)) is False
+    assert asked == [(0.8, 1.0), (0.8, 1.2), (0.4, 1.0)]  # the torque world is never run
+    assert len(paid) == 3
+    assert sim.accept(motion(), lambda: paid.append(1)) is False  # remembered ...
+    assert len(paid) == 6 and len(asked) == 3  # ... and paid for as often as it was run
+    forget()
+
+
+def test_a_motion_passing_every_world_is_accepted(monkeypatch):
+    fake_replays(monkeypatch, lambda t: ReplayOutcome(True, "success", GOOD))
+    paid = []
+    assert segments([HEAVY, LOW_FRICTION]).accept(motion(1.0), lambda: paid.append(1))
+    assert len(paid) == 3
+    forget()
+
+
+def test_the_nominal_replay_must_keep_the_stricter_margins(monkeypatch):
+    slipping = {"max_foot_slip_mm": 20.0, "both_feet_off_ticks": 0}
+    hopping = {"max_foot_slip_mm": 2.0, "both_feet_off_ticks": 3}
+    for margins in (slipping, hopping):
+        fake_replays(monkeypatch, lambda t, m=margins: ReplayOutcome(True, "success", m))
+        paid: list[int] = []
+        assert not segments([HEAVY]).accept(motion(2.0), lambda p=paid: p.append(1))
+        assert len(paid) == 1  # the perturbed worlds are not run for a nominal reject
+        forget()
+    fake_replays(monkeypatch, lambda t: ReplayOutcome(True, "success", slipping))
+    assert segments([], NominalMargins()).accept(motion(3.0), lambda: None)  # no limits set
+    forget()
