@@ -38,6 +38,9 @@ sys.path.insert(0, str(Path(__file__).with_name("hardening")))
 from _forked import cli_case, run_forked  # noqa: E402  (shared with the hardening tests)
 
 NOBODY = 65534  # runs the not-writable case when the tests run as root (root writes anywhere)
+# Lake roots that even root cannot make or write (CI runs as root, and os.access says yes to root).
+PROC_SUBFOLDER, PROC = "/proc/locomo", "/proc"
+UNDER_A_FILE = str(Path(__file__).resolve() / "lake")
 STANDUP = ("+experiment=standup", "motion.n_motions=2", "workers=1")
 PAPER2 = ("+experiment=paper2", "workers=1")
 STEP0 = "motion.pages.pages.init.steps.0"
@@ -49,7 +52,13 @@ class CliCase:
     module: str  # "locomo" or "locomo.lake"
     args: tuple[str, ...]  # LAKE stands for the case's lake root (a plain file if lake="file")
     message: str  # must appear in the one line on stderr
-    lake: str = "copy"  # "copy" of the template lake, "file" (a plain file), "read_only"
+    # "copy" of the template lake, "file" (a plain file), "read_only", or an absolute path: that
+    # very path as the root (a system folder, left as it is)
+    lake: str = "copy"
+
+    @property
+    def fixed_root(self) -> bool:
+        return self.lake.startswith("/")
 
 
 def locomo_case(case_id: str, args: tuple[str, ...], message: str, lake: str = "copy") -> CliCase:
@@ -147,7 +156,14 @@ CLI_CASES = [
     locomo_case("lake_root_is_a_file", (*STANDUP, "lake.root=LAKE"),
                 "exists and is not a directory; allowed: a writable directory", lake="file"),
     locomo_case("lake_root_not_writable", (*STANDUP, "lake.root=LAKE"),
-                "is not writable (checked ", lake="read_only"),
+                "is not writable (Permission denied)", lake="read_only"),
+    locomo_case("lake_root_cannot_be_created", (*STANDUP, "lake.root=LAKE"),
+                f"lake.root: lake root {PROC_SUBFOLDER} cannot be created (No such file or "
+                "directory); allowed: a writable directory", lake=PROC_SUBFOLDER),
+    locomo_case("lake_root_not_writable_by_root", (*STANDUP, "lake.root=LAKE"),
+                f"lake.root: lake root {PROC} is not writable (", lake=PROC),
+    locomo_case("lake_root_under_a_file", (*STANDUP, "lake.root=LAKE"),
+                "cannot be created (Not a directory)", lake=UNDER_A_FILE),
     # The lake CLI.
     lake_case("lake_show_path_id", ("show", "../x"),
               "invalid dataset id '../x': ids are lowercase hex"),
@@ -162,9 +178,12 @@ CLI_CASES = [
 ]
 
 
-def listing(root: Path) -> dict[str, tuple[int, int, int]]:
-    """Every path under root (root itself included) with its mode, size and mtime (ns)."""
-    paths = [root, *root.rglob("*")] if root.is_dir() else [root]
+def listing(root: Path, deep: bool = True) -> dict[str, tuple[int, int, int]]:
+    """Every path under root (root itself included; not deep: root alone, if it exists) with its
+    mode, size and mtime (ns)."""
+    if not root.exists():
+        return {}
+    paths = [root, *root.rglob("*")] if deep and root.is_dir() else [root]
     return {str(p.relative_to(root)): (p.stat().st_mode, p.stat().st_size, p.stat().st_mtime_ns)
             for p in paths}
 
@@ -190,6 +209,8 @@ def prepare(case: CliCase, base: Path, template: Path) -> Workspace:
     work = base / case.id
     work.mkdir()
     run_dir = work / "run"
+    if case.fixed_root:
+        return Workspace(Path(case.lake), run_dir)
     if case.lake == "file":
         lake = work / "lake.txt"
         lake.write_text("not a lake\n")
@@ -233,10 +254,11 @@ def cli_results(shared_dir: Path) -> dict[str, tuple[dict, dict, dict]]:
     template = shared_dir / "template"
     make_template_lake(template)
     spaces = {case.id: prepare(case, shared_dir, template) for case in CLI_CASES}
-    before = {case.id: listing(spaces[case.id].lake) for case in CLI_CASES}
+    before = {case.id: listing(spaces[case.id].lake, not case.fixed_root) for case in CLI_CASES}
     results = run_forked([[runner_case(c, spaces[c.id])] for c in CLI_CASES],
                          shared_dir / "runner")
-    return {case.id: (results[case.id], before[case.id], listing(spaces[case.id].lake))
+    return {case.id: (results[case.id], before[case.id],
+                      listing(spaces[case.id].lake, not case.fixed_root))
             for case in CLI_CASES}
 
 

@@ -389,17 +389,44 @@ class Lake:
         ]
 
 
-def check_root(root: Path) -> None:
-    """Raise LakeError unless `root` is a writable folder or a path where one can be made."""
+def check_root(root: Path, write_probe: bool = False) -> None:
+    """Raise LakeError unless `root` is a writable folder or a path where one can be made.
+
+    With `write_probe` (a run, before it writes) the folder is made and a probe file written
+    and removed: os.access says yes to root for folders root cannot write either (/proc, a
+    read-only mount). Without it (opening a lake to read) nothing on disk is touched.
+    """
+    allowed = "allowed: a writable directory, or a path where one can be created"
     if root.exists() and not root.is_dir():
-        raise LakeError(f"lake root {root} exists and is not a directory; allowed: a writable "
-                        "directory, or a path where one can be created")
-    existing = root
-    while not existing.exists():
-        existing = existing.parent
-    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
-        raise LakeError(f"lake root {root} is not writable (checked {existing}); allowed: a "
-                        "writable directory, or a path where one can be created")
+        raise LakeError(f"lake root {root} exists and is not a directory; {allowed}")
+    if not write_probe:
+        existing = root
+        while not existing.exists():
+            existing = existing.parent
+        if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+            raise LakeError(f"lake root {root} is not writable (checked {existing}); {allowed}")
+        return
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+        _write_probe(root)
+    except OSError as error:
+        verb = "is not writable" if root.is_dir() else "cannot be created"
+        raise LakeError(f"lake root {root} {verb} ({error.strerror}); {allowed}") from None
+
+
+def _write_probe(folder: Path) -> None:
+    """Write a file in `folder` and remove it (OSError if it cannot be written)."""
+    if hasattr(os, "O_TMPFILE"):
+        try:
+            # An unnamed file leaves the folder as it was: no entry, not even a new mtime.
+            os.close(os.open(folder, os.O_TMPFILE | os.O_WRONLY, 0o600))
+            return
+        except OSError as error:
+            if error.errno != errno.EOPNOTSUPP:
+                raise
+    probe = folder / f".probe-{uuid.uuid4().hex}"
+    os.close(os.open(probe, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
+    probe.unlink()
 
 
 def _children(folder: Path) -> list[Path]:

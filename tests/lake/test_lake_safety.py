@@ -12,7 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from locomo.lake import Lake
+from locomo.lake import Lake, LakeError
+from locomo.lake.lake import check_root
 from locomo.lake.locks import locked
 
 PRODUCER = Path(__file__).with_name("_producer.py")
@@ -165,3 +166,24 @@ def test_strays_in_a_stage_folder_are_reported_not_moved(
     problems = lake.verify()
     assert problems == [f"{stray}: not a dataset (ignored)"]
     assert stray.exists() and [d.id for d in lake.find()] == [ds.id]
+
+
+def test_a_run_checks_the_root_by_writing_not_by_os_access(tmp_path: Path) -> None:
+    # os.access says yes to root (CI runs as root) even for /proc, which nobody can write.
+    with pytest.raises(LakeError, match=r"^lake root /proc/locomo cannot be created \("):
+        check_root(Path("/proc/locomo"), write_probe=True)
+    with pytest.raises(LakeError, match=r"^lake root /proc is not writable \("):
+        check_root(Path("/proc"), write_probe=True)
+    under_a_file = tmp_path / "file.txt"
+    under_a_file.write_text("not a folder\n")
+    with pytest.raises(LakeError, match=r"cannot be created \(Not a directory\)"):
+        check_root(under_a_file / "lake", write_probe=True)
+
+
+def test_the_write_probe_makes_the_root_and_leaves_it_as_it_was(tmp_path: Path) -> None:
+    check_root(tmp_path / "new" / "lake", write_probe=True)
+    assert (tmp_path / "new" / "lake").is_dir()
+    before = tmp_path.stat().st_mtime_ns
+    check_root(tmp_path, write_probe=True)
+    assert sorted(tmp_path.iterdir()) == [tmp_path / "new"]
+    assert tmp_path.stat().st_mtime_ns == before
