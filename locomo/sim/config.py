@@ -67,6 +67,8 @@ class EnvConfig:
 
     def validate(self) -> None:
         """Raise SchemaError (one line naming the key) on a value no world can be built from."""
+        from locomo.config import MAX_SLOPE_DEG  # the one slope range, shared with the config
+
         positive = {
             "chair_height_mm": self.chair_height_mm,
             "friction": self.friction,
@@ -80,8 +82,9 @@ class EnvConfig:
         for key, value in positive.items():
             if not value > 0:
                 raise SchemaError(f"env.{key}: must be > 0, got {value!r}")
-        if not -45.0 < self.slope_deg < 45.0:
-            raise SchemaError(f"env.slope_deg: must be within -45..45, got {self.slope_deg!r}")
+        if not -MAX_SLOPE_DEG <= self.slope_deg <= MAX_SLOPE_DEG:
+            raise SchemaError(f"env.slope_deg: must be within {-MAX_SLOPE_DEG:g}.."
+                              f"{MAX_SLOPE_DEG:g} deg, got {self.slope_deg!r}")
         non_negative = {"init_noise_deg": self.init_noise_deg,
                         "physics.settle_s": self.physics.settle_s}
         for key, value in non_negative.items():

@@ -52,7 +52,8 @@ def test_the_three_environments() -> None:
     ("override", "message"),
     [
         ({"friction": 0}, r"env\.friction: must be > 0"),
-        ({"slope_deg": 50}, r"env\.slope_deg: must be within -45\.\.45"),
+        ({"slope_deg": 40}, r"env\.slope_deg: must be within -30\.\.30 deg, got 40"),
+        ({"slope_deg": -30.5}, r"env\.slope_deg: must be within -30\.\.30 deg, got -30\.5"),
         ({"physics": {"time_step_s": -0.001}}, r"env\.physics\.time_step_s: must be > 0"),
         ({"chair": {"width_mm": 0}}, r"env\.chair\.width_mm: must be > 0"),
         ({"init_noise_deg": -1}, r"env\.init_noise_deg: must be >= 0"),
