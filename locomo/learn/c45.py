@@ -2,7 +2,8 @@
 
 Growing: gain ratio among the tests whose information gain reaches the average; numeric
 attributes split in two at the cut of best MDL-corrected gain, the threshold moved to the
-largest training value not above the cut; nominal attributes split one branch per value.
+largest training value not above the cut by 1e-6 or more (J48's tolerance); nominal attributes
+split one branch per value.
 Then subtrees that do not reduce training errors are collapsed, and (unless `unpruned`) the
 tree is pruned on C4.5's pessimistic error estimate with subtree raising.
 """

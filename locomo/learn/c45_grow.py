@@ -17,8 +17,9 @@ from locomo.learn.c45_split import (
     counts_in_average,
     nominal_test,
     numeric_test,
+    split_point,
 )
-from locomo.learn.c45_stats import eq, max_class, sm
+from locomo.learn.c45_stats import SMALL, eq, max_class, sm
 
 
 @dataclass
@@ -39,10 +40,11 @@ class GrowNode:
 
 
 def branch_of(node: GrowNode, column: np.ndarray) -> np.ndarray:
-    """Branch index of each value at a split node: `<=` threshold goes to branch 0."""
+    """Branch index of each value at a split node: `<=` threshold (within J48's 1e-6) goes to
+    branch 0."""
     if np.isnan(node.threshold):
         return column.astype(np.intp)
-    return np.where(column <= node.threshold, 0, 1)
+    return np.where(column - node.threshold < SMALL, 0, 1)
 
 
 def group_by_branch(items: np.ndarray, branches: np.ndarray, n_branches: int) -> list[np.ndarray]:
@@ -76,7 +78,7 @@ class Grower:
         self.n_values, self.min_objects = list(n_values), min_objects
         self.in_average = counts_in_average(self.n_values, len(labels))
         self.numeric = [a for a, count in enumerate(self.n_values) if count is None]
-        # Distinct training values per numeric attribute, to move cuts onto real values.
+        # Distinct training values per numeric attribute, to move cuts onto training values.
         self.distinct = {a: np.unique(matrix[:, a]) for a in self.numeric}
 
     def grow(self) -> GrowNode:
@@ -126,21 +128,10 @@ class Grower:
         node.attribute = test.attribute
         n_values = self.n_values[test.attribute]
         if n_values is None:
-            node.threshold = self._actual_value(test.attribute, test.cut)
+            column = self.matrix[:, test.attribute]
+            node.threshold = split_point(column, self.distinct[test.attribute], test.cut)
             n_values = 2
         node.children = [GrowNode(np.zeros(self.n_classes)) for _ in range(n_values)]
-
-    def _actual_value(self, attribute: int, cut: float) -> float:
-        """Largest training value (of all cases, not only the node's) not above the cut.
-
-        J48 keeps the first such value in case order, which only shows for zero: 0.0 or -0.0.
-        """
-        distinct = self.distinct[attribute]
-        value = float(distinct[np.searchsorted(distinct, cut, side="right") - 1])
-        if value == 0.0:
-            column = self.matrix[:, attribute]
-            return float(column[np.flatnonzero(column == 0.0)[0]])
-        return value
 
     def _children(
         self, node: GrowNode, rows: np.ndarray, orders: dict[int, np.ndarray]

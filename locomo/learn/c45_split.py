@@ -3,7 +3,8 @@
 A numeric attribute offers binary `<=`/`>` tests at cuts between distinct sorted values; the best
 cut by information gain is charged log2(cuts tried)/n (the MDL correction). A nominal attribute
 offers one branch per value. The node takes the test of highest gain ratio among those whose gain
-is at least the average gain of the candidates.
+is at least the average gain of the candidates. A numeric test's threshold is then moved from the
+midpoint onto a training value, with J48's 1e-6 tolerance (`split_point`).
 """
 
 from __future__ import annotations
@@ -102,6 +103,45 @@ def _midpoint(values: np.ndarray, position: int) -> float:
     middle = (above + below) / 2
     # Rounding can land the midpoint on the upper value; the cut must stay below it.
     return below if middle == above else middle
+
+
+def split_point(column: np.ndarray, distinct: np.ndarray, cut: float) -> float:
+    """The threshold J48 prints for a cut (C45Split.setSplitPoint): scanning all training values
+    in case order, a value replaces the kept one if it is above it by more than 1e-6 and not
+    above the cut by 1e-6 or more. `distinct` holds the column's sorted distinct values.
+
+    So a value a rounding error above the midpoint still counts, and of values closer than 1e-6
+    the first in case order wins. Only the top cluster of the values not above the cut (gaps of
+    at most 1e-6) can win, since its first value in case order replaces any lower kept one; and
+    only a value's first case matters. A cluster of one value needs no scan, but zero is 0.0 or
+    -0.0, whichever comes first.
+    """
+    cluster = _top_cluster(distinct, cut)
+    if len(cluster) == 1:
+        value = float(cluster[0])
+        return value if value != 0.0 else float(column[np.argmax(column == 0.0)])
+    in_cluster = column[(column >= cluster[0]) & (column - cut < SMALL)]
+    _, first_cases = np.unique(in_cluster, return_index=True)
+    kept = -np.finfo(float).max
+    for value in in_cluster[np.sort(first_cases)]:
+        if gr(float(value), kept):
+            kept = float(value)
+    return kept
+
+
+def _top_cluster(distinct: np.ndarray, cut: float) -> np.ndarray:
+    """The highest distinct values not above the cut by 1e-6 or more, down to the first gap
+    of more than 1e-6."""
+    end = int(np.searchsorted(distinct, cut + SMALL))
+    # cut + SMALL is rounded: settle the edge with J48's own comparison.
+    while end < len(distinct) and distinct[end] - cut < SMALL:
+        end += 1
+    while end > 1 and not distinct[end - 1] - cut < SMALL:
+        end -= 1
+    start = end - 1
+    while start > 0 and not gr(float(distinct[start]), float(distinct[start - 1])):
+        start -= 1
+    return distinct[start:end]
 
 
 def nominal_test(
