@@ -113,9 +113,21 @@ class Guidepost:
         return math.sqrt(squared)
 
     def describe(self, digits: int = 3) -> str:
-        """The conditions as in paper 1's Table 1, e.g. `COM_x > -0.035, COM_x <= -0.026`."""
+        """The conditions as in paper 1's Table 1, e.g. `COM_x > -0.035, COM_x <= -0.026`.
+
+        Each attribute's bounds get `digits` decimals, or the fewest more that keep them apart:
+        a 0.4 mm box reads `COM_z > 0.2417, COM_z <= 0.2421`, not `0.242` twice.
+        """
+        numeric = [c for c in self.conditions if c.op != "="]
+        places: dict[str, int] = {}
+        for attr in {c.attr for c in numeric}:
+            bounds = {float(c.value) for c in numeric if c.attr == attr}
+            # 17 decimals tell apart any two doubles of a COM in metres.
+            places[attr] = next((d for d in range(digits, 17)
+                                 if len({f"{b:.{d}f}" for b in bounds}) == len(bounds)), 17)
         parts = [
-            f"{c.attr} {c.op} {c.value}" if c.op == "=" else f"{c.attr} {c.op} {c.value:.{digits}f}"
+            f"{c.attr} {c.op} {c.value}" if c.op == "="
+            else f"{c.attr} {c.op} {c.value:.{places[c.attr]}f}"
             for c in self.conditions
         ]
         return ", ".join(parts) if parts else "(always)"

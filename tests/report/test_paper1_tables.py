@@ -1,9 +1,11 @@
-"""Paper 1's ablation table says, for each subset that found a stand-up, which of its guideposts
-the motion met (a subset search may succeed with all of them skipped)."""
+"""Paper 1's report tables: the ablation table says, for each subset that found a stand-up, which
+of its guideposts the motion met (a subset search may succeed with all of them skipped); Table 1
+shows each guidepost's bounds with enough digits to tell them apart; the trees come in time
+order."""
 
 from __future__ import annotations
 
-from locomo.report.paper1 import ablation_table
+from locomo.report.paper1 import ablation_table, table1, tree_texts
 
 
 def test_ablation_cells_name_the_guideposts_met():
@@ -14,3 +16,24 @@ def test_ablation_cells_name_the_guideposts_met():
     assert table.columns == ["environment", "GP_1", "GP_3+GP_4", "GP_5"]
     assert table.rows == [["chair_100", "no", "yes (GP_4)", "yes (none met)"],
                           ["slope_+10", "yes (GP_1)", None, None]]
+
+
+def test_table1_shows_enough_digits_to_tell_the_bounds_apart():
+    gp_5 = {"name": "GP_5", "t_ms": 2000, "accuracy": 1.0, "support": 40, "successes": 40,
+            "conditions": [{"attr": "COM_z", "op": ">", "value": 0.24172},
+                           {"attr": "COM_z", "op": "<=", "value": 0.24208},
+                           {"attr": "COM_x", "op": "<=", "value": 0.01804}]}
+    gp_f = {"name": "GP_F", "t_ms": 2400,
+            "conditions": [{"attr": "COM_x", "op": "=", "value": 0.0176},
+                           {"attr": "COM_z", "op": "=", "value": 0.2422}]}
+    rows = table1([gp_5, gp_f]).rows
+    assert rows[0][2] == "COM_z > 0.2417, COM_z <= 0.2421, COM_x <= 0.018"
+    assert rows[1][2] == "COM_x = 0.0176, COM_z = 0.2422"
+
+
+def test_trees_are_listed_in_time_order():
+    trees = {"1200": "b", "1600": "c", "2000": "d", "400": "x", "800": "a"}
+    texts = [section.text for section in tree_texts(trees)]
+    assert [text.split(" ms")[0] for text in texts] == [
+        "t = 400", "t = 800", "t = 1200", "t = 1600", "t = 2000"]
+    assert texts[0] == "t = 400 ms:\nx"
