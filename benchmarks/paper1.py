@@ -1,11 +1,13 @@
-"""Benchmark paper 1 end to end: cold and warm wall time of `+experiment=paper1`, and per
-environment the nodes the guided search expanded beside the unguided baseline.
+"""Benchmark paper 1 end to end: cold and warm wall time of `+experiment=paper1`, the share of
+the search and evaluation compute spent on robustness (robust-acceptance and held-out replays),
+and per environment the guided search's nodes beside the blind and library-unguided baselines.
 
     python benchmarks/paper1.py [--quick]
 
 Cold = a fresh lake (everything simulated); warm = the same command again (every dataset
-reused). Targets on 2 cores: cold < 120 s, warm < 10 s; guided >= 10x fewer nodes than unguided
-at equal or better success. `--quick` runs a 96-motion library with a 150-node budget.
+reused). Targets on 2 cores (issue 14's interim ones): cold <= 300 s, warm <= 10 s; blind >= 10x
+the guided nodes wherever guided succeeds. `--quick` runs a 96-motion library with a 150-node
+budget.
 """
 
 from __future__ import annotations
@@ -42,21 +44,39 @@ def run(quick: bool) -> list[dict[str, Any]]:
         warm_s, _ = run_once(lake, Path(tmp) / "warm", extra)
     mode = " (quick)" if quick else ""
     rows = [
-        {"figure": f"paper1 cold wall time{mode}", "value": round(cold_s, 1), "target": "< 120 s",
-         "met": cold_s < 120, "note": ""},
-        {"figure": f"paper1 warm wall time{mode}", "value": round(warm_s, 1), "target": "< 10 s",
-         "met": warm_s < 10, "note": "every dataset reused"},
+        {"figure": f"paper1 cold wall time{mode}", "value": round(cold_s, 1),
+         "target": "<= 300 s", "met": cold_s <= 300, "note": ""},
+        {"figure": f"paper1 warm wall time{mode}", "value": round(warm_s, 1), "target": "<= 10 s",
+         "met": warm_s <= 10, "note": "every dataset reused"},
+        robustness_share(metrics, mode),
     ]
-    for name, env in metrics["environments"].items():
-        guided, unguided = env["nodes_expanded"], env["unguided_nodes_expanded"]
-        ratio = unguided / guided if guided else float("inf")
-        as_good = env["success"] >= env["unguided_success"]
-        rows.append({
-            "figure": f"{name}: unguided / guided nodes{mode}", "value": round(ratio, 1),
-            "target": ">= 10x at equal or better success", "met": ratio >= 10 and as_good,
-            "note": f"guided {guided} ({'ok' if env['success'] else 'failed'}), unguided "
-                    f"{unguided} ({'ok' if env['unguided_success'] else 'failed'})"})
+    rows += [node_row(name, env, mode) for name, env in metrics["environments"].items()]
     return rows
+
+
+def robustness_share(metrics: dict[str, Any], mode: str) -> dict[str, Any]:
+    """Replays for robust acceptance and held-out evaluation against all search compute
+    (summed over the search runs, whichever worker ran them) plus the evaluation replays."""
+    envs = metrics["environments"].values()
+    robust = sum(e["acceptance_s"] + (e["robust_replay_s"] or 0.0) for e in envs)
+    total = sum(e["search_total_s"] + (e["robust_replay_s"] or 0.0) for e in envs)
+    return {"figure": f"paper1 share of search + evaluate compute on robustness{mode}",
+            "value": round(robust / total, 3) if total else None, "target": "reported",
+            "met": True, "note": f"{robust:.0f} s of {total:.0f} s"}
+
+
+def node_row(name: str, env: dict[str, Any], mode: str) -> dict[str, Any]:
+    guided, blind = env["guided_nodes_expanded"], env["blind_nodes_expanded"]
+    ratio = blind / guided if env["success"] and guided else None
+    bound = ">=" if env["success"] and not env["blind_success"] else ""
+    return {
+        "figure": f"{name}: blind / guided nodes{mode}",
+        "value": None if ratio is None else round(ratio, 1), "target": ">= 10x where guided ok",
+        "met": ratio is not None and ratio >= 10,
+        "note": f"{bound}guided {guided} ({'ok' if env['success'] else 'failed'}), blind {blind} "
+                f"({'ok' if env['blind_success'] else 'failed'}), library-unguided "
+                f"{env['unguided_nodes_expanded']} "
+                f"({'ok' if env['unguided_success'] else 'failed'})"}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -181,11 +181,12 @@ def check_lake_root(cfg: DictConfig) -> None:
 
 def check_choices(cfg: DictConfig) -> None:
     """String settings with a fixed set of values."""
-    from locomo.learn.guideposts import MEASURES, SELECTIONS
+    from locomo.learn.guideposts import MEASURES, NARROW_RULES, SELECTIONS
     from locomo.search.config import CHECKS
 
     for key, allowed in (("learner.guideposts.accuracy", MEASURES),
                          ("learner.guideposts.selection", SELECTIONS),
+                         ("learner.guideposts.narrow", NARROW_RULES),
                          ("search.check", CHECKS)):
         value = _lookup(cfg, key)
         if value is not None and value not in allowed:

@@ -320,8 +320,9 @@ def bin_truncated(tmp_path: Path) -> tuple[Path, object]:
 
 
 def bin_bad_checksum(tmp_path: Path) -> tuple[Path, object]:
+    """Strict mode: by default a bad page is blanked with a warning, as Robotis loads it."""
     path = _motion_file(tmp_path, "checksum")
-    return path, lambda: read_motion_file(path)
+    return path, lambda: read_motion_file(path, strict=True)
 
 
 def _training_set() -> tuple[np.ndarray, np.ndarray]:

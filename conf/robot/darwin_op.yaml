@@ -21,6 +21,10 @@ control_dt_s: 0.008
 total_mass_kg: 2.9
 standing_height_m: 0.4545
 imu_xyz_m: [-0.01, 0.0, -0.03]
+# Perturbations (locomo.sim.perturb): every link's mass and inertia, and every servo's torque
+# limit (not its damping), times these factors; 1.0 = the model as described here.
+mass_scale: 1.0
+torque_scale: 1.0
 links:
 - name: body
   mass_kg: 0.9756

@@ -21,6 +21,10 @@ control_dt_s: 0.004
 total_mass_kg: 5.8
 standing_height_m: 0.48
 imu_xyz_m: [0.0, 0.0, 0.1]
+# Perturbations (locomo.sim.perturb): every link's mass and inertia, and every servo's torque
+# limit (not its damping), times these factors; 1.0 = the model as described here.
+mass_scale: 1.0
+torque_scale: 1.0
 links:
 - name: trunk
   mass_kg: 2.3674

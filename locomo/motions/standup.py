@@ -131,16 +131,24 @@ def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
     return Outcome(True, "success")
 
 
+def feet_off_unseated(values: dict[str, np.ndarray]) -> np.ndarray:
+    """Per tick: neither foot touches the floor and the pelvis is off the seat (a flight)."""
+    return ~(values["floor_l_foot"] | values["floor_r_foot"]) & ~values["pelvis_on_chair"]
+
+
 def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float) -> dict[str, float | int]:
     """How far a stand-up episode was from failing each part of the success test (the test
     itself is `classify`): the final trunk pitch and roll, the final hip height as a fraction of
     the standing one, the largest foot slip, the largest trunk pitch at any tick, and the ticks
-    with both feet off the floor."""
+    with both feet off the floor, once the pelvis is off the seat (a flight: nothing holds the
+    robot up) and while it sits (`both_feet_off_seated_ticks`: the arms swinging forward at the
+    start lift the light, unloaded feet of every training motion for a few ticks)."""
     if not len(values["t_s"]):
         return {}
     slip = np.hypot(values["feet_x_m"] - values["feet_x_m"][0],
                     values["feet_y_m"] - values["feet_y_m"][0])
-    airborne = ~(values["floor_l_foot"] | values["floor_r_foot"])
+    feet_off = ~(values["floor_l_foot"] | values["floor_r_foot"])
+    seated = values["pelvis_on_chair"]
     return {
         "final_trunk_pitch_deg": round(math.degrees(float(values["body_pitch_rad"][-1])), 3),
         "final_trunk_roll_deg": round(math.degrees(float(values["body_roll_rad"][-1])), 3),
@@ -148,5 +156,6 @@ def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float) -> dict[st
                                      3),
         "hip_height_ratio": round(float(values["trunk_z_m"][-1]) / standing_trunk_z_m, 4),
         "max_foot_slip_mm": round(float(slip.max()) * 1000, 2),
-        "both_feet_off_ticks": int(airborne.sum()),
+        "both_feet_off_ticks": int(feet_off_unseated(values).sum()),
+        "both_feet_off_seated_ticks": int((feet_off & seated).sum()),
     }

@@ -30,7 +30,9 @@ def training_metrics(generate: Dataset) -> dict[str, Any]:
     motions = generate.table("motions")
     n, ok = motions.height, int(motions["success"].sum())
     reasons = motions.group_by("reason").len().sort("reason")
+    trained = generate.card["config"]["train_env"]
     return {"dataset_id": generate.id, "n_motions": n, "n_success": ok,
+            "chair_height_mm": trained["chair_height_mm"], "slope_deg": trained["slope_deg"],
             "success_rate": round(ok / n, 4) if n else 0.0,
             "reasons": dict(zip(reasons["reason"], reasons["len"], strict=True))}
 
@@ -59,11 +61,26 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
         "robust": {k: {"success": r["success"], "reason": r["reason"]}
                    for k, r in outcome.get("robust", {}).items()},
         "margins": outcome.get("margins", {}),
-        "search_s": float(search.json("timing")[chosen["run"]]),
+        "search_s": float(_timing(search, "search_s")[chosen["run"]]),
+        "acceptance_s": round(sum(_timing(search, "acceptance_s").values()), 3),
+        "search_total_s": round(sum(_timing(search, "search_s").values()), 3),
+        "robust_replay_s": _evaluate_timing(evaluate).get("robust_s"),
         "final_body_pitch_deg": outcome["final_body_pitch_deg"],
         "guidepost_dataset_id": learn.id, "search_dataset_id": search.id,
         "evaluate_dataset_id": evaluate.id,
     }
+
+
+def _timing(search: Dataset, key: str) -> dict[str, float]:
+    """A search dataset's wall times by run; schema 4 kept only the search times, flat."""
+    timing = search.json("timing")
+    if "search_s" not in timing:
+        return timing if key == "search_s" else {}
+    return timing[key]
+
+
+def _evaluate_timing(evaluate: Dataset) -> dict[str, float]:
+    return evaluate.json("timing") if "timing.json" in evaluate.card["files"] else {}
 
 
 def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
@@ -104,7 +121,7 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
         + ", ".join(f"{k} {v}" for k, v in t["reasons"].items() if k != "success") + "."))
     doc.add(Heading("Table 1: guideposts"), table1(metrics["guideposts"]), Text(
         f"Consistency: {metrics['guidepost_consistency']} successful training motions satisfy "
-        "every guidepost at once."))
+        "every usable guidepost at once."))
     doc.add(Heading("Environments"), environment_table(metrics["environments"]))
     doc.add(Heading("Robustness: the motions in held-out perturbed worlds"),
             Text("Each found motion replayed from the seated start in every world of the "
@@ -120,12 +137,14 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
     figures.mkdir(parents=True, exist_ok=True)
     ticks = {name: ds.table("ticks") for name, ds in evaluations.items()
              if "ticks" in ds.card.get("rows", {})}
-    chairs = {k: v for k, v in ticks.items() if k.startswith("chair_")}
+    envs = metrics["environments"]
+    chairs = {k: v for k, v in ticks.items() if envs[k]["slope_deg"] == 0}
     if chairs:
         doc.add(Heading("Fig. 8: COM trajectory for different chair heights"),
                 Figure("COM_z against COM_x of the generated motions (feet frame)",
                        com_figure(chairs, run_dir)))
-    slopes = {k: v for k, v in ticks.items() if k == "chair_120" or k.startswith("slope_")}
+    trained_mm = metrics["training"]["chair_height_mm"]
+    slopes = {k: v for k, v in ticks.items() if envs[k]["chair_height_mm"] == trained_mm}
     if slopes:
         doc.add(Heading("Fig. 10: body gradient on flat and sloped floors"),
                 Figure("Trunk pitch against time of the generated motions",
@@ -163,9 +182,13 @@ def table1(guideposts: list[dict[str, Any]]) -> Table:
         ref = paper.filter(pl.col("guidepost") == g["name"])
         theirs = ", ".join(f"{r['attribute']} {r['op']} {r['value']}" for r in
                            ref.iter_rows(named=True))
-        rows.append([g["name"], g["t_ms"], ours, theirs, g.get("support"), g.get("accuracy")])
-    return Table("Guideposts learned on the 120 mm chair (ours) beside paper 1's Table 1",
-                 ["guidepost", "t_ms", "ours", "paper", "support", "accuracy"], rows)
+        usable = "" if g.get("usable", True) or g["name"] == "GP_F" else \
+            f"no: {g.get('unusable_reason')}"
+        rows.append([g["name"], g["t_ms"], ours, theirs, g.get("support"), g.get("accuracy"),
+                     usable or "yes"])
+    return Table("Guideposts learned on the 120 mm chair (ours) beside paper 1's Table 1; an "
+                 "unusable one (narrower than the servos can track) is no subgoal of the search",
+                 ["guidepost", "t_ms", "ours", "paper", "support", "accuracy", "usable"], rows)
 
 
 def environment_table(environments: dict[str, dict[str, Any]]) -> Table:

@@ -8,12 +8,14 @@ replays run in order and stop at the first failure; each one costs the search a 
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from locomo.episodes import Keyframes, ReplayOutcome, StandupTask, perturbed_task, replay_standup
+from locomo.motions.standup import feet_off_unseated
 from locomo.sim.perturb import Perturbation
 
 
@@ -35,7 +37,7 @@ class NominalMargins:
         limit a segment can decide."""
         slip_mm = 1000 * np.hypot(values["feet_x_m"] - start_xy_m[0],
                                   values["feet_y_m"] - start_xy_m[1]).max()
-        airborne = int((~(values["floor_l_foot"] | values["floor_r_foot"])).sum())
+        airborne = int(feet_off_unseated(values).sum())
         if self.max_both_feet_off_ticks not in (None, 0):
             airborne = 0
         return not self._within(slip_mm, airborne)
@@ -57,6 +59,7 @@ class RobustAcceptance:
     settle_s: float
     perturbations: tuple[Perturbation, ...] = ()
     nominal: NominalMargins = field(default_factory=NominalMargins)
+    spent_s: float = 0.0  # wall time of the replays so far (the cost of robustness)
     _worlds: dict[int, StandupTask] = field(default_factory=dict)
 
     def replays(self, keyframes: list[tuple[float, np.ndarray]]) -> Iterator[Callable[[], bool]]:
@@ -67,13 +70,19 @@ class RobustAcceptance:
         nominal = replace(self.task, keyframes=motion, duration_s=duration_s)
 
         def check_nominal() -> bool:
-            outcome = replay_standup(nominal)
+            outcome = self._timed(nominal)
             return outcome.success and self.nominal.hold(outcome)
 
         yield check_nominal
         for k in range(len(self.perturbations)):
-            yield lambda k=k: replay_standup(replace(self._world(k), keyframes=motion,
-                                                     duration_s=duration_s)).success
+            yield lambda k=k: self._timed(replace(self._world(k), keyframes=motion,
+                                                  duration_s=duration_s)).success
+
+    def _timed(self, task: StandupTask) -> ReplayOutcome:
+        started = time.perf_counter()
+        outcome = replay_standup(task)
+        self.spent_s += time.perf_counter() - started
+        return outcome
 
     def _world(self, k: int) -> StandupTask:
         if k not in self._worlds:  # the perturbed world's standing height, once per search

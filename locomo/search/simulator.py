@@ -173,6 +173,7 @@ class KinematicSegments:
 
     def __init__(self, physics: WorldSegments, lift_off_m: float):
         self.physics = physics
+        self.acceptance = physics.acceptance
         self.predict_com = physics.predict_com
         self.lift_off_m = lift_off_m
         self.seated_trunk_z_m = 0.0

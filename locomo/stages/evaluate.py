@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import io
 import math
+import time
 from typing import Any
 
 import numpy as np
@@ -70,7 +71,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                        duration_s, library.success, standing_trunk_z(robot, env, cfg.seed))
     result = run_standup(task)
     rec = result.recording
+    started = time.perf_counter()
     robust = robust_outcomes(task, suite, ctx.workers)
+    robust_s = time.perf_counter() - started
     out.write_table("ticks", ticks_frame(0, rec, robot.joint_names))
     out.write_json("outcome", {
         "success": result.outcome.success, "reason": result.outcome.reason,
@@ -81,6 +84,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         if robust else None,
         "robust": {k: r.as_dict() for k, r in robust.items()},
     })
+    out.write_json("timing", {"robust_s": round(robust_s, 3)})  # not in the determinism check
     out.write_table("robust", pl.DataFrame([
         {"perturbation": k, "success": r.success, "reason": r.reason, **r.margins}
         for k, r in robust.items()]))

@@ -150,5 +150,5 @@ def _tree_text(tree: Any, attributes: list[str]) -> str | None:
 
 # 2: guidepost records and frames carry `usable`/`unusable_reason` (the narrow rule);
 # learning.json the tracking error, the consistency per rule and the final COM.
-STAGE = Stage(name="learn", schema_version=2, inputs=("generate", "slice"), reads=reads,
+STAGE = Stage(name="learn", schema_version=3, inputs=("generate", "slice"), reads=reads,
               build=build)

@@ -25,7 +25,6 @@ from locomo.config import CROSS_CHECKS, ConfigError
 from locomo.episodes import (
     StandupTask,
     seated_posture,
-    standing_posture,
     standing_trunk_z,
     world_for,
 )
@@ -42,7 +41,7 @@ from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegm
 from locomo.sim.config import EnvConfig
 from locomo.sim.perturb import Perturbation
 from locomo.stages.base import Stage, StageContext, config_part
-from locomo.stages.generate import library_keyframes
+from locomo.stages.generate import final_posture, library_keyframes
 from locomo.stages.slice import column_for
 
 UNGUIDED = "unguided"  # the library-unguided baseline (metric keys keep this name)
@@ -113,14 +112,15 @@ def run_search(task: SearchTask) -> SearchResult:
     lower = np.radians([j.lower_deg for j in limits])
     upper = np.radians([j.upper_deg for j in limits])
     start = with_held(seated_posture(robot, env, task.seed), names, library.hold_deg)
-    target = with_held(standing_posture(robot, env), names, library.hold_deg)
+    target = final_posture(robot, env, library)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
     if task.label == BLIND:  # no training knowledge: the standing COM of this environment
         target_com = sim.predict_com(target[None, :])[0, :2]
-    return search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
-                  guideposts, attrs, target_com, task.hints)
+    result = search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
+                    guideposts, attrs, target_com, task.hints)
+    return replace(result, acceptance_s=sim.acceptance.spent_s)
 
 
 def _acceptance(task: SearchTask) -> RobustAcceptance:
@@ -249,7 +249,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     forget()  # the segments remembered here (workers=1) are of no use to later stages
     out.write_table("searches", pl.DataFrame([_row(k, r) | {"node_budget": budgets[k]}
                                               for k, r in results.items()]))
-    out.write_json("timing", {k: round(r.search_s, 3) for k, r in results.items()})
+    out.write_json("timing", {  # wall times (left out of the determinism check)
+        "search_s": {k: round(r.search_s, 3) for k, r in results.items()},
+        "acceptance_s": {k: round(r.acceptance_s, 3) for k, r in results.items()}})
     out.write_table("keyframes", pl.concat([_keyframes(robot, r.keyframes, k)
                                             for k, r in results.items()]))
     best = results[pick]

@@ -72,6 +72,16 @@ def test_metrics_layout(first_run):
         assert key in env
     assert env["guidepost_dataset_id"] == metrics["guidepost_dataset_id"]
     assert env["nodes_expanded"] <= 40 and env["unguided_nodes_expanded"] <= 40
+    evaluation = compose_cfg(TINY).perturbations.evaluation
+    assert set(env["robust"]) == set(evaluation)  # every held-out world, reported
+    assert 0 <= env["robust_success_rate"] <= 1
+    assert env["robust_success_rate"] == pytest.approx(
+        sum(r["success"] for r in env["robust"].values()) / len(evaluation))
+    assert env["blind_node_budget"] >= 40 and env["blind_nodes_expanded"] <= \
+        env["blind_node_budget"] and isinstance(env["blind_success"], bool)
+    assert env["guided_nodes_expanded"] >= env["nodes_expanded"]
+    report = (run_dir / "report.md").read_text()
+    assert "Robustness" in report and "blind_over_guided" in report
     assert set(metrics["ablation"]["chair_120"]) == {"all", "GP_1"}
     tracked = metrics["ablation_tracked"]["chair_120"]
     assert set(tracked) == {k for k, ok in metrics["ablation"]["chair_120"].items() if ok}
