@@ -16,7 +16,7 @@ import numpy as np
 import polars as pl
 
 from locomo.motions.playback import Recording, play
-from locomo.motions.standup import Outcome, StandupSuccessConfig, classify, margins
+from locomo.motions.standup import Outcome, StandupSuccessConfig, classify, fallen, margins
 from locomo.robots import postures as named
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.registry import postures_for
@@ -59,17 +59,21 @@ class StandupResult:
     outcome: Outcome
 
 
-def run_standup(task: StandupTask) -> StandupResult:
+def run_standup(task: StandupTask, stop_at_fall: bool = False) -> StandupResult:
     """Play the task's motion from the seated posture and apply the stand-up success test. If
     the physics blows up, the episode ends there as a failure, `sim_unstable`, and its record
     keeps only the ticks before the one that blew up (none if the posture was already unstable
-    when it was placed): nothing unphysical becomes data."""
+    when it was placed): nothing unphysical becomes data. `stop_at_fall` ends the episode at
+    its first fallen tick, where its outcome (that fall) is certain."""
     world = world_for(task.robot, task.env, task.seed)
     world.reset("seated")
     unstable_from_start = world.instability is not None
     keyframes = [(t, np.array(q)) for t, q in task.keyframes]
-    recording = play(world, keyframes, task.duration_s,
-                     stop_early=lambda _: world.instability is not None)
+
+    def certain(values: StabilityValues) -> bool:
+        return world.instability is not None or (stop_at_fall and fallen(values, task.success))
+
+    recording = play(world, keyframes, task.duration_s, stop_early=certain)
     if world.instability is not None:
         log.warning("episode ended as %s: %s", SIM_UNSTABLE, world.instability)
         # play stops right after the tick that set world.instability: it is the last one.
@@ -91,9 +95,10 @@ class ReplayOutcome:
         return {"success": self.success, "reason": self.reason, "margins": self.margins}
 
 
-def replay_standup(task: StandupTask) -> ReplayOutcome:
-    """Run the task and keep only its outcome and margins (cheap to return from a worker)."""
-    result = run_standup(task)
+def replay_standup(task: StandupTask, stop_at_fall: bool = False) -> ReplayOutcome:
+    """Run the task and keep only its outcome and margins (cheap to return from a worker);
+    with `stop_at_fall` the margins of a fall are those up to its first fallen tick."""
+    result = run_standup(task, stop_at_fall)
     return ReplayOutcome(result.outcome.success, result.outcome.reason,
                          margins(result.recording.values, task.standing_trunk_z_m))
 

@@ -91,16 +91,31 @@ class Outcome:
     #              "not_upright", "sim_unstable"
 
 
+def fallen(values: object, test: StandupSuccessConfig) -> bool:
+    """Whether one tick's stability values (locomo.sim.stability.StabilityValues) are a fall by
+    fall_reason's rule."""
+    return bool(_fall_mask({k: getattr(values, k) for k in FALL_KEYS}, test))
+
+
+FALL_KEYS = ("body_pitch_rad", "floor_pelvis", "floor_other", "floor_l_hand", "floor_r_hand")
+
+
+def _fall_mask(values: dict, test: StandupSuccessConfig) -> np.ndarray:
+    """Per tick (or for one tick's scalars): the trunk tipped past the limit, or anything but
+    the feet touches the floor."""
+    return (np.abs(values["body_pitch_rad"]) > math.radians(test.fall_pitch_deg)) \
+        | values["floor_pelvis"] | values["floor_other"] | values["floor_l_hand"] \
+        | values["floor_r_hand"]
+
+
 def fall_reason(values: dict[str, np.ndarray], test: StandupSuccessConfig) -> str | None:
     """"fell_forward"/"fell_backward" if the trunk tipped past the limit or anything but the
     feet touched the floor at some tick, else None."""
-    pitch = values["body_pitch_rad"]
-    touched_floor = values["floor_pelvis"] | values["floor_other"] | values["floor_l_hand"] \
-        | values["floor_r_hand"]
-    fallen = (np.abs(pitch) > math.radians(test.fall_pitch_deg)) | touched_floor
-    if not fallen.any():
+    mask = _fall_mask(values, test)
+    if not mask.any():
         return None
-    return "fell_forward" if pitch[int(np.argmax(fallen))] > 0 else "fell_backward"
+    return "fell_forward" if values["body_pitch_rad"][int(np.argmax(mask))] > 0 \
+        else "fell_backward"
 
 
 def slipped(values: dict[str, np.ndarray], test: StandupSuccessConfig,

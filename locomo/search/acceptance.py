@@ -80,7 +80,7 @@ class RobustAcceptance:
 
     def _timed(self, task: StandupTask) -> ReplayOutcome:
         started = time.perf_counter()
-        outcome = replay_standup(task)
+        outcome = replay_standup(task, stop_at_fall=True)  # a fall decides: stop there
         self.spent_s += time.perf_counter() - started
         return outcome
 

@@ -7,11 +7,19 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
-from locomo.episodes import ReplayOutcome, StandupTask, world_for
+from locomo.episodes import (
+    ReplayOutcome,
+    StandupTask,
+    freeze,
+    replay_standup,
+    standing_trunk_z,
+    world_for,
+)
 from locomo.search import acceptance
 from locomo.search.acceptance import NominalMargins, RobustAcceptance
 from locomo.search.simulator import WorldSegments, forget
 from locomo.sim.perturb import Perturbation, perturbed
+from locomo.stages.generate import library_keyframes
 
 GOOD = {"max_foot_slip_mm": 3.0, "both_feet_off_ticks": 0}
 LOW_FRICTION, HEAVY = Perturbation(friction_scale=0.5), Perturbation(mass_scale=1.2)
@@ -31,7 +39,7 @@ def fake_replays(monkeypatch, verdict):
     """replay_standup answering verdict(task) without simulating; records each world asked."""
     asked = []
 
-    def replay(task):
+    def replay(task, stop_at_fall=False):
         asked.append((task.env.friction, task.robot.mass_scale))
         return verdict(task)
 
@@ -78,3 +86,18 @@ def test_the_nominal_replay_must_keep_the_stricter_margins(monkeypatch):
     fake_replays(monkeypatch, lambda t: ReplayOutcome(True, "success", slipping))
     assert segments([], NominalMargins()).accept(motion(3.0), lambda: None)  # no limits set
     forget()
+
+
+def test_a_replay_stopped_at_its_first_fallen_tick_keeps_the_outcome():
+    cfg = compose_config(["+experiment=standup", "motion.n_motions=12"])
+    robot, env, library = (OmegaConf.to_object(cfg[k]) for k in ("robot", "env", "motion"))
+    standing_z = standing_trunk_z(robot, env, 0)
+    falls = 0
+    for keyframes in library_keyframes(robot, env, library, 0)[1]:
+        task = StandupTask(robot, env, 0, freeze(keyframes), 3.0, library.success, standing_z)
+        full, stopped = replay_standup(task), replay_standup(task, stop_at_fall=True)
+        assert (stopped.success, stopped.reason) == (full.success, full.reason)
+        if full.reason.startswith("fell"):
+            falls += 1
+            assert stopped.margins["max_trunk_pitch_deg"] <= full.margins["max_trunk_pitch_deg"]
+    assert falls >= 3  # the library's failures include falls, so stopping was exercised
