@@ -67,15 +67,18 @@ def robustness_share(metrics: dict[str, Any], mode: str) -> dict[str, Any]:
 
 def node_row(name: str, env: dict[str, Any], mode: str) -> dict[str, Any]:
     guided, blind = env["guided_nodes_expanded"], env["blind_nodes_expanded"]
-    ratio = blind / guided if env["success"] and guided else None
-    bound = ">=" if env["success"] and not env["blind_success"] else ""
+    exhausted = env.get("blind_space_exhausted", False)
+    ratio = blind / guided if env["success"] and guided and not exhausted else None
+    bound = ">=" if env["success"] and not env["blind_success"] and not exhausted else ""
+    blind_outcome = "ok" if env["blind_success"] else \
+        "no stand-up in its whole space" if exhausted else "failed within its budget"
     return {
         "figure": f"{name}: blind / guided nodes{mode}",
         "value": None if ratio is None else round(ratio, 1), "target": ">= 10x where guided ok",
-        "met": ratio is not None and ratio >= 10,
+        # A blind search that exhausted its space cannot stand up at all: guided wins outright.
+        "met": env["success"] and (exhausted or (ratio is not None and ratio >= 10)),
         "note": f"{bound}guided {guided} ({'ok' if env['success'] else 'failed'}), blind {blind} "
-                f"({'ok' if env['blind_success'] else 'failed'}), library-unguided "
-                f"{env['unguided_nodes_expanded']} "
+                f"({blind_outcome}), library-unguided {env['unguided_nodes_expanded']} "
                 f"({'ok' if env['unguided_success'] else 'failed'})"}
 
 

@@ -57,6 +57,10 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
         "blind_nodes_expanded": int(blind.get("nodes_expanded", 0)),
         "blind_success": bool(blind.get("success", False)),
         "blind_node_budget": blind.get("node_budget"),
+        # A failed blind search either ran out of budget or tried every child its limits allow
+        # (tries and children per node) without a stand-up: its space was exhausted.
+        "blind_space_exhausted": bool(blind) and not blind["success"]
+        and not blind["budget_exhausted"],
         "robust_success_rate": outcome.get("robust_success_rate"),
         "robust": {k: {"success": r["success"], "reason": r["reason"]}
                    for k, r in outcome.get("robust", {}).items()},
@@ -224,19 +228,29 @@ def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
     library-unguided search (library moves and envelope, no guideposts) and the blind search
     (joint-space grid only), exactly as measured."""
     columns = ["environment", "guided_success", "guided_nodes", "library_unguided_success",
-               "library_unguided_nodes", "blind_success", "blind_nodes", "blind_budget",
+               "library_unguided_nodes", "blind_outcome", "blind_nodes", "blind_budget",
                "blind_over_guided"]
     rows = []
     for name, e in environments.items():
         ratio = e["blind_nodes_expanded"] / e["guided_nodes_expanded"] \
-            if e["success"] and e["guided_nodes_expanded"] else None
+            if e["success"] and e["guided_nodes_expanded"] \
+            and not e.get("blind_space_exhausted") else None
         rows.append([name, e["success"], e["guided_nodes_expanded"], e["unguided_success"],
-                     e["unguided_nodes_expanded"], e["blind_success"],
+                     e["unguided_nodes_expanded"], _blind_outcome(e),
                      e["blind_nodes_expanded"], e["blind_node_budget"],
                      None if ratio is None else round(ratio, 1)])
     return Table("Nodes (simulated segments and whole-motion replays, nominal and perturbed) "
-                 "per search; blind_over_guided >= 10 where guided succeeds is paper 1's claim "
-                 "(a blind search failing within its budget gives a lower bound)", columns, rows)
+                 "per search; blind_over_guided >= 10 where guided succeeds is paper 1's claim. "
+                 "A blind search that used its budget gives a lower bound; one whose space was "
+                 "exhausted (every child its tries and children per node allow was pruned) "
+                 "cannot stand up at all with these limits, so no ratio is given",
+                 columns, rows)
+
+
+def _blind_outcome(e: dict[str, Any]) -> str:
+    if e["blind_success"]:
+        return "ok"
+    return "space exhausted" if e.get("blind_space_exhausted") else "budget used"
 
 
 def ablation_table(ablation: dict[str, dict[str, bool]],

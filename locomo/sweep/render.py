@@ -112,10 +112,13 @@ def nominal_cell(row: dict[str, Any]) -> Cell:
 
 def node_ratio_cell(row: dict[str, Any]) -> Cell:
     """blind / guided nodes where the guided search succeeded; `≥` where the blind search failed
-    within its budget (it would have needed more nodes than it used)."""
+    within its budget (it would have needed more nodes than it used); no ratio where the blind
+    search exhausted its space (no stand-up at all within its limits)."""
     guided, blind = row["guided_nodes_expanded"], row["blind_nodes_expanded"]
     if row["success"] is False:
         return math.nan, "guided\nfailed"
+    if row.get("blind_space_exhausted"):
+        return math.nan, f"blind: none\nin {blind} nodes"
     if not guided or not blind:  # no count (older metrics), or the blind search did not run
         return math.nan, "–"
     ratio = blind / guided

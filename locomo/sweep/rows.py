@@ -37,6 +37,7 @@ SCHEMA: dict[str, pl.DataType] = {
     "unguided_success": pl.Boolean(),
     "blind_nodes_expanded": pl.Int64(),
     "blind_success": pl.Boolean(),
+    "blind_space_exhausted": pl.Boolean(),
     "search_s": pl.Float64(),
     "status": pl.String(),
     "error": pl.String(),

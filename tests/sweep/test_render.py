@@ -7,6 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import math
 import polars as pl
 
 from locomo.sweep.render import grid, node_ratio_cell, robust_cell, write_documents
@@ -79,3 +80,11 @@ def test_one_swept_key_gives_line_plots(tmp_path: Path) -> None:
     for name in LINE_FIGURES:
         assert (tmp_path / "figures" / f"{name}.png").stat().st_size > 5000
     assert not (tmp_path / "figures" / "sweep_robust_map.png").exists()
+
+
+def test_a_blind_search_that_exhausted_its_space_gives_no_ratio() -> None:
+    row = {"success": True, "guided_nodes_expanded": 12, "blind_nodes_expanded": 32,
+           "blind_success": False, "blind_space_exhausted": True}
+    ratio, text = node_ratio_cell(row)
+    assert math.isnan(ratio) and text == "blind: none\nin 32 nodes"
+    assert node_ratio_cell(row | {"blind_space_exhausted": False}) == (32 / 12, "≥2.67×")

@@ -7,7 +7,8 @@ from locomo.robots.spec import RobotSpec, load_robot_spec
 
 NAME = "hoap1"
 
-# Upright, straight legs, arms hanging: the posture whose COM paper 1 reports as GP_F.
+# Upright, straight legs, arms hanging (the paper's GP_F is this posture's COM; ours is the
+# COM of the posture the stand-up motions end in, with the arms held forward).
 # Seated: the ankles about one thigh length (97 mm) ahead of the hip axis, so that on the
 # 120 mm training chair the shanks are close to vertical and the thighs level on the seat.
 POSTURES = Postures(
