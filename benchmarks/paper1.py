@@ -71,12 +71,13 @@ def node_row(name: str, env: dict[str, Any], mode: str) -> dict[str, Any]:
     ratio = blind / guided if env["success"] and guided and not exhausted else None
     bound = ">=" if env["success"] and not env["blind_success"] and not exhausted else ""
     blind_outcome = "ok" if env["blind_success"] else \
-        "no stand-up in its whole space" if exhausted else "failed within its budget"
+        "none within its tries/children limits: inconclusive" if exhausted \
+        else "failed within its budget"
     return {
         "figure": f"{name}: blind / guided nodes{mode}",
         "value": None if ratio is None else round(ratio, 1), "target": ">= 10x where guided ok",
-        # A blind search that exhausted its space cannot stand up at all: guided wins outright.
-        "met": env["success"] and (exhausted or (ratio is not None and ratio >= 10)),
+        # A capped blind search that exhausted its space bounds nothing: not met, not failed.
+        "met": env["success"] and ratio is not None and ratio >= 10,
         "note": f"{bound}guided {guided} ({'ok' if env['success'] else 'failed'}), blind {blind} "
                 f"({blind_outcome}), library-unguided {env['unguided_nodes_expanded']} "
                 f"({'ok' if env['unguided_success'] else 'failed'})"}

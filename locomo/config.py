@@ -227,7 +227,7 @@ def check_perturbations(cfg: DictConfig) -> None:
         return
     try:
         check_suite(OmegaConf.to_object(cfg.perturbations), cfg.robot.control_dt_s,
-                    cfg.env.physics.time_step_s)
+                    cfg.env.physics.time_step_s, cfg.env.init_noise_deg)
     except PerturbationError as error:
         raise ConfigError(str(error)) from None
 

@@ -21,6 +21,7 @@ from locomo.robots import postures as named
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
+from locomo.sim.clearance import SoleClearance
 from locomo.sim.config import EnvConfig
 from locomo.sim.perturb import Perturbation, perturbed
 from locomo.sim.stability import StabilityValues
@@ -100,7 +101,13 @@ def replay_standup(task: StandupTask, stop_at_fall: bool = False) -> ReplayOutco
     with `stop_at_fall` the margins of a fall are those up to its first fallen tick."""
     result = run_standup(task, stop_at_fall)
     return ReplayOutcome(result.outcome.success, result.outcome.reason,
-                         margins(result.recording.values, task.standing_trunk_z_m))
+                         standup_margins(task, result.recording))
+
+
+def standup_margins(task: StandupTask, recording: Recording) -> dict[str, float | int]:
+    """standup.margins of a recorded episode of the task, its soles measured on its floor."""
+    lowest_sole_m = SoleClearance(task.robot, task.env.slope_deg)(recording.q, recording.values)
+    return margins(recording.values, task.standing_trunk_z_m, lowest_sole_m)
 
 
 def perturbed_task(task: StandupTask, perturbation: Perturbation) -> StandupTask:

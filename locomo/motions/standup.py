@@ -146,24 +146,31 @@ def classify(values: dict[str, np.ndarray], test: StandupSuccessConfig,
     return Outcome(True, "success")
 
 
-def feet_off_unseated(values: dict[str, np.ndarray]) -> np.ndarray:
-    """Per tick: neither foot touches the floor and the pelvis is off the seat (a flight)."""
-    return ~(values["floor_l_foot"] | values["floor_r_foot"]) & ~values["pelvis_on_chair"]
+# Both feet are off the floor when even the lower sole's lowest corner is this far above the
+# floor plane (locomo.sim.clearance): above pybullet's contact chatter while the arms swing
+# (docs/scripts/feet_lift.py measures it), below any real lift.
+FLIGHT_CLEARANCE_M = 0.002
 
 
-def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float) -> dict[str, float | int]:
+def both_feet_off(lowest_sole_m: np.ndarray) -> np.ndarray:
+    """Per tick: both feet lifted off the floor (by height, see FLIGHT_CLEARANCE_M)."""
+    return lowest_sole_m > FLIGHT_CLEARANCE_M
+
+
+def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float,
+            lowest_sole_m: np.ndarray) -> dict[str, float | int]:
     """How far a stand-up episode was from failing each part of the success test (the test
     itself is `classify`): the final trunk pitch and roll, the final hip height as a fraction of
-    the standing one, the largest foot slip, the largest trunk pitch at any tick, and the ticks
-    with both feet off the floor, once the pelvis is off the seat (a flight: nothing holds the
-    robot up) and while it sits (`both_feet_off_seated_ticks`: the arms swinging forward at the
-    start lift the light, unloaded feet of every training motion for a few ticks)."""
+    the standing one, the largest foot slip, the largest trunk pitch at any tick; and its
+    flights: ticks with both feet lifted off the floor (`lowest_sole_m`, per tick the lower
+    sole's lowest point above the floor, from locomo.sim.clearance), ticks where neither foot
+    has a floor contact (`both_feet_off_contact_ticks`, which also counts contact chatter), and
+    the highest both feet were at once."""
     if not len(values["t_s"]):
         return {}
     slip = np.hypot(values["feet_x_m"] - values["feet_x_m"][0],
                     values["feet_y_m"] - values["feet_y_m"][0])
-    feet_off = ~(values["floor_l_foot"] | values["floor_r_foot"])
-    seated = values["pelvis_on_chair"]
+    no_contact = ~(values["floor_l_foot"] | values["floor_r_foot"])
     return {
         "final_trunk_pitch_deg": round(math.degrees(float(values["body_pitch_rad"][-1])), 3),
         "final_trunk_roll_deg": round(math.degrees(float(values["body_roll_rad"][-1])), 3),
@@ -171,6 +178,7 @@ def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float) -> dict[st
                                      3),
         "hip_height_ratio": round(float(values["trunk_z_m"][-1]) / standing_trunk_z_m, 4),
         "max_foot_slip_mm": round(float(slip.max()) * 1000, 2),
-        "both_feet_off_ticks": int(feet_off_unseated(values).sum()),
-        "both_feet_off_seated_ticks": int((feet_off & seated).sum()),
+        "both_feet_off_ticks": int(both_feet_off(lowest_sole_m).sum()),
+        "both_feet_off_contact_ticks": int(no_contact.sum()),
+        "max_both_feet_lift_mm": round(float(max(lowest_sole_m.max(), 0.0)) * 1000, 2),
     }

@@ -58,7 +58,8 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
         "blind_success": bool(blind.get("success", False)),
         "blind_node_budget": blind.get("node_budget"),
         # A failed blind search either ran out of budget or tried every child its limits allow
-        # (tries and children per node) without a stand-up: its space was exhausted.
+        # (tries and children per node) without a stand-up: its capped space was exhausted,
+        # which says nothing about how many nodes a stand-up would take.
         "blind_space_exhausted": bool(blind) and not blind["success"]
         and not blind["budget_exhausted"],
         "robust_success_rate": outcome.get("robust_success_rate"),
@@ -103,6 +104,9 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
     # A search can also succeed with every guidepost of it skipped: say which it met.
     ablation_tracked = {name: {r["label"]: r["tracked"] for r in rows if r["success"]}
                         for name, rows in guided.items()}
+    # A subset naming a guidepost learning did not give, or marked unusable, is not searched.
+    not_searched = {name: [r["label"] for r in rows if not r["nodes_expanded"]]
+                    for name, rows in guided.items()}
     metrics = {
         "training": training_metrics(datasets["generate"]),
         "guideposts": guideposts,
@@ -111,6 +115,7 @@ def build(cfg: DictConfig, datasets: dict[str, Dataset], run_dir: Path
         "environments": environments,
         "ablation": ablation,
         "ablation_tracked": ablation_tracked,
+        "ablation_not_searched": not_searched,
     }
     return metrics, document(metrics, learning, evaluations, run_dir)
 
@@ -136,7 +141,8 @@ def document(metrics: dict[str, Any], learning: dict[str, Any],
     doc.add(Heading("Baselines: guided, library-unguided and blind search"),
             baseline_table(metrics["environments"]))
     doc.add(Heading("Ablation: which guidepost subsets find a stand-up"),
-            ablation_table(metrics["ablation"], metrics["ablation_tracked"]))
+            ablation_table(metrics["ablation"], metrics["ablation_tracked"],
+                           metrics["ablation_not_searched"]))
     figures = run_dir / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     ticks = {name: ds.table("ticks") for name, ds in evaluations.items()
@@ -241,32 +247,37 @@ def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
                      None if ratio is None else round(ratio, 1)])
     return Table("Nodes (simulated segments and whole-motion replays, nominal and perturbed) "
                  "per search; blind_over_guided >= 10 where guided succeeds is paper 1's claim. "
-                 "A blind search that used its budget gives a lower bound; one whose space was "
-                 "exhausted (every child its tries and children per node allow was pruned) "
-                 "cannot stand up at all with these limits, so no ratio is given",
+                 "A blind search that used its budget gives a lower bound; one that pruned every "
+                 "child its tries and children per node allow found no stand-up within those "
+                 "limits, which bounds nothing (a capped depth-first search is incomplete): no "
+                 "ratio is given",
                  columns, rows)
 
 
 def _blind_outcome(e: dict[str, Any]) -> str:
     if e["blind_success"]:
         return "ok"
-    return "space exhausted" if e.get("blind_space_exhausted") else "budget used"
+    return "none within its limits (inconclusive)" if e.get("blind_space_exhausted") \
+        else "budget used (lower bound)"
 
 
-def ablation_table(ablation: dict[str, dict[str, bool]],
-                   tracked: dict[str, dict[str, str]]) -> Table:
+def ablation_table(ablation: dict[str, dict[str, bool]], tracked: dict[str, dict[str, str]],
+                   not_searched: dict[str, list[str]]) -> Table:
     """One cell per environment and subset: no, or yes with the guideposts the motion met."""
     labels = sorted({label for runs in ablation.values() for label in runs})
 
     def cell(name: str, label: str) -> str | None:
         if label not in ablation[name]:
             return None
+        if label in not_searched[name]:
+            return "not searched"
         if not ablation[name][label]:
             return "no"
         return f"yes ({tracked[name][label] or 'none met'})"
 
     rows = [[name] + [cell(name, label) for label in labels] for name in ablation]
-    return Table("Stand-up found when tracking only these guideposts (and the guideposts the "
+    return Table("Stand-up found when tracking only these guideposts (not searched: a subset "
+                 "naming a guidepost that is unusable or was not learned; and the guideposts the "
                  "found motion met; the others were skipped)", ["environment", *labels], rows)
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from locomo.episodes import Keyframes, ReplayOutcome, StandupTask, perturbed_task, replay_standup
-from locomo.motions.standup import feet_off_unseated
+from locomo.motions.standup import both_feet_off
 from locomo.sim.perturb import Perturbation
 
 
@@ -30,17 +30,18 @@ class NominalMargins:
         m = outcome.margins
         return self._within(m["max_foot_slip_mm"], m["both_feet_off_ticks"])
 
-    def broken_by(self, values: dict[str, np.ndarray], start_xy_m: tuple[float, float]) -> bool:
-        """Whether a stretch of a motion (per-tick stability values) already breaks the limits:
-        the search prunes such a segment, since no motion through it can be accepted. With a
-        tick limit above 0 a stretch only shows ticks, not the path's total, so only 0 is a
-        limit a segment can decide."""
+    def broken_by(self, values: dict[str, np.ndarray], start_xy_m: tuple[float, float],
+                  lowest_sole_m: np.ndarray) -> bool:
+        """Whether a stretch of a motion (per-tick stability values, and the lower sole's height
+        above the floor) already breaks the limits: the search prunes such a segment, since no
+        motion through it can be accepted. With a tick limit above 0 a stretch only shows
+        ticks, not the path's total, so only 0 is a limit a segment can decide."""
         slip_mm = 1000 * np.hypot(values["feet_x_m"] - start_xy_m[0],
                                   values["feet_y_m"] - start_xy_m[1]).max()
-        airborne = int(feet_off_unseated(values).sum())
+        flight = int(both_feet_off(lowest_sole_m).sum())
         if self.max_both_feet_off_ticks not in (None, 0):
-            airborne = 0
-        return not self._within(slip_mm, airborne)
+            flight = 0
+        return not self._within(slip_mm, flight)
 
     def _within(self, slip_mm: float, airborne_ticks: int) -> bool:
         if self.max_foot_slip_mm is not None and slip_mm > self.max_foot_slip_mm:

@@ -15,6 +15,7 @@ from locomo.motions.standup import StandupSuccessConfig, fall_reason, slipped
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.spec import RobotSpec
 from locomo.search.acceptance import RobustAcceptance
+from locomo.sim.clearance import SoleClearance
 from locomo.sim.world import World
 
 
@@ -99,6 +100,7 @@ class WorldSegments:
         self.test = test
         self.acceptance = acceptance
         self.predict_com = FootPlantedCom(robot, slope_deg)
+        self.clearance = SoleClearance(robot, slope_deg)
         self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
         self.memo = _memo_for(world, repr((test, acceptance.settle_s,
                                            acceptance.task.standing_trunk_z_m,
@@ -129,7 +131,8 @@ class WorldSegments:
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
         lost = fall_reason(recording.values, self.test) is not None \
             or slipped(recording.values, self.test, self.feet_start_xy_m) \
-            or self.acceptance.nominal.broken_by(recording.values, self.feet_start_xy_m) \
+            or self.acceptance.nominal.broken_by(recording.values, self.feet_start_xy_m,
+                                                 self.clearance(recording.q, recording.values)) \
             or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
         result = (self.world.save_state(), end, lost, recording.q[-1])

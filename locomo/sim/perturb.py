@@ -76,13 +76,14 @@ def perturbed(robot: RobotSpec, env: EnvConfig, seed: int,
 
 
 def check_suite(suite: PerturbationSuite, control_dt_s: float, time_step_s: float,
-                key: str = "perturbations") -> None:
+                nominal_noise_deg: float = 0.0, key: str = "perturbations") -> None:
     """Raise PerturbationError (one line naming the key) unless every perturbation changes the
-    world, keeps the control tick a whole number of physics steps, and the two sets share no
-    value and no seed."""
+    world, keeps the control tick a whole number of physics steps, seeds its start noise
+    itself, and the two sets share no value and no seed."""
     for which in SETS:
         for name, p in getattr(suite, which).items():
             _check_one(p, f"{key}.{which}.{name}", control_dt_s, time_step_s)
+            _check_seed(p, f"{key}.{which}.{name}", nominal_noise_deg)
     evaluated = {(attr, value): name for name, p in suite.evaluation.items()
                  for attr, value in p.changes().items()}
     for name, p in suite.acceptance.items():
@@ -91,6 +92,16 @@ def check_suite(suite: PerturbationSuite, control_dt_s: float, time_step_s: floa
                 raise PerturbationError(
                     f"{key}.acceptance.{name}.{attr}={value!r} appears in both sets (also "
                     f"{key}.evaluation.{evaluated[attr, value]}); they must be disjoint")
+
+
+def _check_seed(p: Perturbation, key: str, nominal_noise_deg: float) -> None:
+    """Start noise drawn with the run's seed would repeat across perturbations (the same draw,
+    scaled), and a seed with no noise to draw perturbs nothing."""
+    if p.init_noise_deg > 0 and p.seed is None:
+        raise PerturbationError(f"{key}.seed: start noise needs its own seed")
+    if p.seed is not None and p.init_noise_deg == 0 and nominal_noise_deg == 0:
+        raise PerturbationError(f"{key}.seed: {p.seed!r} seeds no start noise (init_noise_deg "
+                                "is 0 here and nominally)")
 
 
 def _check_one(p: Perturbation, key: str, control_dt_s: float, time_step_s: float) -> None:

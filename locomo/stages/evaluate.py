@@ -27,13 +27,13 @@ from locomo.episodes import (
     replay_perturbed,
     run_standup,
     standing_trunk_z,
+    standup_margins,
     ticks_frame,
     world_for,
     write_episode,
 )
 from locomo.lake import DatasetWriter
 from locomo.motions.interpolation import keyframe_trajectory
-from locomo.motions.standup import margins
 from locomo.parallel import parallel_map
 from locomo.sim.world import Camera
 from locomo.stages.base import Stage, StageContext
@@ -61,7 +61,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     if motion.is_empty():
         out.write_json("outcome", {"success": False, "reason": "no_motion_found",
                                    "final_body_pitch_deg": None, "margins": {},
-                                   "robust_success_rate": 0.0,
+                                   "robust_success_rate": None,  # nothing to replay
                                    "robust": {k: {"success": False, "reason": "no_motion_found",
                                                   "margins": {}} for k in suite}})
         return
@@ -79,7 +79,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         "success": result.outcome.success, "reason": result.outcome.reason,
         "final_body_pitch_deg": math.degrees(float(rec.values["body_pitch_rad"][-1]))
         if len(rec.t_s) else None,  # an episode unstable from its first tick keeps no ticks
-        "margins": margins(rec.values, task.standing_trunk_z_m),
+        "margins": standup_margins(task, rec),
         "robust_success_rate": round(sum(r.success for r in robust.values()) / len(robust), 4)
         if robust else None,
         "robust": {k: r.as_dict() for k, r in robust.items()},
@@ -129,5 +129,5 @@ def _png(rgb: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-STAGE = Stage(name="evaluate", schema_version=4, inputs=("search",), reads=reads, build=build,
+STAGE = Stage(name="evaluate", schema_version=5, inputs=("search",), reads=reads, build=build,
               per_environment=True)

@@ -306,5 +306,5 @@ def check_ablation(cfg: DictConfig) -> None:
 
 CROSS_CHECKS.append(check_ablation)
 
-STAGE = Stage(name="search", schema_version=5, inputs=("generate", "learn"), reads=reads,
+STAGE = Stage(name="search", schema_version=6, inputs=("generate", "learn"), reads=reads,
               build=build, per_environment=True)

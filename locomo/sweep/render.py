@@ -101,8 +101,12 @@ def line_plots(frame: pl.DataFrame, folder: Path) -> Plots:
 
 
 def robust_cell(row: dict[str, Any]) -> Cell:
+    """The robust success rate; 0 % with "no motion" where the search found none (the rate is
+    then null: nothing was replayed)."""
     rate = row["robust_success_rate"]
-    return (math.nan, "–") if rate is None else (rate, f"{rate:.0%}")
+    if rate is None:
+        return (0.0, "no\nmotion") if row["success"] is False else (math.nan, "–")
+    return rate, f"{rate:.0%}"
 
 
 def nominal_cell(row: dict[str, Any]) -> Cell:
@@ -113,12 +117,12 @@ def nominal_cell(row: dict[str, Any]) -> Cell:
 def node_ratio_cell(row: dict[str, Any]) -> Cell:
     """blind / guided nodes where the guided search succeeded; `≥` where the blind search failed
     within its budget (it would have needed more nodes than it used); no ratio where the blind
-    search exhausted its space (no stand-up at all within its limits)."""
+    search exhausted its capped space (tries and children per node): inconclusive."""
     guided, blind = row["guided_nodes_expanded"], row["blind_nodes_expanded"]
     if row["success"] is False:
         return math.nan, "guided\nfailed"
-    if row.get("blind_space_exhausted"):
-        return math.nan, f"blind: none\nin {blind} nodes"
+    if row.get("blind_space_exhausted"):  # capped DFS: inconclusive, no lower bound
+        return math.nan, f"blind: none\nwithin limits\n({blind} nodes)"
     if not guided or not blind:  # no count (older metrics), or the blind search did not run
         return math.nan, "–"
     ratio = blind / guided

@@ -10,12 +10,13 @@ from locomo.report.paper1 import ablation_table, table1, tree_texts
 
 def test_ablation_cells_name_the_guideposts_met():
     ablation = {"chair_100": {"GP_1": False, "GP_3+GP_4": True, "GP_5": True},
-                "slope_+10": {"GP_1": True}}
+                "slope_+10": {"GP_1": True, "GP_5": False}}
     tracked = {"chair_100": {"GP_3+GP_4": "GP_4", "GP_5": ""}, "slope_+10": {"GP_1": "GP_1"}}
-    table = ablation_table(ablation, tracked)
+    not_searched = {"chair_100": [], "slope_+10": ["GP_5"]}  # e.g. GP_5 marked unusable
+    table = ablation_table(ablation, tracked, not_searched)
     assert table.columns == ["environment", "GP_1", "GP_3+GP_4", "GP_5"]
     assert table.rows == [["chair_100", "no", "yes (GP_4)", "yes (none met)"],
-                          ["slope_+10", "yes (GP_1)", None, None]]
+                          ["slope_+10", "yes (GP_1)", None, "not searched"]]
 
 
 def test_table1_shows_enough_digits_to_tell_the_bounds_apart():

@@ -89,6 +89,8 @@ def test_mass_and_torque_scales_change_the_built_robot_but_not_its_damping():
     ("perturbations.acceptance.start_noise_seed11.seed=101", "seed=101 appears in both"),
     ("perturbations.acceptance.time_step_67pct.time_step_scale=0.3", "not a whole fraction"),
     ("perturbations.evaluation.torque_90pct.torque_scale=-1", "torque_scale: must be > 0"),
+    ("perturbations.evaluation.start_noise_seed101.seed=null", "start noise needs its own seed"),
+    ("perturbations.evaluation.mass_105pct.seed=7", "seeds no start noise"),
 ])
 def test_a_bad_suite_stops_the_run_at_start_naming_the_key(override, message):
     cfg, _ = suite(override)

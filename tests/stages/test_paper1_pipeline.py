@@ -74,6 +74,7 @@ def test_metrics_layout(first_run):
     assert env["nodes_expanded"] <= 40 and env["unguided_nodes_expanded"] <= 40
     evaluation = compose_cfg(TINY).perturbations.evaluation
     assert set(env["robust"]) == set(evaluation)  # every held-out world, reported
+    assert env["success"], "the tiny search should find a motion (see TINY)"
     assert 0 <= env["robust_success_rate"] <= 1
     assert env["robust_success_rate"] == pytest.approx(
         sum(r["success"] for r in env["robust"].values()) / len(evaluation))
@@ -136,7 +137,9 @@ def test_recomputing_confirms_the_checksums(first_run, tmp_path):
     stages = json.loads((tmp_path / "metrics.json").read_text())["stages"]
     assert set(stages) == {"generate", "slice", "learn", "search[chair_120]"}
     assert not any(m["reused"] for m in stages.values())
-    assert all(m["verified_determinism"] is True for m in stages.values())
+    unverified = {k: m["verified_determinism"] for k, m in stages.items()
+                  if m["verified_determinism"] is not True}
+    assert not unverified, (unverified, stages, first_run[2].stage_metrics())
 
 
 def test_two_workers_give_the_same_training_data(first_run, tmp_path):

@@ -4,10 +4,10 @@ with robust success and blind nodes when one key varies."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
-import math
 import polars as pl
 
 from locomo.sweep.render import grid, node_ratio_cell, robust_cell, write_documents
@@ -86,5 +86,5 @@ def test_a_blind_search_that_exhausted_its_space_gives_no_ratio() -> None:
     row = {"success": True, "guided_nodes_expanded": 12, "blind_nodes_expanded": 32,
            "blind_success": False, "blind_space_exhausted": True}
     ratio, text = node_ratio_cell(row)
-    assert math.isnan(ratio) and text == "blind: none\nin 32 nodes"
+    assert math.isnan(ratio) and text == "blind: none\nwithin limits\n(32 nodes)"
     assert node_ratio_cell(row | {"blind_space_exhausted": False}) == (32 / 12, "≥2.67×")
