@@ -239,7 +239,7 @@ def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
     rows = []
     for name, e in environments.items():
         ratio = e["blind_nodes_expanded"] / e["guided_nodes_expanded"] \
-            if e["success"] and e["guided_nodes_expanded"] \
+            if e["success"] and e["guided_nodes_expanded"] and e["blind_node_budget"] \
             and not e.get("blind_space_exhausted") else None
         rows.append([name, e["success"], e["guided_nodes_expanded"], e["unguided_success"],
                      e["unguided_nodes_expanded"], _blind_outcome(e),
@@ -255,6 +255,8 @@ def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
 
 
 def _blind_outcome(e: dict[str, Any]) -> str:
+    if e["blind_node_budget"] is None:  # a search dataset from before the blind baseline
+        return "not run"
     if e["blind_success"]:
         return "ok"
     return "none within its limits (inconclusive)" if e.get("blind_space_exhausted") \

@@ -5,7 +5,7 @@ order."""
 
 from __future__ import annotations
 
-from locomo.report.paper1 import ablation_table, table1, tree_texts
+from locomo.report.paper1 import ablation_table, baseline_table, table1, tree_texts
 
 
 def test_ablation_cells_name_the_guideposts_met():
@@ -38,3 +38,20 @@ def test_trees_are_listed_in_time_order():
     assert [text.split(" ms")[0] for text in texts] == [
         "t = 400", "t = 800", "t = 1200", "t = 1600", "t = 2000"]
     assert texts[0] == "t = 400 ms:\nx"
+
+
+def test_the_baseline_table_says_what_each_blind_search_shows():
+    base = {"success": True, "guided_nodes_expanded": 12, "unguided_success": True,
+            "unguided_nodes_expanded": 12, "blind_success": False, "blind_nodes_expanded": 32,
+            "blind_node_budget": 400, "blind_space_exhausted": True}
+    envs = {"stopped": base,
+            "budget": base | {"blind_nodes_expanded": 400, "blind_space_exhausted": False},
+            "ok": base | {"blind_success": True, "blind_nodes_expanded": 180,
+                          "blind_space_exhausted": False},
+            "old": base | {"blind_node_budget": None, "blind_nodes_expanded": 0,
+                           "blind_space_exhausted": False}}
+    rows = {r[0]: r for r in baseline_table(envs).rows}
+    assert rows["stopped"][5:] == ["none within its limits (inconclusive)", 32, 400, None]
+    assert rows["budget"][5:] == ["budget used (lower bound)", 400, 400, 33.3]
+    assert rows["ok"][5:] == ["ok", 180, 400, 15.0]
+    assert rows["old"][5] == "not run" and rows["old"][8] is None
