@@ -16,7 +16,14 @@ import numpy as np
 import polars as pl
 
 from locomo.motions.playback import Recording, play
-from locomo.motions.standup import Outcome, StandupSuccessConfig, classify, fallen, margins
+from locomo.motions.standup import (
+    Outcome,
+    StandupLibraryConfig,
+    StandupSuccessConfig,
+    classify,
+    fallen,
+    margins,
+)
 from locomo.robots import postures as named
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.registry import postures_for
@@ -52,6 +59,16 @@ class StandupTask:
     duration_s: float
     success: StandupSuccessConfig
     standing_trunk_z_m: float
+
+
+def standup_episode(robot: RobotSpec, env: EnvConfig, seed: int,
+                    keyframes: list[tuple[float, np.ndarray]],
+                    library: StandupLibraryConfig) -> StandupTask:
+    """The episode a found motion is judged by (evaluate, replay): its keyframes from seated,
+    then the library's settle time, with the library's success test on this floor."""
+    return StandupTask(robot, env, seed, freeze(keyframes),
+                       keyframes[-1][0] + library.settle_ms / 1000, library.success,
+                       standing_trunk_z(robot, env, seed))
 
 
 @dataclass

@@ -161,7 +161,8 @@ def margins(values: dict[str, np.ndarray], standing_trunk_z_m: float,
             lowest_sole_m: np.ndarray) -> dict[str, float | int]:
     """How far a stand-up episode was from failing each part of the success test (the test
     itself is `classify`): the final trunk pitch and roll, the final hip height as a fraction of
-    the standing one, the largest foot slip, the largest trunk pitch at any tick; and its
+    the standing one, the largest slip of the feet frame (between the two feet; the success
+    test's measure), the largest trunk pitch at any tick; and its
     flights: ticks with both feet lifted off the floor (`lowest_sole_m`, per tick the lower
     sole's lowest point above the floor, from locomo.sim.clearance), ticks where neither foot
     has a floor contact (`both_feet_off_contact_ticks`, which also counts contact chatter), and

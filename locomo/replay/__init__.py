@@ -51,13 +51,7 @@ from hydra.errors import HydraException  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
 from locomo.config import compose_config  # noqa: E402
-from locomo.episodes import (  # noqa: E402
-    ReplayOutcome,
-    StandupTask,
-    freeze,
-    replay_standup,
-    standing_trunk_z,
-)
+from locomo.episodes import ReplayOutcome, replay_standup, standup_episode  # noqa: E402
 from locomo.lake import Dataset, Lake  # noqa: E402
 from locomo.motions.locomotion import LocomotionConfig  # noqa: E402
 from locomo.motions.mode_metrics import standing_upright  # noqa: E402
@@ -65,7 +59,7 @@ from locomo.motions.runner import Trace  # noqa: E402
 from locomo.motions.standup import StandupLibraryConfig  # noqa: E402
 from locomo.robots.schema import SchemaError  # noqa: E402
 from locomo.robots.spec import RobotSpec  # noqa: E402
-from locomo.sim.config import EnvConfig  # noqa: E402
+from locomo.sim.config import EnvConfig, control_substeps  # noqa: E402
 from locomo.sim.perturb import (  # noqa: E402
     SETS,
     Perturbation,
@@ -75,8 +69,11 @@ from locomo.sim.perturb import (  # noqa: E402
 )
 from locomo.sim.world import World  # noqa: E402
 from locomo.stages.evaluate import keyframes_of  # noqa: E402
-from locomo.stages.locomote import RunTask, tasks_for  # noqa: E402
-from locomo.stages.locomote import _simulate as simulate_run  # noqa: E402
+from locomo.stages.locomote import (  # noqa: E402
+    RunTask,
+    simulate_run,  # noqa: E402
+    tasks_for,
+)
 
 STANDUP_STAGES = ("search", "evaluate")
 LOCOMOTE_STAGE = "locomote"
@@ -261,12 +258,11 @@ def suite_of(config: dict[str, Any]) -> PerturbationSuite:
 def check_control_tick(world: ReplayWorld) -> None:
     """The physics step must divide the robot's control tick (the world cannot be built
     otherwise); checked before anything is simulated."""
-    control_dt_s, step_s = world.robot.control_dt_s, world.env.physics.time_step_s
-    substeps = round(control_dt_s / step_s)
-    if substeps < 1 or abs(substeps * step_s - control_dt_s) > 1e-9:
-        raise ReplayError(f"env.physics.time_step_s={step_s:g} (after overrides and "
-                          f"perturbation) is not a whole fraction of the robot's "
-                          f"{control_dt_s * 1000:g} ms control tick")
+    try:
+        control_substeps(world.robot.control_dt_s, world.env.physics.time_step_s)
+    except ValueError as error:
+        raise ReplayError(f"env.physics.time_step_s (after overrides and perturbation): "
+                          f"{error}") from None
 
 
 def _structured(schema: type, data: dict[str, Any]) -> Any:
@@ -285,9 +281,7 @@ def standup_replay(dataset: Dataset, search: Dataset, run: str | None, world: Re
     if not keyframes:
         return context.replay(run, ReplayOutcome(False, NO_MOTION, {}))
     library: StandupLibraryConfig = _structured(StandupLibraryConfig, dataset.config["motion"])
-    task = StandupTask(world.robot, world.env, world.seed, freeze(keyframes),
-                       keyframes[-1][0] + library.settle_ms / 1000, library.success,
-                       standing_trunk_z(world.robot, world.env, world.seed))
+    task = standup_episode(world.robot, world.env, world.seed, keyframes, library)
     return context.replay(run, replay_standup(task))
 
 

@@ -92,6 +92,15 @@ class EnvConfig:
                 raise SchemaError(f"env.{key}: must be >= 0, got {value!r}")
 
 
+def control_substeps(control_dt_s: float, time_step_s: float) -> int:
+    """Physics steps per control tick; ValueError unless the tick is a whole number of steps."""
+    n = round(control_dt_s / time_step_s)
+    if n < 1 or abs(n * time_step_s - control_dt_s) > 1e-9:
+        raise ValueError(f"a {time_step_s * 1000:g} ms physics step is not a whole fraction of "
+                         f"the robot's {control_dt_s * 1000:g} ms control tick")
+    return n
+
+
 def load_env_config(name_or_path: str | Path) -> EnvConfig:
     """Load `conf/env/<name>.yaml`, or a YAML file at the given path."""
     return load_yaml_config(EnvConfig, name_or_path, CONF_ENV_DIR, "env")

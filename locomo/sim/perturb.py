@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass, field, fields, replace
 
 from locomo.robots.spec import RobotSpec
-from locomo.sim.config import EnvConfig
+from locomo.sim.config import EnvConfig, control_substeps
 
 SETS = ("acceptance", "evaluation")
 
@@ -116,9 +116,7 @@ def _check_one(p: Perturbation, key: str, control_dt_s: float, time_step_s: floa
         raise PerturbationError(f"{key}.init_noise_deg: must be >= 0, got {p.init_noise_deg!r}")
     if p.seed is not None and p.seed < 0:
         raise PerturbationError(f"{key}.seed: must be >= 0, got {p.seed!r}")
-    step = time_step_s * p.time_step_scale
-    substeps = round(control_dt_s / step)
-    if substeps < 1 or abs(substeps * step - control_dt_s) > 1e-9:
-        raise PerturbationError(
-            f"{key}.time_step_scale: {p.time_step_scale!r} gives a {step * 1000:g} ms step, "
-            f"not a whole fraction of the robot's {control_dt_s * 1000:g} ms control tick")
+    try:
+        control_substeps(control_dt_s, time_step_s * p.time_step_scale)
+    except ValueError as error:
+        raise PerturbationError(f"{key}.time_step_scale: {p.time_step_scale!r}: {error}") from None

@@ -25,7 +25,7 @@ from locomo.robots.postures import Placement, Postures
 from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
 from locomo.robots.urdf import urdf_path
-from locomo.sim.config import EnvConfig
+from locomo.sim.config import EnvConfig, control_substeps
 from locomo.sim.measure import History, Meter
 from locomo.sim.scene import build_scene, floor_transform
 from locomo.sim.servos import ServoBank
@@ -69,7 +69,7 @@ class World:
         self.postures = postures or postures_for(robot.name)
         self.kinematics = Kinematics(robot)
         self.time_step_s = env.physics.time_step_s
-        self.substeps = _substeps(robot.control_dt_s, self.time_step_s)
+        self.substeps = control_substeps(robot.control_dt_s, self.time_step_s)
         self.control_dt_s = self.substeps * self.time_step_s
         self.client_id = p.connect(p.DIRECT)
         self._configure_physics()
@@ -287,11 +287,3 @@ class World:
 
     def _joint_states(self) -> list:
         return p.getJointStates(self.body, self._joint_ids, physicsClientId=self.client_id)
-
-
-def _substeps(control_dt_s: float, time_step_s: float) -> int:
-    n = round(control_dt_s / time_step_s)
-    if n < 1 or abs(n * time_step_s - control_dt_s) > 1e-9:
-        raise ValueError(f"robot control_dt_s={control_dt_s} is not a whole multiple of "
-                         f"env.physics.time_step_s={time_step_s}")
-    return n

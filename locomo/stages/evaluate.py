@@ -26,7 +26,7 @@ from locomo.episodes import (
     StandupTask,
     replay_perturbed,
     run_standup,
-    standing_trunk_z,
+    standup_episode,
     standup_margins,
     ticks_frame,
     world_for,
@@ -66,9 +66,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                                                   "margins": {}} for k in suite}})
         return
     keyframes = keyframes_of(motion, robot.joint_names)
-    duration_s = keyframes[-1][0] + library.settle_ms / 1000
-    task = StandupTask(robot, env, cfg.seed, tuple((t, tuple(q)) for t, q in keyframes),
-                       duration_s, library.success, standing_trunk_z(robot, env, cfg.seed))
+    task = standup_episode(robot, env, cfg.seed, keyframes, library)
     result = run_standup(task)
     rec = result.recording
     started = time.perf_counter()

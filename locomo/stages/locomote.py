@@ -79,14 +79,14 @@ def run_task(task: RunTask) -> RunResult:
     trace = Trace(task.robot.joint_names,
                   on_tick=_frame_grabber(frames, task.motion, every_s, close_up=hop))
     with World(task.robot, task.env, seed=task.seed) as world:
-        summary = _simulate(task, world, trace)
+        summary = simulate_run(task, world, trace)
     columns = {k: np.asarray(v) for k, v in trace.columns.items()}
     snapshots = _pick_frames(frames, columns, task.motion.snapshots.frames, hop)
     return RunResult(task.kind, task.name, columns, summary, snapshots,
                      _mcap(columns, task.robot.joint_names))
 
 
-def _simulate(task: RunTask, world: World, trace: Trace) -> dict[str, Any]:
+def simulate_run(task: RunTask, world: World, trace: Trace) -> dict[str, Any]:
     """Play the run into `trace` and measure it."""
     motion = task.motion
     standing_com_z_m = world.reset("standing").com_z_m
