@@ -20,7 +20,7 @@ from typing import ClassVar
 
 from locomo.plugins import ROBOTS
 from locomo.ranges import Registered, Rule
-from locomo.robots.roles import check_roles
+from locomo.robots.roles import check_roles, require_roles
 from locomo.robots.schema import SchemaError, from_dict, load_yaml_config, to_dict
 
 GEOM_SHAPES = ("box", "sphere", "cylinder")
@@ -206,10 +206,10 @@ class RobotSpec:
         if problem:
             raise SchemaError(problem)
 
-    def role(self, role: str) -> str:
-        """The joint with this role (KeyError naming the robot if it has none)."""
-        if role not in self.joint_roles:
-            raise KeyError(f"robot {self.name} has no joint role {role}")
+    def role(self, role: str, needed_by: str = "a motion") -> str:
+        """The joint with this role; MissingRole (require_roles' line, naming the robot, the
+        role and `needed_by`) if the robot declares none."""
+        require_roles(self.name, self.joint_roles, (role,), needed_by)
         return self.joint_roles[role]
 
 

@@ -91,6 +91,19 @@ def test_a_missing_role_names_the_robot_the_role_and_who_needs_it() -> None:
         WalkerBody.from_spec(spec)
 
 
+def test_a_role_asked_of_the_spec_is_the_same_missing_role_error() -> None:
+    """RobotSpec.role (postures, leg geometry) and require_roles (the motions' checks) raise
+    one error with one wording."""
+    spec = load_robot_spec("op3")
+    spec.joint_roles = {k: v for k, v in spec.joint_roles.items() if k != "r_knee"}
+    with pytest.raises(MissingRole, match=r"^robot op3 has no joint role r_knee \(a motion "
+                                          r"needs it; declare it in joint_roles\)$"):
+        spec.role("r_knee")
+    with pytest.raises(MissingRole, match=r"^robot op3 has no joint role r_knee \(the seated "
+                                          r"posture needs it; declare it in joint_roles\)$"):
+        spec.role("r_knee", "the seated posture")
+
+
 @pytest.mark.parametrize("name", ROBOTS.names())
 def test_every_robot_has_the_leg_shape_the_leg_geometry_assumes(name: str) -> None:
     check_leg_shape(load_robot_spec(name))
