@@ -1,5 +1,5 @@
-"""A robot as one registered object: its spec, named postures, joint roles, leg geometry, and
-where its per-experiment defaults live.
+"""A robot as one registered object (its spec and named postures; the joint roles and the leg
+geometry come from the spec), and where its per-experiment defaults live (`piece_path`).
 
 Each robot is a package `locomo/robots/<name>/` whose `ROBOT` is registered in
 `locomo.plugins.ROBOTS`. The spec (with its `joint_roles`) is `conf/robot/<name>.yaml`; what an
@@ -20,7 +20,6 @@ import functools
 from dataclasses import dataclass
 from pathlib import Path
 
-from locomo.robots.legs import LegGeometry
 from locomo.robots.postures import Postures
 from locomo.robots.spec import CONF_ROBOT_DIR, RobotSpec, load_robot_spec
 
@@ -52,23 +51,3 @@ class Robot:
     def spec(self) -> RobotSpec:
         """The default spec, loaded once; treat as read-only."""
         return self.default_config()
-
-    @property
-    def joint_roles(self) -> dict[str, str]:
-        return self.spec.joint_roles
-
-    @functools.cached_property
-    def leg_geometry(self) -> LegGeometry:
-        return LegGeometry.from_spec(self.spec)
-
-    @property
-    def page_library(self) -> Path | None:
-        return piece_path(self.name, "page library")
-
-    @property
-    def walking_defaults(self) -> Path | None:
-        return piece_path(self.name, "walking defaults")
-
-    @property
-    def standup_defaults(self) -> Path | None:
-        return piece_path(self.name, "stand-up defaults")

@@ -1,6 +1,6 @@
 """Every registered robot is one object: its spec's joint roles are valid, its leg geometry comes
 from the spec, and the pieces its conf files give (page library, walking and stand-up defaults)
-are the ones its object points to."""
+are the ones locomo.robots.robot.piece_path finds."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ from locomo.plugins import ROBOTS
 from locomo.registry import UnknownPlugin
 from locomo.robots import LegGeometry, get_robot, load_robot_spec
 from locomo.robots.legs import LegShapeError, check_leg_shape
+from locomo.robots.robot import PIECE_DIRS, piece_path
 from locomo.robots.roles import STANDUP_ROLES, MissingRole
 from locomo.robots.schema import SchemaError
 
@@ -38,24 +39,20 @@ def test_the_registry_knows_the_three_robots_and_names_them_when_asked_for_anoth
 def test_robot_object_carries_spec_roles_legs_and_pieces(name: str) -> None:
     robot = get_robot(name)
     assert robot.spec.name == name and robot.default_config() == robot.spec
-    assert set(STANDUP_ROLES) <= set(robot.joint_roles)
-    legs = robot.leg_geometry
+    assert set(STANDUP_ROLES) <= set(robot.spec.joint_roles)
+    legs = LegGeometry.from_spec(robot.spec)
     assert legs.thigh_m > 0.05 and legs.shank_m > 0.05 and legs.hip_offset_z_m <= 0.0
-    found = {piece for piece, path in (("page library", robot.page_library),
-                                       ("walking defaults", robot.walking_defaults),
-                                       ("stand-up defaults", robot.standup_defaults)) if path}
-    assert found == PIECES[name]
+    assert {piece for piece in PIECE_DIRS if piece_path(name, piece)} == PIECES[name]
 
 
 @pytest.mark.parametrize("name", ROBOTS.names())
-def test_hydra_composes_the_pieces_the_robot_object_points_to(name: str) -> None:
-    """`robot=<name>` composes exactly the conf files `get_robot(name)` names."""
-    robot = get_robot(name)
+def test_hydra_composes_the_pieces_piece_path_finds(name: str) -> None:
+    """`robot=<name>` composes exactly the conf files `piece_path` names."""
     walk = compose_config(["+experiment=walk", f"robot={name}"]).motion
     standup = compose_config(["+experiment=standup", f"robot={name}"]).motion
-    assert bool(walk.walk) == (robot.walking_defaults is not None)
-    assert bool(walk.pages) == (robot.page_library is not None)
-    assert bool(standup.hip_pitch_deg) == (robot.standup_defaults is not None)
+    assert bool(walk.walk) == (piece_path(name, "walking defaults") is not None)
+    assert bool(walk.pages) == (piece_path(name, "page library") is not None)
+    assert bool(standup.hip_pitch_deg) == (piece_path(name, "stand-up defaults") is not None)
 
 
 def test_darwin_op_legs_from_the_spec_are_the_old_constants() -> None:
