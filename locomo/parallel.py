@@ -124,9 +124,9 @@ class WorkerPool:
 
     def __init__(self, workers: int, executor: str = LOCAL) -> None:
         _check_workers(workers)
-        EXECUTORS.target(executor)  # an unknown name fails here, naming the known ones
         self.workers = workers
-        self.executor = executor
+        # Looked up once, here: the registry refuses an unknown name, naming the known ones.
+        self.run_tasks = EXECUTORS.get(executor)
         self.resources = Resources()
         self.startup_s: float | None = None  # spawn + imports of every worker, once started
         self._executor: ProcessPoolExecutor | None = None
@@ -315,7 +315,8 @@ def parallel_map(
     """
     workers = default_workers() if workers is None else workers
     _check_workers(workers)
-    run = EXECUTORS.get(executor or (_ACTIVE.executor if _ACTIVE is not None else LOCAL))
+    run = EXECUTORS.get(executor) if executor is not None \
+        else _ACTIVE.run_tasks if _ACTIVE is not None else run_local
     tasks = list(tasks)
     with tqdm(total=len(tasks), desc=_label(desc), unit=unit, disable=not _show(progress),
               file=sys.stderr, dynamic_ncols=True) as bar:

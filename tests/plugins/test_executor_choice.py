@@ -33,6 +33,19 @@ def test_parallel_map_uses_the_open_pools_executor(recording) -> None:
     assert recording == [("abs", 3)]
 
 
+def test_the_pools_executor_is_looked_up_once(recording, monkeypatch) -> None:
+    """The name enters at the pool (or the config): the pool's maps reuse its executor, they
+    do not look the name up again."""
+    EXECUTORS.register("recording", TARGET)
+    lookups: list[str] = []
+    get = EXECUTORS.get
+    monkeypatch.setattr(EXECUTORS, "get", lambda name: lookups.append(name) or get(name))
+    with worker_pool(1, "recording"):
+        for _ in range(3):
+            parallel_map(abs, [-1, 2], desc="abs")
+    assert lookups == ["recording"] and recording == [("abs", 2)] * 3
+
+
 def test_the_pipeline_gives_the_configs_executor_to_its_pool(recording, tmp_path: Path) -> None:
     cfg = compose_config(["+experiment=standup", "pipeline=[generate]", "motion.n_motions=2",
                           "workers=1", f"lake.root={tmp_path}", "executor.name=recording",
