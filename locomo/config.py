@@ -148,19 +148,24 @@ def check_lake_root(cfg: DictConfig) -> None:
         raise ConfigError(f"lake.root: {error}") from None
 
 
-def check_motion(cfg: DictConfig) -> None:
-    """What the run needs of the robot (the stand-up library's posture box and joint roles);
-    a locomotion library's pages parse (joint names, times) and its runs name existing pages."""
-    from locomo.motions.locomotion import LocomotionConfig, check_locomotion
-    from locomo.motions.standup import StandupLibraryConfig, check_robot_has
+def motion_check(stage: str, library: type, check_robot: Callable[[Any, Any], None]
+                 ) -> Callable[[DictConfig], None]:
+    """A stage's check (Stage.checks) that the run's motion is the `library` it runs and that
+    `check_robot(motion, robot)` passes on the plain dataclasses: the motion's own values and
+    what it needs of the robot (joint roles, walking defaults, ...). Its ValueError
+    (PageLibraryError, MissingRole, ...) becomes one ConfigError line."""
 
-    checks = {LocomotionConfig: check_locomotion, StandupLibraryConfig: check_robot_has}
-    check = checks.get(OmegaConf.get_type(cfg, "motion"))
-    if check is not None and _lookup(cfg, "robot.name") is not None and cfg.pipeline:
-        try:  # the motion's own values, and what the run needs of the robot (joint roles, ...)
-            check(OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.robot))
-        except ValueError as error:  # PageLibraryError and MissingRole are ones
+    def check_motion(cfg: DictConfig) -> None:
+        kind = OmegaConf.get_type(cfg, "motion")
+        if not (isinstance(kind, type) and issubclass(kind, library)):
+            name = getattr(kind, "__name__", kind)
+            raise ConfigError(f"motion: stage {stage} runs a {library.__name__}, not a {name}")
+        try:
+            check_robot(OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.robot))
+        except ValueError as error:
             raise ConfigError(str(error)) from None
+
+    return check_motion
 
 
 def check_perturbations(cfg: DictConfig) -> None:
@@ -194,7 +199,6 @@ def validate(cfg: DictConfig) -> None:
     check_environments(cfg)
     check_perturbations(cfg)
     check_lake_root(cfg)
-    check_motion(cfg)
     for stage_check in stage_checks(cfg.pipeline):
         stage_check(cfg)
 

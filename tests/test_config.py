@@ -250,19 +250,34 @@ def test_stage_checks_are_declared_by_the_stages() -> None:
     from locomo.config import stage_checks
     from locomo.stages import get_stage
 
-    generate, slice_, search = (get_stage(name).checks for name in ("generate", "slice",
-                                                                    "search"))
-    assert generate and slice_ and search
+    generate, slice_, search, locomote = (get_stage(name).checks for name in (
+        "generate", "slice", "search", "locomote"))
+    assert generate and slice_ and search and locomote
     assert stage_checks(["generate", "slice", "learn", "search", "evaluate"]) == \
         [*generate, *slice_, *search]
-    assert stage_checks(["locomote"]) == []
+    assert stage_checks(["locomote"]) == list(locomote)
+
+
+@pytest.mark.parametrize(("experiment", "pipeline", "message"), [
+    ("+experiment=standup", ["locomote"],
+     "motion: stage locomote runs a LocomotionConfig, not a StandupLibraryConfig"),
+    ("+experiment=walk", ["generate"],
+     "motion: stage generate runs a StandupLibraryConfig, not a LocomotionConfig"),
+])
+def test_a_stage_refuses_a_motion_of_another_kind(compose_cfg, experiment: str,
+                                                  pipeline: list[str], message: str) -> None:
+    """The motion checks are the stages' own (Stage.checks): a stage whose motion is of the
+    other kind stops at start, instead of the motion's type picking which check runs."""
+    cfg = with_value(compose_cfg(experiment), "pipeline", pipeline)
+    with pytest.raises(ConfigError, match=f"^{re.escape(message)}$"):
+        validate(cfg)
 
 
 def test_the_middle_instant_is_checked_for_generate_only(compose_cfg) -> None:
     """The middle posture's instant is generate's check (it runs the library): a pipeline
     without generate is not stopped by it."""
     cfg = with_value(compose_cfg("+experiment=standup"), "motion.middle_at_ms", 2500)
-    validate(with_value(cfg, "pipeline", ["locomote"]))
+    validate(with_value(cfg, "pipeline", []))
     with pytest.raises(ConfigError, match="motion.middle_at_ms=2500 is outside the motion"):
         validate(with_value(cfg, "pipeline", ["generate"]))
 

@@ -22,6 +22,7 @@ import numpy as np
 import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
+from locomo.config import motion_check
 from locomo.foxglove import episode_metadata, record_episode
 from locomo.lake import DatasetWriter, McapEpisodeWriter
 from locomo.lake.features import (
@@ -238,7 +239,6 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     robot: RobotSpec = OmegaConf.to_object(ctx.cfg.robot)
     env: EnvConfig = OmegaConf.to_object(ctx.cfg.env)
     motion: LocomotionConfig = OmegaConf.to_object(ctx.cfg.motion)
-    check_locomotion(motion, robot)
     evaluation = OmegaConf.to_object(ctx.cfg.perturbations).evaluation
     tasks = tasks_for(robot, env, motion, ctx.cfg.seed)
     tasks += robust_tasks(robot, env, motion, ctx.cfg.seed, evaluation)
@@ -274,4 +274,5 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # the steady state and the physical quality figures (issue 15).
 # 7: reads robot.joint_roles (issue 18).
 STAGE = Stage(name="locomote", schema_version=7, inputs=(), reads=reads, build=build,
-              catalogue_keys=WORLD_KEYS)
+              catalogue_keys=WORLD_KEYS,
+              checks=(motion_check("locomote", LocomotionConfig, check_locomotion),))

@@ -1,5 +1,5 @@
 """A run whose robot lacks a piece its experiment needs stops before the first stage, with one
-line naming the robot and the piece (locomo.config.check_motion)."""
+line naming the robot and the piece (the motion checks of locomote and generate, Stage.checks)."""
 
 from __future__ import annotations
 
