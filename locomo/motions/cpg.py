@@ -49,7 +49,7 @@ from numpy.typing import NDArray
 from locomo.motions.leg_ik import leg_ik, rot_z
 from locomo.ranges import Range, Rule, check
 from locomo.robots.legs import LegGeometry
-from locomo.robots.roles import SIDES, WALK_ROLES, Side, leg_joint_names, require_roles
+from locomo.robots.roles import LEG_ROLES, SIDES, Side, side_role
 from locomo.robots.spec import RobotSpec
 
 LOCKED_OSCILLATORS = ("l_leg", "r_leg", "sway", "l_lift", "r_lift", "l_arm", "r_arm")
@@ -57,6 +57,10 @@ OSCILLATORS = (*LOCKED_OSCILLATORS, "bob")
 AXES = ("x", "y", "a")
 # The ZMP excess the slow-down counts at most (m): no support at all (margin -inf) is this.
 ZMP_EXCESS_CAP_M = 0.1
+WALKER = "the CPG walk"  # who needs the walk's joint roles, in MissingRole's line
+# The leg joints the gyro balance moves, as indices into a leg's LEG_ROLES order.
+HIP_ROLL, KNEE, ANKLE_PITCH, ANKLE_ROLL = (LEG_ROLES.index(role) for role in (
+    "hip_roll", "knee", "ankle_pitch", "ankle_roll"))
 
 
 # ----------------------------------------------------------------------------- Eq. 1, 2, 4
@@ -309,33 +313,39 @@ def _check_params(p: CpgWalkParams) -> None:
 
 @dataclass(frozen=True)
 class WalkerBody:
-    """What the walker needs of a robot: its joints (spec order), the joints of the walk's roles
-    (legs, shoulder pitch) and its leg geometry, all from the robot's spec."""
+    """What the walker needs of a robot, resolved from its spec once (`from_spec`): its joints
+    (spec order), the joints of the walk's roles (each side's leg, LEG_ROLES order, and
+    shoulder pitch) and its leg geometry; the walker's ticks only look them up."""
 
     robot: str
     joint_names: tuple[str, ...]
-    roles: Mapping[str, str]
+    legs: Mapping[Side, tuple[str, ...]]
+    shoulder_pitch: Mapping[Side, str]
     leg: LegGeometry
 
     @classmethod
     def from_spec(cls, spec: RobotSpec) -> WalkerBody:
         """MissingRole (one line naming the robot and the role) if a walk role is undeclared."""
-        require_roles(spec.name, spec.joint_roles, WALK_ROLES, "the CPG walk")
-        return cls(spec.name, tuple(spec.joint_names), dict(spec.joint_roles),
-                   LegGeometry.from_spec(spec, "the CPG walk"))
+        legs = {side: tuple(spec.role(side_role(side, role), WALKER) for role in LEG_ROLES)
+                for side in SIDES}
+        shoulders = {side: spec.role(side_role(side, "shoulder_pitch"), WALKER)
+                     for side in SIDES}
+        return cls(spec.name, tuple(spec.joint_names), legs, shoulders,
+                   LegGeometry.from_spec(spec, WALKER))
 
     @functools.cached_property
     def leg_joints(self) -> frozenset[str]:
         """Both legs' joints: the servo lead applies to them (the legs carry the body, the arms'
         lag is harmless)."""
-        return frozenset(name for side in SIDES for name in leg_joint_names(self.roles, side))
+        return frozenset(name for side in SIDES for name in self.legs[side])
 
-    def check_pose(self, pose_rad: Mapping[str, float]) -> None:
-        """pose_deg names joints of this robot that are not leg joints (legs come from IK)."""
-        bad = sorted(set(pose_rad) - (set(self.joint_names) - self.leg_joints))
-        if bad:
-            raise ValueError(f"cpg_walk: pose_deg: '{bad[0]}' is a leg joint or not a joint of "
-                             f"robot {self.robot} (legs come from IK)")
+
+def _check_pose(pose_rad: Mapping[str, float], body: WalkerBody) -> None:
+    """pose_deg names joints of the robot that are not leg joints (legs come from IK)."""
+    bad = sorted(set(pose_rad) - (set(body.joint_names) - body.leg_joints))
+    if bad:
+        raise ValueError(f"cpg_walk: pose_deg: '{bad[0]}' is a leg joint or not a joint of "
+                         f"robot {body.robot} (legs come from IK)")
 
 
 # ----------------------------------------------------------------------------- the walker
@@ -366,7 +376,7 @@ class CpgWalker:
     """
 
     def __init__(self, params: CpgWalkParams, body: WalkerBody) -> None:
-        body.check_pose(params.pose_rad)
+        _check_pose(params.pose_rad, body)
         self.params = params
         self.body = body
         self.leg = body.leg
@@ -506,13 +516,14 @@ class CpgWalker:
         """Counter the body's rotation rates with both legs (a positive roll joint offset
         rolls the trunk back against a positive roll rate, likewise for pitch)."""
         p = self.params
-        offsets = {"hip_roll": p.balance_hip_roll_s * roll_rate,
-                   "ankle_roll": p.balance_ankle_roll_s * roll_rate,
-                   "knee": p.balance_knee_s * pitch_rate,
-                   "ankle_pitch": p.balance_ankle_pitch_s * pitch_rate}
+        offsets = {HIP_ROLL: p.balance_hip_roll_s * roll_rate,
+                   ANKLE_ROLL: p.balance_ankle_roll_s * roll_rate,
+                   KNEE: p.balance_knee_s * pitch_rate,
+                   ANKLE_PITCH: p.balance_ankle_pitch_s * pitch_rate}
         for side in SIDES:
-            for role, offset in offsets.items():
-                targets[self.body.roles[f"{side}_{role}"]] += offset
+            leg = self.body.legs[side]
+            for index, offset in offsets.items():
+                targets[leg[index]] += offset
 
     def standing_pose(self) -> dict[str, float]:
         """Joint targets with the gait envelope at zero (the pose walking starts from)."""
@@ -595,10 +606,10 @@ class CpgWalker:
             x, y, z, yaw = feet[side]
             angles = leg_ik(np.array([x, y, z]), rot_z(yaw), self.leg, side)
             angles[2] -= p.hip_pitch_offset_rad  # trunk leans forward: more hip flexion
-            legs = leg_joint_names(self.body.roles, side)
+            legs = self.body.legs[side]
             targets |= {name: float(a) for name, a in zip(legs, angles, strict=True)}
             swing = oscillator_output(
                 p.arm_swing_gain_rad_per_m * stride_x, self.phases[f"{side}_arm"]
             )
-            targets[self.body.roles[f"{side}_shoulder_pitch"]] += envelope * swing
+            targets[self.body.shoulder_pitch[side]] += envelope * swing
         return targets

@@ -72,11 +72,6 @@ def require_roles(robot: str, roles: Mapping[str, str], needed: Iterable[str],
                           f"({needed_by} needs it; declare it in joint_roles)")
 
 
-def leg_joint_names(roles: Mapping[str, str], side: Side) -> tuple[str, ...]:
-    """The six leg joints of one side, hip yaw to ankle roll (LEG_ROLES order)."""
-    return tuple(roles[side_role(side, role)] for role in LEG_ROLES)
-
-
 def pitch_leg_joint_names(roles: Mapping[str, str]) -> list[list[str]]:
     """[[l, r] hip pitch, [l, r] knee, [l, r] ankle pitch] joint names (PITCH_LEG_ROLES order)."""
     return [[roles[side_role(side, role)] for side in SIDES] for role in PITCH_LEG_ROLES]
@@ -94,7 +89,5 @@ def hop_knees(robot: RobotSpec) -> tuple[str, str]:
     return knee_joint_names(robot.name, robot.joint_roles, "a hop's peak knee speed")
 
 
-WALK_ROLES: tuple[str, ...] = (*(side_role(side, role) for side in SIDES for role in LEG_ROLES),
-                               "l_shoulder_pitch", "r_shoulder_pitch")
 STANDUP_ROLES: tuple[str, ...] = tuple(side_role(side, role) for side in SIDES
                                        for role in PITCH_LEG_ROLES)

@@ -13,7 +13,7 @@ import pybullet as p
 import pytest
 import yaml
 
-from locomo.motions.cpg import CpgWalkParams, WalkerBody
+from locomo.motions.cpg import CpgWalker, CpgWalkParams, WalkerBody
 from locomo.polygon import convex_hull, inside_polygon
 from locomo.robots import Kinematics, get_robot, load_robot_spec, urdf_path
 from locomo.robots import postures as named
@@ -198,7 +198,7 @@ def test_walk_defaults_are_cpg_walk_keys_with_robotis_values(spec: RobotSpec) ->
     """conf/motion/robot_walk/op3.yaml: op3_walking_module's param.yaml in cpg_walk keys."""
     path = REPO / "conf" / "motion" / "robot_walk" / "op3.yaml"
     params = CpgWalkParams.from_config(yaml.safe_load(path.read_text()))
-    WalkerBody.from_spec(spec).check_pose(params.pose_rad)  # arm joints of the OP3, not legs
+    CpgWalker(params, WalkerBody.from_spec(spec))  # its pose: arm joints of the OP3, not legs
     assert params.period_s == pytest.approx(0.6) and params.dsp_ratio == pytest.approx(0.2)
     assert (params.x_offset_m, params.y_offset_m, params.z_offset_m) == pytest.approx(
         (-0.02, 0.015, 0.035))
