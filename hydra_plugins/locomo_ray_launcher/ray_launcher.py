@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import logging
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +26,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 
 from locomo.parallel import connect_ray
 from locomo.sweep.callback import log_progress
-from locomo.sweep.manifest import FAILED, OK, read_manifest
+from locomo.sweep.manifest import FAILED, OK, Swept, read_manifest
 
 log = logging.getLogger(__name__)
 
@@ -53,7 +54,10 @@ class RayLauncher(Launcher):
         assert self.config is not None and self.hydra_context is not None
         setup_globals()
         configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
-        Path(str(self.config.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
+        sweep_dir = Path(str(self.config.hydra.sweep.dir))
+        sweep_dir.mkdir(parents=True, exist_ok=True)
+        manifest = read_manifest(sweep_dir) or {"sweep_id": "", "jobs": []}
+        progress = partial(log_progress, sweep_dir, manifest, Swept.of_manifest(manifest))
         started_here = connect_ray(ray, OmegaConf.to_container(self.ray_cfg.init, resolve=True))
         try:
             remote_job = ray.remote(**OmegaConf.to_container(self.ray_cfg.remote,
@@ -61,22 +65,11 @@ class RayLauncher(Launcher):
             refs = [remote_job.remote(self.hydra_context, self._job_config(overrides, num),
                                       self.task_function, Singleton.get_state())
                     for num, overrides in enumerate(job_overrides, start=initial_job_idx)]
-            return [self._collected(ray, ref, overrides, num) for num, (ref, overrides)
+            return [_collected(ray, ref, overrides, num, progress) for num, (ref, overrides)
                     in enumerate(zip(refs, job_overrides, strict=True), start=initial_job_idx)]
         finally:
             if started_here:
                 ray.shutdown()
-
-    def _collected(self, ray: Any, ref: Any, overrides: Sequence[str], num: int) -> JobReturn:
-        """The job's result, and the sweep's progress logged here in the driver: the workers'
-        own progress lines reach this terminal through Ray's log forwarding, which may drop
-        them when the sweep ends."""
-        result = collect(ray, ref, overrides)
-        assert self.config is not None
-        sweep_dir = Path(str(self.config.hydra.sweep.dir))
-        status = OK if result.status == JobStatus.COMPLETED else FAILED
-        log_progress(sweep_dir, read_manifest(sweep_dir), num, overrides, status)
-        return result
 
     def _job_config(self, overrides: Sequence[str], num: int) -> DictConfig:
         """The job's config, composed here: the workers may not see this machine's conf/."""
@@ -88,6 +81,16 @@ class RayLauncher(Launcher):
             sweep_config.hydra.job.num = num
         log.info("\t#%d : %s", num, " ".join(filter_overrides(overrides)))
         return sweep_config
+
+
+def _collected(ray: Any, ref: Any, overrides: Sequence[str], num: int,
+               progress: Callable[[int, str], None]) -> JobReturn:
+    """The job's result, and the sweep's progress logged here in the driver (`progress(num,
+    status)`): the workers' own progress lines reach this terminal through Ray's log
+    forwarding, which may drop them when the sweep ends."""
+    result = collect(ray, ref, overrides)
+    progress(num, OK if result.status == JobStatus.COMPLETED else FAILED)
+    return result
 
 
 def collect(ray: Any, ref: Any, overrides: Sequence[str]) -> JobReturn:

@@ -30,7 +30,7 @@ from hydra.plugins.sweeper import Sweeper
 from hydra.types import HydraContext, TaskFunction
 from omegaconf import DictConfig, OmegaConf
 
-from locomo.sweep.manifest import job_error, read_manifest, swept_part, write_manifest
+from locomo.sweep.manifest import Swept, job_error, write_manifest
 
 log = logging.getLogger(__name__)
 
@@ -62,7 +62,7 @@ class LocomoSweeper(Sweeper):
         sweep_dir.mkdir(parents=True, exist_ok=True)
         OmegaConf.save(self.config, sweep_dir / "multirun.yaml")
         write_manifest(sweep_dir, jobs)
-        manifest = read_manifest(sweep_dir)
+        swept = Swept.of(jobs)
         returns: list[Sequence[JobReturn]] = []
         first_num = 0
         for batch in batches(jobs, self.max_batch_size):
@@ -70,8 +70,8 @@ class LocomoSweeper(Sweeper):
             results = self.launcher.launch(batch, initial_job_idx=first_num)
             for num, result in enumerate(results, start=first_num):
                 if result.status == JobStatus.FAILED:
-                    swept = swept_part(manifest, batch[num - first_num])
-                    log.error("job #%d (%s) failed: %s", num, " ".join(swept), job_error(result))
+                    log.error("job #%d (%s) failed: %s", num, " ".join(swept.part(num)),
+                              job_error(result))
             first_num += len(batch)
             returns.append(results)
         return returns

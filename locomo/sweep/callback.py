@@ -12,7 +12,6 @@ from __future__ import annotations
 import logging
 import os
 import sys
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -33,10 +32,10 @@ from locomo.sweep.manifest import (
     FAILED,
     OK,
     JobRecord,
+    Swept,
     job_error,
     read_job_records,
     read_manifest,
-    swept_part,
     write_job_record,
 )
 
@@ -80,7 +79,8 @@ class SweepCallback(Callback):
         # Under Ray this runs in a worker whose log lines may not reach the terminal; the Ray
         # launcher logs the progress in the driver instead.
         if OmegaConf.select(config, "hydra.launcher._target_") != RAY_LAUNCHER:
-            log_progress(sweep_dir, manifest, record.num, record.overrides, record.status)
+            log_progress(sweep_dir, manifest, Swept.of_manifest(manifest), record.num,
+                         record.status)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from locomo.sweep.summary import write_summary  # polars, matplotlib: only at the end
@@ -108,11 +108,13 @@ class SweepCallback(Callback):
         self._saved_env = {}
 
 
-def log_progress(sweep_dir: Path, manifest: dict[str, Any], num: int,
-                 overrides: Sequence[str], status: str) -> None:
-    """One line per finished job: 'sweep: k/N jobs done[, F failed] (job #n overrides: status)'."""
-    log.info("sweep: %s (job #%d %s: %s)", _progress(sweep_dir, manifest), num,
-             " ".join(swept_part(manifest, overrides)), status)
+def log_progress(sweep_dir: Path, manifest: dict[str, Any], swept: Swept, num: int,
+                 status: str) -> None:
+    """One line per finished job: 'sweep: k/N jobs done[, F failed] (job #n[ its swept
+    overrides]: status)'; `swept` is what the manifest's jobs vary."""
+    changed = swept.part(num) if num < len(swept.jobs) else []  # no job list: nothing varies
+    log.info("sweep: %s (job #%d%s: %s)", _progress(sweep_dir, manifest), num,
+             "".join(f" {override}" for override in changed), status)
 
 
 def _progress(sweep_dir: Path, manifest: dict[str, Any]) -> str:

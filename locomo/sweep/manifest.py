@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.utils import JobReturn, JobStatus
 
 SWEEP_FILE = "sweep.json"
@@ -47,11 +48,42 @@ def read_manifest(sweep_dir: Path) -> dict[str, Any] | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def swept_part(manifest: dict[str, Any], overrides: Sequence[str]) -> list[str]:
-    """The overrides of one job that not every job of the sweep has (what the sweep varies)."""
-    jobs = [set(job["overrides"]) for job in manifest["jobs"]]
-    common = set.intersection(*jobs) if len(jobs) > 1 else set()
-    return [o for o in overrides if o not in common]
+@dataclass(frozen=True)
+class Swept:
+    """What a sweep varies: the override keys that its jobs set to more than one value, or
+    that some job does not set (a sweep of one job varies none), in the order of the
+    overrides. The one rule for the sweeper's and the jobs' log lines and the summary's
+    columns; each job's overrides are parsed once (Hydra's override parser)."""
+
+    keys: tuple[str, ...]
+    jobs: tuple[dict[str, tuple[str, Any]], ...]  # per job: key -> (override, value)
+
+    @classmethod
+    def of(cls, jobs: Sequence[Sequence[str]]) -> Swept:
+        parser = OverridesParser.create()
+        parsed = tuple({o.key_or_group: (text, o.value()) for text, o in
+                        zip(job, parser.parse_overrides(list(job)), strict=True)}
+                       for job in jobs)
+        seen: dict[str, set[str]] = {}
+        for job in parsed:
+            for key, (_, value) in job.items():
+                seen.setdefault(key, set()).add(repr(value))
+        keys = tuple(key for key, values in seen.items()
+                     if len(values) > 1 or any(key not in job for job in parsed))
+        return cls(keys, parsed)
+
+    @classmethod
+    def of_manifest(cls, manifest: dict[str, Any]) -> Swept:
+        return cls.of([job["overrides"] for job in manifest["jobs"]])
+
+    def part(self, num: int) -> list[str]:
+        """Job `num`'s overrides of the swept keys (what the sweep changed for it)."""
+        return [text for key, (text, _) in self.jobs[num].items() if key in self.keys]
+
+    def values(self, num: int) -> dict[str, Any]:
+        """Job `num`'s value of each swept key (None where it does not set it)."""
+        job = self.jobs[num]
+        return {key: job[key][1] if key in job else None for key in self.keys}
 
 
 def write_job_record(job_dir: Path, record: JobRecord) -> None:

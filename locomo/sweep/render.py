@@ -22,13 +22,7 @@ from locomo.config import CONF_DIR
 from locomo.report.document import Document, Figure, Heading, Table, Text, to_html, to_markdown
 from locomo.report.style import COLORS, label, new_figure, save
 from locomo.sweep.manifest import FAILED, OK
-from locomo.sweep.rows import (
-    config_columns,
-    swept_column,
-    swept_columns,
-    unit_of,
-    varying_overrides,
-)
+from locomo.sweep.rows import FrameSweep, config_columns, frame_sweep, unit_of
 
 RESULT_COLUMNS = ("environment", "success", "robust_success_rate", "guided_nodes_expanded",
                   "unguided_nodes_expanded", "unguided_success", "blind_nodes_expanded",
@@ -41,14 +35,17 @@ JOB_FAILED: Cell = (math.nan, "job\nfailed")
 Plots = list[tuple[str, Path]]  # (caption, PNG file)
 
 
-def is_map(frame: pl.DataFrame) -> bool:
+Keys = tuple[str, str]  # a map's x and y columns
+
+
+def is_map(sweep: FrameSweep) -> bool:
     """Two swept keys vary across the jobs: the summary shows maps."""
-    return len(swept_columns(frame)) == 2
+    return len(sweep.columns) == 2
 
 
-def map_keys(frame: pl.DataFrame) -> tuple[str, str]:
+def map_keys(sweep: FrameSweep) -> Keys:
     """A map's x axis (the second swept key, which Hydra varies fastest), then its y axis."""
-    first, second = swept_columns(frame)
+    first, second = sweep.columns
     return second, first
 
 
@@ -63,8 +60,7 @@ def _tick(value: Any) -> str:
     return f"{value:g}" if isinstance(value, int | float) else str(value)
 
 
-def plot_success(frame: pl.DataFrame, folder: Path) -> Path:
-    x_key = swept_column(frame)
+def plot_success(frame: pl.DataFrame, folder: Path, x_key: str) -> Path:
     fig, ax = new_figure()
     ok, failed = _ok_by(frame, x_key), frame.filter(pl.col("status") == FAILED)
     ax.plot(ok[x_key], _values(ok["success"]), "o-", label="nominal (stood up: 1)")
@@ -78,8 +74,7 @@ def plot_success(frame: pl.DataFrame, folder: Path) -> Path:
     return save(fig, folder, "sweep_success")
 
 
-def plot_nodes(frame: pl.DataFrame, folder: Path) -> Path:
-    x_key = swept_column(frame)
+def plot_nodes(frame: pl.DataFrame, folder: Path, x_key: str) -> Path:
     ok = _ok_by(frame, x_key)
     fig, ax = new_figure()
     ax.plot(ok[x_key], _positive(ok["guided_nodes_expanded"]), "o-", label="guided")
@@ -112,12 +107,12 @@ def _ok_by(frame: pl.DataFrame, x_key: str) -> pl.DataFrame:
     return frame.filter(pl.col("status") == OK).sort(x_key)
 
 
-def line_plots(frame: pl.DataFrame, folder: Path) -> Plots:
+def line_plots(frame: pl.DataFrame, folder: Path, x_key: str) -> Plots:
     return [("Stand-up success per job: nominal and robust (x: job failed)",
-             plot_success(frame, folder)),
+             plot_success(frame, folder, x_key)),
             ("Nodes expanded by the guided search, the library-unguided and the blind baseline "
              "(open markers: blind failed within its budget, a lower bound)",
-             plot_nodes(frame, folder))]
+             plot_nodes(frame, folder, x_key))]
 
 
 def robust_cell(row: dict[str, Any]) -> Cell:
@@ -149,11 +144,11 @@ def node_ratio_cell(row: dict[str, Any]) -> Cell:
     return ratio, f"{'' if row['blind_success'] else '≥'}{ratio:.3g}×"
 
 
-def grid(frame: pl.DataFrame, cell: Callable[[dict[str, Any]], Cell]
+def grid(frame: pl.DataFrame, cell: Callable[[dict[str, Any]], Cell], keys: Keys
          ) -> tuple[list[Any], list[Any], np.ndarray, list[list[str]]]:
-    """The x values (columns), the y values (rows), each cell's value and text; a failed job's
-    cell says so, a pair no job ran stays empty."""
-    x_key, y_key = map_keys(frame)
+    """The x values (columns), the y values (rows) of the map over `keys`, each cell's value
+    and text; a failed job's cell says so, a pair no job ran stays empty."""
+    x_key, y_key = keys
     placed = frame.drop_nulls([x_key, y_key])
     xs, ys = (sorted(set(placed[key])) for key in (x_key, y_key))
     values = np.full((len(ys), len(xs)), np.nan)
@@ -164,9 +159,9 @@ def grid(frame: pl.DataFrame, cell: Callable[[dict[str, Any]], Cell]
     return xs, ys, values, texts
 
 
-def plot_map(frame: pl.DataFrame, folder: Path, name: str, cell: Callable[[dict], Cell],
-             colour_label: str, title: str, **image: Any) -> Path:
-    xs, ys, values, texts = grid(frame, cell)
+def plot_map(frame: pl.DataFrame, folder: Path, keys: Keys, name: str,
+             cell: Callable[[dict], Cell], colour_label: str, title: str, **image: Any) -> Path:
+    xs, ys, values, texts = grid(frame, cell, keys)
     fig, ax = new_figure(width_in=6.4, height_in=4.8)
     shown = ax.imshow(np.ma.masked_invalid(values), origin="lower", aspect="auto", **image)
     fig.colorbar(shown, ax=ax, label=colour_label)
@@ -174,7 +169,7 @@ def plot_map(frame: pl.DataFrame, folder: Path, name: str, cell: Callable[[dict]
         for j, text in enumerate(row):
             ax.text(j, i, text, ha="center", va="center", fontsize=7,
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "alpha": 0.7, "lw": 0})
-    x_key, y_key = map_keys(frame)
+    x_key, y_key = keys
     _outline_paper_environments(ax, (x_key, xs), (y_key, ys))
     ax.set_xticks(range(len(xs)), [_tick(x) for x in xs])
     ax.set_yticks(range(len(ys)), [_tick(y) for y in ys])
@@ -193,35 +188,36 @@ def _outline_paper_environments(ax: Axes, x: tuple[str, list[Any]],
             ax.add_patch(Rectangle(corner, 1, 1, fill=False, lw=2, ec="black"))
 
 
-def map_plots(frame: pl.DataFrame, folder: Path) -> Plots:
-    _, _, ratios, _ = grid(frame, node_ratio_cell)
+def map_plots(frame: pl.DataFrame, folder: Path, keys: Keys) -> Plots:
+    _, _, ratios, _ = grid(frame, node_ratio_cell, keys)
     ratio_norm = LogNorm() if np.isfinite(ratios).any() else None  # LogNorm needs a value
     return [
         ("Robust success: the share of the evaluation perturbations the found motion survives",
-         plot_map(frame, folder, "sweep_robust_map", robust_cell, "robust success rate",
+         plot_map(frame, folder, keys, "sweep_robust_map", robust_cell, "robust success rate",
                   "Robust stand-up success", cmap="viridis", vmin=0, vmax=1)),
         ("Blind / guided nodes expanded where the guided search succeeded (≥: the blind search "
          "failed within its budget, a lower bound); the goal is at least 10",
-         plot_map(frame, folder, "sweep_node_ratio_map", node_ratio_cell,
+         plot_map(frame, folder, keys, "sweep_node_ratio_map", node_ratio_cell,
                   "blind / guided nodes", "Search effort saved by the guideposts",
                   cmap="cividis", norm=ratio_norm)),
         ("Nominal success: the found motion stands up in the unperturbed environment",
-         plot_map(frame, folder, "sweep_success_map", nominal_cell, "stood up (1) or not (0)",
+         plot_map(frame, folder, keys, "sweep_success_map", nominal_cell, "stood up (1) or not (0)",
                   "Nominal stand-up success", cmap="RdYlGn", vmin=0, vmax=1)),
     ]
 
 
-def document(frame: pl.DataFrame, plots: Plots, dataset_id: str, experiment: str) -> Document:
+def document(frame: pl.DataFrame, sweep: FrameSweep, plots: Plots, dataset_id: str,
+             experiment: str) -> Document:
     failed = frame.filter(pl.col("status") == FAILED).height
     doc = Document(f"Sweep summary: {experiment}")
     doc.add(Text(f"{frame.height} jobs, {frame.height - failed} ok, {failed} failed. "
                  f"Lake dataset: sweep/{dataset_id}."))
-    shown = frame.with_columns(pl.Series("swept", varying_overrides(frame)))
+    shown = frame.with_columns(pl.Series("swept", sweep.overrides))
     columns = ["job", "swept", *config_columns(frame), *RESULT_COLUMNS]
     doc.add(Table("One row per job", columns,
                   [list(row) for row in shown.select(columns).iter_rows()]))
-    if is_map(frame):
-        x_key, y_key = map_keys(frame)
+    if is_map(sweep):
+        x_key, y_key = map_keys(sweep)
         doc.add(Heading(f"{axis(y_key)[0].capitalize()} x {axis(x_key)[0]}"), Text(
             "Outlined: the paper's environments, on which the search constants were chosen; "
             "every other cell is held out."))
@@ -233,7 +229,9 @@ def document(frame: pl.DataFrame, plots: Plots, dataset_id: str, experiment: str
 
 def write_documents(frame: pl.DataFrame, sweep_dir: Path, dataset_id: str,
                     experiment: str) -> None:
-    plots = map_plots(frame, sweep_dir) if is_map(frame) else line_plots(frame, sweep_dir)
-    doc = document(frame, plots, dataset_id, experiment)
+    sweep = frame_sweep(frame)
+    plots = map_plots(frame, sweep_dir, map_keys(sweep)) if is_map(sweep) \
+        else line_plots(frame, sweep_dir, sweep.x_column)
+    doc = document(frame, sweep, plots, dataset_id, experiment)
     (sweep_dir / "summary.md").write_text(to_markdown(doc, sweep_dir))
     (sweep_dir / "summary.html").write_text(to_html(doc))

@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import polars as pl
-from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from locomo.lake import Lake, LakeError
 from locomo.lake.card import key_config
@@ -27,9 +27,9 @@ from locomo.sweep.manifest import (
     FAILED,
     OK,
     JobRecord,
+    Swept,
     read_job_records,
     read_manifest,
-    swept_part,
 )
 
 TABLE, DESCRIPTION = "summary", "one row per sweep job: its config keys and results"
@@ -78,16 +78,20 @@ def summary_frame(sweep_dir: Path, lake: Lake | None = None) -> pl.DataFrame:
     else:
         jobs = [(r.num, r.overrides, (d, r)) for d, r in records]
     jobs = sorted(jobs, key=lambda job: job[0])
-    swept = swept_keys([overrides for _, overrides, _ in jobs])
-    rows = [job_row(num, overrides, found, swept, lake) for num, overrides, found in jobs]
-    return pl.DataFrame(rows, schema=frame_schema(rows, swept), orient="row")
+    swept = Swept.of([overrides for _, overrides, _ in jobs])
+    labels = column_labels(swept.keys)
+    rows = [job_row(num, overrides, found, dict(zip(labels, swept.values(i).values(),
+                                                    strict=True)), lake)
+            for i, (num, overrides, found) in enumerate(jobs)]
+    return pl.DataFrame(rows, schema=frame_schema(rows, labels), orient="row")
 
 
 def job_row(num: int, overrides: list[str], found: tuple[Path, JobRecord] | None,
-            swept: dict[str, str], lake: Lake | None = None) -> dict[str, Any]:
+            swept_values: dict[str, Any], lake: Lake | None = None) -> dict[str, Any]:
+    """The job's row; `swept_values`: its value of each swept key by column label."""
     row: dict[str, Any] = dict.fromkeys(FIXED)
     row.update(job=num, overrides=" ".join(overrides), status=FAILED, error=NOT_REPORTED)
-    row.update(swept_values(overrides, swept))
+    row.update(swept_values)
     if found is None:
         return row
     job_dir, record = found
@@ -130,32 +134,12 @@ def _declared_values(row: dict[str, Any], lake: Lake | None) -> dict[str, Any]:
     return {}
 
 
-def swept_keys(jobs: Sequence[Sequence[str]]) -> dict[str, str]:
-    """column label -> override key, for each key the jobs set to more than one value, in the
-    order of the overrides. A label is the key's last part (`env.slope_deg` -> `slope_deg`);
-    keys whose labels clash keep their whole key."""
-    parsed = [_parsed(overrides) for overrides in jobs]
-    values: dict[str, set[str]] = {}
-    for job in parsed:
-        for key, value in job.items():
-            values.setdefault(key, set()).add(repr(value))
-    absent = {key for key in values if any(key not in job for job in parsed)}
-    varying = [key for key, seen in values.items() if len(seen) > 1 or key in absent]
-    labels = {key: _label(key) for key in varying}
-    clashing = {label for label in labels.values() if list(labels.values()).count(label) > 1}
-    return {(key if label in clashing else label): key for key, label in labels.items()}
-
-
-def swept_values(overrides: Sequence[str], swept: dict[str, str]) -> dict[str, Any]:
-    """The job's value of each swept key (None where the job does not set it)."""
-    parsed = _parsed(overrides)
-    return {label: parsed.get(key) for label, key in swept.items()}
-
-
-def _parsed(overrides: Sequence[str]) -> dict[str, Any]:
-    """key -> value of each override (`+experiment=slope`: experiment -> 'slope')."""
-    parsed = OverridesParser.create().parse_overrides(list(overrides))
-    return {o.key_or_group: o.value() for o in parsed}
+def column_labels(keys: Sequence[str]) -> list[str]:
+    """The column label of each swept key (Swept.keys): its last part (`env.slope_deg` ->
+    `slope_deg`); keys whose labels clash keep their whole key."""
+    labels = [_label(key) for key in keys]
+    return [key if labels.count(label) > 1 else label
+            for key, label in zip(keys, labels, strict=True)]
 
 
 def _label(key: str) -> str:
@@ -165,7 +149,7 @@ def _label(key: str) -> str:
         return key
 
 
-def frame_schema(rows: list[dict[str, Any]], swept: dict[str, str]) -> dict[str, pl.DataType]:
+def frame_schema(rows: list[dict[str, Any]], swept: Sequence[str]) -> dict[str, pl.DataType]:
     """FRONT, then the config columns (swept first, in override order), then RESULTS."""
     config = [*swept, *(k for row in rows for k in row if k not in FIXED and k not in swept)]
     config = list(dict.fromkeys(config))
@@ -202,19 +186,24 @@ def unit_of(name: str) -> str | None:
     return suffix if "_" in name and suffix in UNIT_SUFFIXES else None
 
 
-def swept_columns(frame: pl.DataFrame) -> list[str]:
-    """The swept config columns that vary across the jobs, in the order of the overrides."""
-    jobs = [overrides.split(" ") if overrides else [] for overrides in frame["overrides"]]
-    return [label for label in swept_keys(jobs)
-            if label in frame.columns and frame[label].drop_nulls().n_unique() > 1]
+@dataclass(frozen=True)
+class FrameSweep:
+    """What the jobs of a summary frame vary (Swept's rule), from its `overrides` column
+    parsed once: the swept config columns whose values differ across the frame's jobs, in
+    the order of the overrides, and each job's overrides of the swept keys."""
+
+    columns: list[str]
+    overrides: list[str]
+
+    @property
+    def x_column(self) -> str:
+        """The last swept column (Hydra varies it fastest: a plot's x axis), else `job`."""
+        return self.columns[-1] if self.columns else "job"
 
 
-def swept_column(frame: pl.DataFrame) -> str:
-    """The last swept column (Hydra varies it fastest: a plot's x axis), else `job`."""
-    return next(reversed(swept_columns(frame)), "job")
-
-
-def varying_overrides(frame: pl.DataFrame) -> list[str]:
-    """Per job, only the overrides that differ between jobs (what the sweep changed)."""
-    jobs = [{"overrides": o.split(" ") if o else []} for o in frame["overrides"]]
-    return [" ".join(swept_part({"jobs": jobs}, job["overrides"])) for job in jobs]
+def frame_sweep(frame: pl.DataFrame) -> FrameSweep:
+    swept = Swept.of([overrides.split(" ") if overrides else []
+                      for overrides in frame["overrides"]])
+    columns = [label for label in column_labels(swept.keys)
+               if label in frame.columns and frame[label].drop_nulls().n_unique() > 1]
+    return FrameSweep(columns, [" ".join(swept.part(i)) for i in range(frame.height)])

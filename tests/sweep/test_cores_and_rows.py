@@ -5,6 +5,7 @@ and the swept keys."""
 from __future__ import annotations
 
 import json
+import logging
 from pathlib import Path
 
 import polars as pl
@@ -12,16 +13,17 @@ import pytest
 from omegaconf import OmegaConf
 
 from locomo.lake import Lake
+from locomo.sweep.callback import log_progress
 from locomo.sweep.cores import JOBLIB_LAUNCHER, RAY_LAUNCHER, concurrent_jobs
-from locomo.sweep.manifest import JobRecord, read_manifest, write_job_record, write_manifest
-from locomo.sweep.register import register_summary
-from locomo.sweep.rows import (
-    NOT_REPORTED,
-    summary_frame,
-    swept_column,
-    swept_columns,
-    varying_overrides,
+from locomo.sweep.manifest import (
+    JobRecord,
+    Swept,
+    read_manifest,
+    write_job_record,
+    write_manifest,
 )
+from locomo.sweep.register import register_summary
+from locomo.sweep.rows import NOT_REPORTED, frame_sweep, summary_frame
 
 
 @pytest.mark.parametrize(("launcher", "n_sweep_jobs", "cores", "expected"), [
@@ -67,8 +69,8 @@ def test_rows_for_ok_failed_unreported_and_stale_jobs(tmp_path: Path) -> None:
     assert frame.row(0, named=True)["nodes_expanded"] == 12
     assert frame.row(1, named=True)["chair_height_mm"] == 90
     assert frame["error"].to_list() == [None, "RuntimeError: sim exploded", NOT_REPORTED]
-    assert swept_column(frame) == "chair_height_mm"
-    assert varying_overrides(frame) == [f"env.chair_height_mm={h}" for h in (80, 90, 100)]
+    assert frame_sweep(frame).x_column == "chair_height_mm"
+    assert frame_sweep(frame).overrides == [f"env.chair_height_mm={h}" for h in (80, 90, 100)]
     # The summary dataset (of the failed jobs: the ok one's inputs are not in this lake) has
     # its table declared, units included.
     lake, failed = Lake(tmp_path / "lake"), frame.filter(pl.col("status") == "failed")
@@ -110,6 +112,25 @@ def test_two_swept_keys(tmp_path: Path) -> None:
         job(tmp_path, num, [], "ok", sweep_id, {"environments": {
             f"cell{num}": MAP_ENV | {"chair_height_mm": h, "slope_deg": s}}})
     frame = summary_frame(tmp_path)
-    assert swept_columns(frame) == ["chair_height_mm", "slope_deg"]  # the overrides' order
-    assert swept_columns(frame.filter(frame["chair_height_mm"] == 100)) == ["slope_deg"]
-    assert swept_column(frame) == "slope_deg"  # the last, which Hydra varies fastest
+    assert frame_sweep(frame).columns == ["chair_height_mm", "slope_deg"]  # overrides' order
+    assert frame_sweep(frame.filter(frame["chair_height_mm"] == 100)).columns == ["slope_deg"]
+    assert frame_sweep(frame).x_column == "slope_deg"  # the last, which Hydra varies fastest
+
+
+def test_one_rule_for_what_a_sweep_varies(tmp_path: Path, caplog) -> None:
+    """The log lines, the summary's swept overrides and its columns agree: a key is swept when
+    its value differs across the jobs (parsed, so a quoted value is the same value), and a
+    one-job sweep varies nothing."""
+    jobs = [["env.chair_height_mm=80", "lake.root='/tmp/x'"],
+            ["env.chair_height_mm=90", "lake.root=/tmp/x"]]
+    write_manifest(tmp_path, jobs)
+    frame = summary_frame(tmp_path)
+    assert frame_sweep(frame).columns == ["chair_height_mm"]
+    assert frame_sweep(frame).overrides == ["env.chair_height_mm=80", "env.chair_height_mm=90"]
+    assert "root" not in frame.columns
+    manifest = read_manifest(tmp_path)
+    with caplog.at_level(logging.INFO, logger="locomo.sweep"):
+        log_progress(tmp_path, manifest, Swept.of_manifest(manifest), 1, "ok")
+    assert caplog.messages[-1] == "sweep: 0/2 jobs done (job #1 env.chair_height_mm=90: ok)"
+    one = Swept.of([["+experiment=slope", "env.slope_deg=5"]])
+    assert one.keys == () and one.part(0) == []

@@ -13,7 +13,7 @@ from locomo.lake import Lake
 from locomo.sweep.manifest import JobRecord, write_job_record, write_manifest
 from locomo.sweep.register import register_summary
 from locomo.sweep.render import axis, write_documents
-from locomo.sweep.rows import summary_frame, swept_column
+from locomo.sweep.rows import frame_sweep, summary_frame
 
 ARMREST = "env.chair.armrest_height_mm"
 HEIGHTS_MM = (20, 35.5)
@@ -50,7 +50,7 @@ def test_a_made_up_swept_key_is_a_column_with_its_unit_and_plots(tmp_path: Path)
     assert frame.columns[3:7] == ["armrest_height_mm", "robot", "slope_deg", "armrest_width_mm"]
     assert frame["armrest_width_mm"].to_list() == [12.0, 12.0]  # declared, not swept
     assert frame["robot"].to_list() == ["hoap1", "hoap1"]
-    assert swept_column(frame) == "armrest_height_mm"
+    assert frame_sweep(frame).x_column == "armrest_height_mm"
     assert axis("armrest_height_mm") == ("armrest height", "mm")
     summary = lake.open(register_summary(lake, frame, "armrest"))
     assert summary.table("summary").equals(frame)

@@ -10,7 +10,7 @@ import pytest
 from sweep_runs import SLOPES, SweepRun, copy_shared_datasets, run_sweep
 
 from locomo.lake import Lake
-from locomo.sweep.rows import varying_overrides
+from locomo.sweep.rows import frame_sweep
 
 TIMING_FILE = "timing.json"
 
@@ -37,7 +37,7 @@ def test_ray_sweep_computes_the_joblib_summary(finished_sweep: SweepRun, ray_swe
     # Only the measured search times differ, and the fixed overrides (lake, executor).
     differ = pl.col("search_s", "overrides")
     assert ray_sweep.summary.drop(differ).equals(finished_sweep.summary.drop(differ))
-    assert varying_overrides(ray_sweep.summary) == ["env.slope_deg=0", "env.slope_deg=5"]
+    assert frame_sweep(ray_sweep.summary).overrides == ["env.slope_deg=0", "env.slope_deg=5"]
     assert ray_sweep.summary["search_s"].is_not_null().all()
     joblib_lake, ray_lake = Lake(finished_sweep.lake), Lake(ray_sweep.lake)
     for stage in ("search", "evaluate"):

@@ -19,6 +19,7 @@ SCHEMA = ({c.name: c.dtype for c in FRONT}
 
 MAP_FIGURES = ("sweep_robust_map", "sweep_node_ratio_map", "sweep_success_map")
 LINE_FIGURES = ("sweep_success", "sweep_nodes")
+MAP_KEYS = ("slope_deg", "chair_height_mm")  # the map's x (varied fastest), then its y
 
 
 def cell_row(num: int, chair_height_mm: float, slope_deg: float, **values: Any) -> dict:
@@ -42,11 +43,11 @@ def two_by_two() -> pl.DataFrame:
 
 
 def test_map_cells() -> None:
-    slopes, chairs, ratios, texts = grid(two_by_two(), node_ratio_cell)
+    slopes, chairs, ratios, texts = grid(two_by_two(), node_ratio_cell, MAP_KEYS)
     assert (slopes, chairs) == ([0, 7.5], [100, 140])
     assert texts == [["20×", "≥20×"], ["guided\nfailed", "job\nfailed"]]
     assert ratios[0].tolist() == [20, 20]
-    _, _, rates, texts = grid(two_by_two(), robust_cell)
+    _, _, rates, texts = grid(two_by_two(), robust_cell, MAP_KEYS)
     assert texts[0] == ["100%", "50%"] and rates[0].tolist() == [1.0, 0.5]
 
 
@@ -70,7 +71,7 @@ def test_old_metrics_give_empty_cells(tmp_path: Path) -> None:
         pl.lit(None, SCHEMA[key]).alias(key) for key in (
             "robust_success_rate", "guided_nodes_expanded", "blind_nodes_expanded",
             "blind_success"))
-    _, _, ratios, texts = grid(old, node_ratio_cell)
+    _, _, ratios, texts = grid(old, node_ratio_cell, MAP_KEYS)
     assert texts[0] == ["–", "–"]
     write_documents(old, tmp_path, "d" * 20, "generalisation")
     assert (tmp_path / "figures" / "sweep_node_ratio_map.png").is_file()
