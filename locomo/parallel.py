@@ -125,6 +125,7 @@ class WorkerPool:
     def __init__(self, workers: int, executor: str = LOCAL) -> None:
         _check_workers(workers)
         self.workers = workers
+        self.executor = executor
         # Looked up once, here: the registry refuses an unknown name, naming the known ones.
         self.run_tasks = EXECUTORS.get(executor)
         self.resources = Resources()
