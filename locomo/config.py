@@ -148,24 +148,35 @@ def check_lake_root(cfg: DictConfig) -> None:
         raise ConfigError(f"lake.root: {error}") from None
 
 
-def motion_check(stage: str, library: type, check_robot: Callable[[Any, Any], None]
-                 ) -> Callable[[DictConfig], None]:
-    """A stage's check (Stage.checks) that the run's motion is the `library` it runs and that
-    `check_robot(motion, robot)` passes on the plain dataclasses: the motion's own values and
-    what it needs of the robot (joint roles, walking defaults, ...). Its ValueError
-    (PageLibraryError, MissingRole, ...) becomes one ConfigError line."""
+def check_standup_motion(cfg: DictConfig) -> None:
+    """generate's motion check (Stage.checks): a stand-up library the robot can run (its
+    posture box, leg-pitch roles and held joints; locomo.motions.standup.check_robot_has)."""
+    from locomo.motions.standup import StandupLibraryConfig, check_robot_has
 
-    def check_motion(cfg: DictConfig) -> None:
-        kind = OmegaConf.get_type(cfg, "motion")
-        if not (isinstance(kind, type) and issubclass(kind, library)):
-            name = getattr(kind, "__name__", kind)
-            raise ConfigError(f"motion: stage {stage} runs a {library.__name__}, not a {name}")
-        try:
-            check_robot(OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.robot))
-        except ValueError as error:
-            raise ConfigError(str(error)) from None
+    _check_motion(cfg, "generate", StandupLibraryConfig, check_robot_has)
 
-    return check_motion
+
+def check_locomotion_motion(cfg: DictConfig) -> None:
+    """locomote's motion check (Stage.checks): a locomotion library whose pages and runs the
+    robot can play (locomo.motions.locomotion.check_locomotion)."""
+    from locomo.motions.locomotion import LocomotionConfig, check_locomotion
+
+    _check_motion(cfg, "locomote", LocomotionConfig, check_locomotion)
+
+
+def _check_motion(cfg: DictConfig, stage: str, library: type,
+                  check_robot: Callable[[Any, Any], None]) -> None:
+    """The run's motion is the `library` the stage runs, and `check_robot(motion, robot)`
+    passes on the plain dataclasses: the motion's own values and what it needs of the robot.
+    Its ValueError (PageLibraryError, MissingRole, ...) becomes one ConfigError line."""
+    kind = OmegaConf.get_type(cfg, "motion")
+    if not (isinstance(kind, type) and issubclass(kind, library)):
+        name = getattr(kind, "__name__", kind)
+        raise ConfigError(f"motion: stage {stage} runs a {library.__name__}, not a {name}")
+    try:
+        check_robot(OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.robot))
+    except ValueError as error:
+        raise ConfigError(str(error)) from None
 
 
 def check_perturbations(cfg: DictConfig) -> None:

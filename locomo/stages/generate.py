@@ -16,7 +16,7 @@ import numpy as np
 import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
-from locomo.config import ConfigError, motion_check
+from locomo.config import ConfigError, check_standup_motion
 from locomo.episodes import (
     run_standup,
     run_standup_recorded,
@@ -28,7 +28,7 @@ from locomo.episodes import (
 from locomo.foxglove import episode_metadata
 from locomo.lake import DatasetWriter
 from locomo.lake.features import EPISODE_INDEX, Column, TableSchema
-from locomo.motions.standup import StandupLibraryConfig, check_robot_has
+from locomo.motions.standup import StandupLibraryConfig
 from locomo.parallel import parallel_map
 from locomo.reads import config_part
 from locomo.robots.spec import RobotSpec
@@ -137,5 +137,4 @@ STAGE = Stage(name="generate", schema_version=7, inputs=(), reads=reads, build=b
               catalogue_keys=(
                   "robot.name", "train_env.chair_height_mm if train_env.chair.present",
                   "train_env.slope_deg", "train_env.friction", "motion.n_motions", "seed"),
-              checks=(motion_check("generate", StandupLibraryConfig, check_robot_has),
-                      check_middle_instant))
+              checks=(check_standup_motion, check_middle_instant))

@@ -22,7 +22,7 @@ import numpy as np
 import polars as pl
 from omegaconf import DictConfig, OmegaConf
 
-from locomo.config import motion_check
+from locomo.config import check_locomotion_motion
 from locomo.foxglove import episode_metadata, record_episode
 from locomo.lake import DatasetWriter, McapEpisodeWriter
 from locomo.lake.features import (
@@ -35,7 +35,7 @@ from locomo.lake.features import (
     joint_columns,
     joint_vector,
 )
-from locomo.motions.locomotion import LocomotionConfig, check_locomotion
+from locomo.motions.locomotion import LocomotionConfig
 from locomo.motions.runner import Trace
 from locomo.motions.runs import KINDS, ROBUST_KINDS, RunTask, robust_tasks, simulate_run, tasks_for
 from locomo.parallel import parallel_map
@@ -275,4 +275,4 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # 7: reads robot.joint_roles (issue 18).
 STAGE = Stage(name="locomote", schema_version=7, inputs=(), reads=reads, build=build,
               catalogue_keys=WORLD_KEYS,
-              checks=(motion_check("locomote", LocomotionConfig, check_locomotion),))
+              checks=(check_locomotion_motion,))
