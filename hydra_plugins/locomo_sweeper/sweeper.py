@@ -70,7 +70,8 @@ class LocomoSweeper(Sweeper):
             results = self.launcher.launch(batch, initial_job_idx=first_num)
             for num, result in enumerate(results, start=first_num):
                 if result.status == JobStatus.FAILED:
-                    log.error("job #%d (%s) failed: %s", num, " ".join(swept.part(num)),
+                    changed = " ".join(swept.part(num))  # none in a sweep of one job
+                    log.error("job #%d%s failed: %s", num, f" ({changed})" if changed else "",
                               job_error(result))
             first_num += len(batch)
             returns.append(results)
