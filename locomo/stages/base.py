@@ -35,9 +35,10 @@ class Stage:
     `catalogue_keys` are dotted paths into `reads`' output (`PATH if GUARD`: null where GUARD
     is false) whose values tell its datasets apart in the card's key_config, `lake ls`,
     `Lake.scan` and the sweep summaries (locomo.lake.ids.catalogue_key). `checks` are the
-    config checks only this stage needs (e.g. slice instants inside the motion): each raises
-    locomo.config.ConfigError, and `validate` runs them, before any stage, for the stages in
-    the config's pipeline only.
+    config checks only this stage needs (e.g. slice instants inside the motion, the motion
+    library it runs and what that needs of the robot): each raises locomo.config.ConfigError,
+    and `validate` runs them once, before any stage, for the stages in the config's pipeline
+    only; `build` does not repeat them.
     """
 
     name: str
