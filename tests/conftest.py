@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib.util
+import os
+import shutil
 from collections.abc import Callable
 from pathlib import Path
 from types import ModuleType
@@ -10,6 +12,15 @@ from types import ModuleType
 import pytest
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
+# Paper 1's 24-motion training library: the generate, slice and learn datasets that
+# tests/stages/test_paper1_pipeline.py and tests/test_replay.py both start from (their search
+# settings differ; none of them enters these three stages' ids).
+STANDUP_24_TRAINING = (
+    "+experiment=standup",
+    "motion.n_motions=24",
+    "learner.guideposts.min_support=1",
+    "workers=1",
+)
 
 
 @pytest.fixture(scope="session")
@@ -24,3 +35,30 @@ def load_benchmark() -> Callable[[str], ModuleType]:
         return module
 
     return load
+
+
+@pytest.fixture(scope="session")
+def standup_24_training_lake(tmp_path_factory: pytest.TempPathFactory) -> Callable[[Path], Path]:
+    """copy(root): a new lake at root holding STANDUP_24_TRAINING's generate, slice and learn
+    datasets, computed once per session (~25 s) and copied (tests write into their lakes)."""
+    from locomo.config import compose_config
+    from locomo.lake import Lake
+    from locomo.pipeline import run_pipeline
+
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        # The session's folder, above every xdist worker's own: the lake's per-dataset locks let
+        # one worker compute each dataset and the others reuse it.
+        base = base.parent
+    source = base / "standup_24_training" / "lake"
+    cfg = compose_config([*STANDUP_24_TRAINING, f"lake.root={source}",
+                          "pipeline=[generate,slice,learn]"])
+    run_pipeline(cfg, Lake(source))
+
+    def copy(root: Path) -> Path:
+        # Datasets only: another worker may be locking and cleaning the source's dot folders.
+        for stage in ("generate", "slice", "learn"):
+            shutil.copytree(source / stage, root / stage)
+        return root
+
+    return copy

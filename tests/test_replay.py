@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -49,11 +50,14 @@ PAPER2_TINY = [
 
 
 @pytest.fixture(scope="module")
-def lake(tmp_path_factory: pytest.TempPathFactory) -> Lake:
-    root = tmp_path_factory.mktemp("replay_lake")
+def lake(tmp_path_factory: pytest.TempPathFactory,
+         standup_24_training_lake: Callable[[Path], Path]) -> Lake:
+    # PAPER1_TINY's training datasets: the session's (tests/conftest.py), copied.
+    root = standup_24_training_lake(tmp_path_factory.mktemp("replay") / "lake")
     lake = Lake(root)
-    for overrides in (PAPER1_TINY, PAPER2_TINY):
-        run_pipeline(compose_config([*overrides, f"lake.root={root}"]), lake)
+    paper1 = run_pipeline(compose_config([*PAPER1_TINY, f"lake.root={root}"]), lake)
+    assert all(paper1.single(stage).reused for stage in ("generate", "slice", "learn"))
+    run_pipeline(compose_config([*PAPER2_TINY, f"lake.root={root}"]), lake)
     return lake
 
 

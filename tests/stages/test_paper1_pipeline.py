@@ -32,13 +32,16 @@ def compose_cfg(overrides: list[str]):
 
 
 @pytest.fixture(scope="module")
-def first_run(tmp_path_factory):
-    lake_root = tmp_path_factory.mktemp("lake")
+def first_run(tmp_path_factory, standup_24_training_lake):
+    # The session's 24-motion training datasets (TINY's own: tests/conftest.py), copied: the
+    # run reuses them and computes the search and evaluate datasets.
+    lake_root = standup_24_training_lake(tmp_path_factory.mktemp("pipeline") / "lake")
     run_dir = tmp_path_factory.mktemp("run")
     cfg = compose_cfg(TINY + [f"lake.root={lake_root}"])
     validate(cfg)
     lake = Lake(cfg.lake.root)
     result = run_pipeline(cfg, lake)
+    assert all(result.single(stage).reused for stage in ("generate", "slice", "learn"))
     metrics = write_run_report(cfg, result, lake, run_dir)
     return cfg, lake, result, metrics, run_dir
 
