@@ -5,6 +5,9 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 EXPERIMENT ?= paper1
 ARGS ?=
+# make test: pytest-xdist processes, each running whole test files (a file's module fixtures
+# are built once); TEST_WORKERS=0 runs the tests in this one process.
+TEST_WORKERS ?= 2
 
 .PHONY: run test test-slow bench lint clean-venv
 
@@ -18,7 +21,7 @@ run: $(STAMP)
 	$(PY) -m locomo +experiment=$(EXPERIMENT) $(ARGS)
 
 test: $(STAMP)
-	$(PY) -m pytest $(ARGS)
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile $(ARGS)
 
 test-slow: $(STAMP)
 	$(PY) -m pytest -m slow $(ARGS)
