@@ -3,11 +3,14 @@ from conf/, stages' `reads`), with tiny tables instead of simulations."""
 
 from __future__ import annotations
 
+import copy
+import functools
 import json
 from pathlib import Path
 
 import polars as pl
 import pytest
+from omegaconf import DictConfig
 
 from locomo.config import compose_config
 from locomo.lake import DatasetWriter, Lake
@@ -24,6 +27,13 @@ def _ticks(n: int, extra: str | None = None) -> pl.DataFrame:
     return frame.with_columns(pl.lit(1.0).alias(extra)) if extra else frame
 
 
+@functools.cache
+def _composed(overrides: tuple[str, ...]) -> DictConfig:
+    """compose_config once per distinct overrides (~0.5 s each): every test's fresh catalogue
+    composes the same three configs."""
+    return compose_config(list(overrides))
+
+
 def materialize(lake: Lake, stage: str, overrides: tuple[str, ...], tables: dict[str, pl.DataFrame],
                 inputs: dict[str, str] | None = None) -> str:
     """A dataset of `stage` whose config is what the stage reads from the composed config."""
@@ -33,7 +43,7 @@ def materialize(lake: Lake, stage: str, overrides: tuple[str, ...], tables: dict
         for name, frame in tables.items():
             writer.write_table(name, frame)
 
-    cfg = compose_config(list(overrides))
+    cfg = copy.deepcopy(_composed(overrides))
     return lake.materialize(stage, step.schema_version, step.reads(cfg), inputs or {},
                             build, catalogue_keys=step.catalogue_keys).dataset.id
 
