@@ -75,6 +75,10 @@ class ObjectiveConfig:
     # Physical penalties (issue 15); weight 0 = off.
     force: float = 0.0  # per body weight of peak floor force above max_force_bw
     max_force_bw: float = 6.0
+    # per cycle tick above max_force_bw, per cycle: the peak is one sampled tick (the floor
+    # force of a tick's last physics step), so it jumps with where an impact falls; the count
+    # of impacts over the limit is the smoother signal the search needs beside it
+    impacts: float = 0.0
     airborne: float = 0.0  # times the share of cycle ticks with nothing on the floor
     chatter: float = 0.0  # per hand touchdown per hand and cycle above max_hand_touchdowns
     max_hand_touchdowns: float = 2.0  # one clean placement per cycle is 1
@@ -236,9 +240,24 @@ def evaluate(tuning: TuningConfig, values: np.ndarray, ref: str | None = None,
     trace = Trace(b.world.robot.joint_names)
     play_pages(b.world, manager, [tuning.tune.page], trace, run.cycle_page, tuning.hold_s,
                b.q_cmd)
-    return mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
-                        b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
-                        b.weight_n, knees=hop_knees(b.world.robot))
+    summary = mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
+                           b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
+                           b.weight_n, knees=hop_knees(b.world.robot))
+    if run.posture == "crawl":
+        summary[IMPACTS_KEY] = impacts_per_cycle(trace.columns, b.weight_n,
+                                                 tuning.objective.max_force_bw)
+    return summary
+
+
+IMPACTS_KEY = "ticks_over_force_limit_per_cycle"
+
+
+def impacts_per_cycle(columns: dict[str, Any], weight_n: float, max_force_bw: float) -> float:
+    """Cycle ticks whose floor normal force exceeds max_force_bw body weights, per cycle."""
+    cycle = np.asarray(columns["cycle"])
+    ticks = cycle >= 0
+    over = np.asarray(columns["force_floor_n"])[ticks] > max_force_bw * weight_n
+    return float(over.sum()) / max(1, len(set(cycle[ticks].tolist())))
 
 
 BLOWN_UP_SCORE = -100.0  # a candidate that breaks the physics is never acceptable
@@ -252,9 +271,11 @@ def penalties(objective: ObjectiveConfig, summary: dict[str, Any]) -> dict[str, 
     """The physical penalties of one run (each >= 0, subtracted from the score): peak floor
     force above max_force_bw (per BW), airborne ticks (share of the cycle ticks), hand
     touchdowns per hand and cycle above max_hand_touchdowns (chattering), cycle ticks without
-    at least one hand and one foot on the floor (a bound on the legs, hands waving)."""
-    weights = {"force": objective.force, "airborne": objective.airborne,
-               "chatter": objective.chatter, "unsupported": objective.unsupported}
+    at least one hand and one foot on the floor (a bound on the legs, hands waving), cycle
+    ticks over max_force_bw per cycle (impacts)."""
+    weights = {"force": objective.force, "impacts": objective.impacts,
+               "airborne": objective.airborne, "chatter": objective.chatter,
+               "unsupported": objective.unsupported}
     if not any(weights.values()):
         return {}
     missing = [key for key in CRAWL_FIGURES if key not in summary]
@@ -262,7 +283,11 @@ def penalties(objective: ObjectiveConfig, summary: dict[str, Any]) -> dict[str, 
         used = next(name for name, w in weights.items() if w)
         raise ValueError(f"tuning: objective.{used} needs a crawl's quality figures "
                          f"({missing[0]} is not measured for this run)")
+    if objective.impacts and IMPACTS_KEY not in summary:
+        raise ValueError(f"tuning: objective.impacts needs {IMPACTS_KEY} (measured by "
+                         "evaluate for a crawl)")
     return {
+        "impacts": objective.impacts * summary.get(IMPACTS_KEY, 0.0),
         "force": objective.force * max(0.0, summary["peak_contact_force_bw"]
                                        - objective.max_force_bw),
         "airborne": objective.airborne * summary["airborne_tick_fraction"],

@@ -38,6 +38,22 @@ def test_force_above_the_threshold_costs_per_body_weight() -> None:
     assert score(objective, 1.0, spiky) == pytest.approx(0.2 - 0.65)
 
 
+def test_every_impact_over_the_limit_costs_beside_the_peak() -> None:
+    """Two cycles of four ticks at 0.8 kN weight: the 5 BW and 9 BW ticks are over a 4 BW
+    limit, one impact per cycle; the same peak with one impact costs half as much."""
+    columns = {"cycle": np.array([-1, 0, 0, 0, 0, 1, 1, 1, 1]),
+               "force_floor_n": 0.8 * np.array([20.0, 1.0, 5.0, 1.0, 2.0, 1.0, 1.0, 9.0, 3.0])}
+    assert pages.impacts_per_cycle(columns, 0.8, 4.0) == pytest.approx(1.0)
+    assert pages.impacts_per_cycle(columns, 0.8, 6.0) == pytest.approx(0.5)  # the 9 BW tick
+    objective = ObjectiveConfig(displacement=1.0, impacts=0.2, max_force_bw=4.0)
+    twice = CLEAN | {pages.IMPACTS_KEY: 1.0, "peak_contact_force_bw": 9.0}
+    once = twice | {pages.IMPACTS_KEY: 0.5}
+    assert penalties(objective, twice)["impacts"] == pytest.approx(0.2)
+    assert score(objective, 1.0, once) - score(objective, 1.0, twice) == pytest.approx(0.1)
+    with pytest.raises(ValueError, match=r"objective\.impacts needs"):
+        score(objective, 1.0, CLEAN)
+
+
 def test_airborne_ticks_cost_their_share() -> None:
     objective = ObjectiveConfig(displacement=1.0, airborne=10.0)
     bounding = CLEAN | {"airborne_tick_fraction": 0.03}
