@@ -12,6 +12,9 @@
 # Bounds: hip pitch -100, ankle pitch -72 (the limit both readings of the Robotis tables
 # allow, tests/motions/test_motions_page_library.py) and elbow 0 (straight) are joint limits
 # and hold.
+# Since session 7 the entry to_back_crawl ends with a slow settle down to the trot's height
+# (its comment in the library), so this search now starts one settle later than when the
+# committed page was tuned; the page itself was kept (docs/paper2.md, "Re-deriving the pages").
 mode: backward_crawl
 cycles: 4
 hold_s: 0.5

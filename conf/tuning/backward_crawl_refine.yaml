@@ -6,6 +6,9 @@
 #       --into conf/motion/pages/darwin_op.yaml
 #   python -m locomo.tuning.pages conf/tuning/backward_crawl_refine.yaml --workers 2 --out s2.yaml
 # Compute: 16 x 3 + 1 candidates x 7 worlds = 343 rollouts, ~12 min on --workers 2.
+# Since session 7 the entry to_back_crawl ends with a slow settle down to the trot's height
+# (its comment in the library), so this search now starts one settle later than when the
+# committed page was tuned; the page itself was kept (docs/paper2.md, "Re-deriving the pages").
 mode: backward_crawl
 cycles: 4
 hold_s: 0.5

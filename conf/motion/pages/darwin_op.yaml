@@ -255,10 +255,35 @@ pages:
       - move_s: 0.6  # legs straighten: the hips rise to shoulder height (crawl pose)
         joints_deg: *crawl_pose
 
-  # Same entry as to_crawl, continuing into backward_crawl.
+  # The entry of to_crawl, then a slow settle from the crawl pose (COM 0.162 m) down to the
+  # backward trot's height (0.133 m in steady state): without it the first cycle dropped the
+  # body 30 mm onto a hand (10.3 BW, the page's only tick over 6 BW) and a foot. The settle
+  # pose is the trot's mean measured joint angles over cycles 3-6 (shoulders -113, elbows
+  # about -16 with the hands planted at -8, hips -54, ankles -38) with the knees at 45 instead
+  # of 54: picked from three poses (this, 54 deg knees, the trot's cycle-start pose) on the
+  # nominal world and the acceptance set (issue 15; docs/paper2.md).
   to_back_crawl:
     next: backward_crawl
-    steps: *to_crawl_steps
+    steps:
+      - move_s: 0.8
+        joints_deg: *leaning_squat
+      - move_s: 0.6
+        joints_deg: *hands_and_feet
+      - move_s: 0.6
+        joints_deg: *crawl_pose
+      - move_s: 0.6
+        pause_s: 0.2
+        joints_deg:
+          r_shoulder_pitch: -113.1
+          l_shoulder_pitch: -113.1
+          r_elbow: -8.0
+          l_elbow: -8.0
+          r_hip_pitch: -54.3
+          l_hip_pitch: -54.3
+          r_knee: 45.0
+          l_knee: 45.0
+          r_ankle_pitch: -38.3
+          l_ankle_pitch: -38.3
 
   # One crawl cycle = a diagonal trot: the left hand and right foot swing forward (lifted by
   # bending the elbow / the knee) while the right hand and left foot push back, plant; mirror.
