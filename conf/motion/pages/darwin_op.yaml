@@ -286,24 +286,20 @@ pages:
           l_ankle_pitch: -38.3
 
   # One crawl cycle = a diagonal trot: the left hand and right foot swing forward (lifted by
-  # bending the elbow / the knee) while the right hand and left foot push back, then come
-  # down in two steps, an approach near the floor and a slower touch (issue 15: soft
-  # landings); mirror. Steps 3-5 mirror steps 0-2. The robust re-tune (commit 0843954,
-  # conf/tuning/forward_crawl.yaml) bounded on the legs with the arms nearly still and the
-  # body fell onto a bent-elbow hand (10.5 BW); here the arms sweep like the legs (swing
-  # shoulder -115, stance -70), the push takes 0.35 s and the touch 0.15 s: picked by probes
-  # on the nominal world and the acceptance set; a search from it with the soft-landing
-  # objective found nothing better in 2 iterations (docs/paper2.md, "Re-deriving the pages").
+  # bending the elbow / the knee) while the right hand and left foot push back, plant; mirror.
+  # Steps 2-3 mirror steps 0-1. Keyframes tuned by conf/tuning/forward_crawl.yaml (robust:
+  # nominal + the acceptance worlds, with penalties for force spikes, airborne ticks and
+  # chattering hands; issue 15, judged held out in docs/paper2.md).
   forward_crawl:
     repeat: 6
     next: from_crawl
     exit: from_crawl
     steps:
-    - move_s: 0.35
+    - move_s: 0.227
       joints_deg:
-        l_shoulder_pitch: -115.0
+        l_shoulder_pitch: -84.2
         l_elbow: -67.2
-        r_shoulder_pitch: -70.0
+        r_shoulder_pitch: -78.7
         r_elbow: 0.0
         r_hip_pitch: -96.4
         r_knee: 102.6
@@ -311,21 +307,16 @@ pages:
         l_hip_pitch: -58.6
         l_knee: 41.8
         l_ankle_pitch: -25.5
-    - move_s: 0.07
-      joints_deg:
-        l_elbow: -35.9
-        r_knee: 80.5
-        r_ankle_pitch: -69.2
-    - move_s: 0.15
+    - move_s: 0.14
       joints_deg:
         l_elbow: -4.5
         r_knee: 58.3
         r_ankle_pitch: -72.0
-    - move_s: 0.35
+    - move_s: 0.227
       joints_deg:
-        r_shoulder_pitch: -115.0
+        r_shoulder_pitch: -84.2
         r_elbow: -67.2
-        l_shoulder_pitch: -70.0
+        l_shoulder_pitch: -78.7
         l_elbow: 0.0
         l_hip_pitch: -96.4
         l_knee: 102.6
@@ -333,12 +324,7 @@ pages:
         r_hip_pitch: -58.6
         r_knee: 41.8
         r_ankle_pitch: -25.5
-    - move_s: 0.07
-      joints_deg:
-        r_elbow: -35.9
-        l_knee: 80.5
-        l_ankle_pitch: -69.2
-    - move_s: 0.15
+    - move_s: 0.14
       joints_deg:
         r_elbow: -4.5
         l_knee: 58.3
