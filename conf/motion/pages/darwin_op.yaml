@@ -260,8 +260,8 @@ pages:
   # body 30 mm onto a hand (10.3 BW, the page's only tick over 6 BW) and a foot. The settle
   # pose is the trot's mean measured joint angles over cycles 3-6 (shoulders -113, elbows
   # about -16 with the hands planted at -8, hips -54, ankles -38) with the knees at 45 instead
-  # of 54: picked from three poses (this, 54 deg knees, the trot's cycle-start pose) on the
-  # nominal world and the acceptance set (issue 15; docs/paper2.md).
+  # of 54: picked from four poses (this, 54 deg knees, the trot's cycle-start pose, the mean
+  # of its keyframes) on the nominal world and the acceptance set (issue 15; docs/paper2.md).
   to_back_crawl:
     next: backward_crawl
     steps:
