@@ -22,6 +22,10 @@
 # (straight) are joint limits and hold; the swing shoulder, pinned at -80 by the nominal
 # search, may reach -40 (a shorter reach forward); the swing knee's 120 (pinned in one
 # iteration) leaves 10 deg below the knee limit for the servo to follow the fold.
+# Session 7 (issue 15, soft landings) tried a 6-step page (swing, approach, slower touch; the
+# arms sweeping -115/-70, push 0.35 s) with an objective on force over 4 BW and `impacts`;
+# that page and config are commit 5e4a067. Held out it peaked lower in most worlds but fell
+# at friction x1.25, so this page was kept (docs/paper2.md, "Re-deriving the pages").
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
