@@ -1,6 +1,8 @@
 """Worker pools: the speed-up of `workers=2` over `workers=1` on the training library's first
 episodes (the real HOAP-1 stand-up motions, early stop as in generation), worker start-up
-included, and the start-up (spawn, imports) on its own.
+included, the start-up (spawn, imports) on its own, and the load balance of the pool's chunks:
+the chunk order replayed on the serial side's episode times, for equal chunks and for the
+pool's shrinking ones (how much longer than a perfect split of the work they take).
 
     python benchmarks/pool.py [--quick]
 
@@ -26,16 +28,38 @@ N_EPISODES = 120
 TARGET = 1.8
 
 
-def timed_pool(tasks: list[Any], workers: int) -> tuple[float, float, list[Any]]:
-    """Wall time of the episodes with a fresh pool (start-up included), its start-up, results."""
-    from locomo.episodes import run_standup
+def timed_pool(tasks: list[Any], workers: int) -> tuple[float, float, list[Any], list[float]]:
+    """Wall time of the episodes with a fresh pool (start-up included), its start-up, results,
+    each episode's seconds."""
+    from benchmarks.training import timed_standup
     from locomo.parallel import parallel_map, worker_pool
 
     started = time.perf_counter()
     with worker_pool(workers) as pool:
         startup_s = pool.start() if workers > 1 else 0.0
-        results = parallel_map(run_standup, tasks, workers, desc=f"{workers} worker(s)")
-    return time.perf_counter() - started, startup_s, results
+        timed = parallel_map(timed_standup, tasks, workers, desc=f"{workers} worker(s)")
+    return time.perf_counter() - started, startup_s, [r for r, _ in timed], [s for _, s in timed]
+
+
+def makespan_s(episode_s: list[float], bounds: list[tuple[int, int]], workers: int) -> float:
+    """When the last worker is done if each takes the next chunk (start, end) as it gets free,
+    as the pool's workers do."""
+    free_at = [0.0] * workers
+    for start, end in bounds:
+        first = free_at.index(min(free_at))
+        free_at[first] += sum(episode_s[start:end])
+    return max(free_at)
+
+
+def schedule_shortfall(episode_s: list[float], workers: int) -> tuple[float, float]:
+    """How much longer than a perfect split (total / workers) the episodes take in the pool's
+    chunks, for equal chunks (before issue 17's last lever) and for its shrinking chunks."""
+    from locomo.parallel import _chunk_bounds, _chunk_size
+
+    n, ideal = len(episode_s), sum(episode_s) / workers
+    equal = _chunk_bounds(n, workers, _chunk_size(n, workers))
+    return (makespan_s(episode_s, equal, workers) / ideal - 1,
+            makespan_s(episode_s, _chunk_bounds(n, workers, None), workers) / ideal - 1)
 
 
 def identical(a: list[Any], b: list[Any]) -> bool:
@@ -50,16 +74,18 @@ def run(quick: bool) -> list[dict[str, Any]]:
 
     tasks = training_tasks(N_EPISODES)
     rounds = 1 if quick else 3
-    serial_s, pooled_s, startup_s, loads, same = [], [], [], [], True
+    serial_s, pooled_s, startup_s, loads, same, shortfalls = [], [], [], [], True, []
     for _ in range(rounds):
-        wall, _, serial = timed_pool(tasks, 1)
+        wall, _, serial, episode_s = timed_pool(tasks, 1)
         serial_s.append(wall)
-        wall, startup, pooled = timed_pool(tasks, 2)
+        shortfalls.append(schedule_shortfall(episode_s, 2))
+        wall, startup, pooled, _ = timed_pool(tasks, 2)
         pooled_s.append(wall)
         startup_s.append(startup)
         loads.append(table.load_average())
         same = same and identical(serial, pooled)
     ratio = table.median(serial_s) / table.median(pooled_s)
+    equal, shrinking = (table.median([s[i] for s in shortfalls]) for i in (0, 1))
     mode = " (quick)" if quick else ""
     load = f"load average {', '.join(map(str, loads))}"
     return [
@@ -72,6 +98,10 @@ def run(quick: bool) -> list[dict[str, Any]]:
         {"figure": f"worker start-up, 2 workers (spawn + imports){mode}",
          "value": round(table.median(startup_s), 2), "target": "reported", "met": True,
          "note": f"s, paid once per run; median of {rounds}; {load}"},
+        {"figure": f"2 workers' time over a perfect split of the episodes, shrinking chunks{mode}",
+         "value": round(shrinking, 4), "target": "reported", "met": True,
+         "note": f"equal chunks (before): {equal:.4f}; the pool's chunk order replayed on the "
+                 f"serial side's episode times (no start-up); median of {rounds}"},
     ]
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+import pickle
 from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, replace
@@ -65,7 +66,10 @@ log = logging.getLogger(__name__)
 def world_for(robot: RobotSpec, env: EnvConfig, seed: int) -> World:
     """This process's world for (robot, env, seed), built on first use."""
     worlds = resources().get("worlds", OrderedDict)
-    key = (robot.spec_hash(), repr(env), seed)
+    # The spec's pickle is its content, as its spec_hash is, at a tenth of the cost (this runs
+    # once per episode): equal specs give equal keys (at worst an unequal pickle of an equal
+    # spec builds a second world, never a wrong one).
+    key = (pickle.dumps(robot), repr(env), seed)
     if key in worlds:
         worlds.move_to_end(key)
         return worlds[key]

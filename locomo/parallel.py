@@ -35,7 +35,13 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    Future,
+    ProcessPoolExecutor,
+    ThreadPoolExecutor,
+    wait,
+)
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
 
@@ -52,6 +58,7 @@ PROGRESS_ENV = "LOCOMO_PROGRESS"
 PROGRESS_LABEL_ENV = "LOCOMO_PROGRESS_LABEL"
 LOCAL = "local"  # the executor of a pool that is given none
 _CHUNKS_PER_WORKER = 8
+_TAIL_SHARE = 2  # see _chunk_bounds
 # Imported by every worker when it starts (pybullet quietly: its build banner would break up
 # the progress bars), so that start-up is paid once, before the first task.
 PRELOAD = ("pybullet", "locomo.episodes")
@@ -137,35 +144,59 @@ class WorkerPool:
         self._calls = itertools.count()
         self._messages: Any = None
         self._listener: threading.Thread | None = None
+        self._ready = threading.Semaphore(0)  # released by the listener per worker ready
+        self._hellos: list[Future[int]] | None = None  # launched workers not yet waited for
+        self._launched_at = 0.0
+        self._spawner: ThreadPoolExecutor | None = None  # the thread the workers belong to
 
     # ------------------------------------------------------------------ lifetime
     def start(self) -> float:
-        """Start every worker and wait until each has imported PRELOAD; the seconds it took
-        (0 if already started)."""
+        """Start every worker and wait until each has imported PRELOAD; the seconds from their
+        launch (launch_workers, or now) until all were ready (0 if already started)."""
         with self._lock:
-            if self._executor is not None:
+            if self._executor is None:
+                self._launch()
+            if self._hellos is None:
                 return 0.0
-            started = time.perf_counter()
-            context = multiprocessing.get_context("spawn")
-            self._messages = context.SimpleQueue()
-            ready = threading.Semaphore(0)
-            self._listener = threading.Thread(target=self._listen, args=(ready,), daemon=True)
-            self._listener.start()
-            self._executor = ProcessPoolExecutor(max_workers=self.workers, mp_context=context,
-                                                 initializer=_start_worker,
-                                                 initargs=(self._messages,))
-            # Each submit spawns one more worker while none is idle.
-            hellos = [self._executor.submit(os.getpid) for _ in range(self.workers)]
+            hellos, self._hellos = self._hellos, None
             started_workers = 0
             while started_workers < self.workers:
-                if ready.acquire(timeout=0.1):
+                if self._ready.acquire(timeout=0.1):
                     started_workers += 1
                 else:
                     for hello in hellos:
                         if hello.done():
                             hello.result()  # raises BrokenProcessPool if a worker died starting
-            self.startup_s = time.perf_counter() - started
+            self.startup_s = time.perf_counter() - self._launched_at
             return self.startup_s
+
+    def launch_workers(self) -> None:
+        """Spawn the workers and return at once: they import while the caller goes on (e.g.
+        preparing the tasks); the first map (or start) waits for them. Local workers only:
+        Ray runs the tasks elsewhere."""
+        with self._lock:
+            if self.workers > 1 and self.executor == LOCAL and self._executor is None:
+                self._launch()
+
+    def _launch(self) -> None:
+        """Spawn the workers from the pool's own thread, which lives until the pool closes: a
+        worker's die_with_parent signal comes when the *thread* that spawned it ends, and the
+        caller's may end first (a stage's, an environment's)."""
+        self._launched_at = time.perf_counter()
+        self._spawner = ThreadPoolExecutor(max_workers=1, thread_name_prefix="locomo-pool")
+        self._spawner.submit(self._spawn).result()
+
+    def _spawn(self) -> None:
+        context = multiprocessing.get_context("spawn")
+        self._messages = context.SimpleQueue()
+        self._ready = threading.Semaphore(0)
+        self._listener = threading.Thread(target=self._listen, args=(self._ready,), daemon=True)
+        self._listener.start()
+        self._executor = ProcessPoolExecutor(max_workers=self.workers, mp_context=context,
+                                             initializer=_start_worker,
+                                             initargs=(self._messages,))
+        # Each submit spawns one more worker while none is idle.
+        self._hellos = [self._executor.submit(os.getpid) for _ in range(self.workers)]
 
     def close(self) -> None:
         self._drop_executor(wait=True)
@@ -214,14 +245,13 @@ class WorkerPool:
         """[fn(task) for task in tasks] in the workers; `bar` advances per finished task."""
         _check_picklable(fn, desc)
         tasks = list(tasks)
-        size = chunk_size or _chunk_size(len(tasks), self.workers)
-        starts = range(0, len(tasks), size)
+        bounds = _chunk_bounds(len(tasks), self.workers, chunk_size)
         call = next(self._calls)
         with self._lock:
             self._bars[call] = bar
         try:
             self.start()
-            chunks = self._collect(fn, tasks, desc, call, starts, size)
+            chunks = self._collect(fn, tasks, desc, call, bounds)
         except BrokenProcessPool:
             self._discard_broken()
             raise RuntimeError(
@@ -233,16 +263,16 @@ class WorkerPool:
                 self._bars.pop(call, None)
         # A task's message may arrive after its chunk's result: the bar ends complete anyway.
         bar.update(len(tasks) - bar.n)
-        return [result for start in starts for result in chunks[start]]
+        return [result for start, _ in bounds for result in chunks[start]]
 
     def _collect(self, fn: Callable[[T], R], tasks: list[T], desc: str, call: int,
-                 starts: range, size: int) -> dict[int, list[R]]:
+                 bounds: list[tuple[int, int]]) -> dict[int, list[R]]:
         executor = self._executor
         if executor is None:  # another thread's map found the pool broken and dropped it
             raise BrokenProcessPool("the pool's workers were lost")
         pending: dict[Future[list[R]], int] = {
-            executor.submit(_run_chunk, fn, start, tasks[start:start + size], desc,
-                                  call): start for start in starts}
+            executor.submit(_run_chunk, fn, start, tasks[start:end], desc, call): start
+            for start, end in bounds}
         chunks: dict[int, list[R]] = {}
         with self._waiting():
             try:
@@ -273,9 +303,19 @@ class WorkerPool:
     def _drop_executor(self, wait: bool) -> None:
         with self._lock:
             executor, self._executor = self._executor, None
+            spawner, self._spawner = self._spawner, None
         if executor is not None:
             executor.shutdown(wait=wait, cancel_futures=True)
             self._stop_listener()
+        if spawner is not None:
+            spawner.shutdown(wait=wait)
+
+
+def start_workers_early() -> None:
+    """Launch the open pool's workers now (WorkerPool.launch_workers), if there is one: for a
+    stage that will send them tasks, before it prepares them."""
+    if _ACTIVE is not None:
+        _ACTIVE.launch_workers()
 
 
 @contextlib.contextmanager
@@ -403,6 +443,23 @@ def _chunk_size(n_tasks: int, slots: int) -> int:
     return max(1, math.ceil(n_tasks / (slots * _CHUNKS_PER_WORKER)))
 
 
+def _chunk_bounds(n_tasks: int, slots: int, chunk_size: int | None) -> list[tuple[int, int]]:
+    """(start, end) of each chunk, in task order (the order workers take them). A given
+    chunk_size cuts equal chunks. Else chunks of _chunk_size shrink towards the end to single
+    tasks, each at most 1/(_TAIL_SHARE x slots) of the tasks still left (guided
+    self-scheduling): the workers' last chunks are short, so they finish together instead of
+    one idling while another ends a long chunk."""
+    if chunk_size:
+        return [(start, min(start + chunk_size, n_tasks))
+                for start in range(0, n_tasks, chunk_size)]
+    largest, bounds, start = _chunk_size(n_tasks, slots), [], 0
+    while start < n_tasks:
+        size = min(largest, math.ceil((n_tasks - start) / (_TAIL_SHARE * slots)))
+        bounds.append((start, start + size))
+        start += size
+    return bounds
+
+
 def connect_ray(ray: Any, init: dict[str, Any]) -> bool:
     """Join the Ray instance this process already has, else ray.init(**init) (which joins the
     cluster at init["address"] or $RAY_ADDRESS, or starts a local instance); True if a new
@@ -424,10 +481,9 @@ def run_ray(fn: Callable[[T], R], tasks: list[T], workers: int, desc: str, bar: 
 
     connect_ray(ray, {"log_to_driver": False})
     cpus = max(1, int(ray.cluster_resources().get("CPU", 1)))
-    size = chunk_size or _chunk_size(len(tasks), cpus)
     remote_chunk = ray.remote(_run_chunk)
-    pending = {remote_chunk.remote(fn, start, tasks[start : start + size], desc): start
-               for start in range(0, len(tasks), size)}
+    pending = {remote_chunk.remote(fn, start, tasks[start:end], desc): start
+               for start, end in _chunk_bounds(len(tasks), cpus, chunk_size)}
     chunk_results: dict[int, list[R]] = {}
     try:
         while pending:

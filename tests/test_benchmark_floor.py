@@ -19,10 +19,20 @@ def test_physics_floor_times_the_training_motions_physics(load_benchmark) -> Non
 def test_pool_benchmark_compares_identical_results(load_benchmark) -> None:
     bench = load_benchmark("pool")
     tasks = load_benchmark("training").training_tasks(2)
-    _, _, serial = bench.timed_pool(tasks, 1)
-    wall, startup, pooled = bench.timed_pool(tasks, 2)
+    _, _, serial, episode_s = bench.timed_pool(tasks, 1)
+    wall, startup, pooled, _ = bench.timed_pool(tasks, 2)
     assert bench.identical(serial, pooled) and 0 < startup < wall
     assert not bench.identical(serial, pooled[::-1])
+    assert len(episode_s) == 2 and min(episode_s) > 0
+
+
+def test_schedule_replay_finds_the_idle_tail_of_equal_chunks(load_benchmark) -> None:
+    bench = load_benchmark("pool")
+    assert bench.makespan_s([1.0] * 32, [(0, 16), (16, 32)], 2) == 16
+    # 30 one-second episodes in 15 equal chunks of 2: one worker runs 8 chunks, the other 7
+    # and then idles 2 s; shrinking chunks end in single episodes, which even it out.
+    equal, shrinking = bench.schedule_shortfall([1.0] * 30, 2)
+    assert abs(equal - 1 / 15) < 1e-12 and shrinking == 0
 
 
 def _spec(name: str):

@@ -12,7 +12,7 @@ import pybullet
 import pybullet_data
 import pytest
 
-from locomo.parallel import TaskError, default_workers, parallel_map
+from locomo.parallel import TaskError, _chunk_bounds, _chunk_size, default_workers, parallel_map
 
 
 def _drop_cube(seed: int) -> tuple[float, ...]:
@@ -129,3 +129,15 @@ def _running(pid: int) -> bool:
         return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] != "Z"
     except FileNotFoundError:
         return False
+
+
+@pytest.mark.parametrize(("n_tasks", "workers"), [(477, 2), (120, 2), (9, 2), (64, 4), (1, 2)])
+def test_chunks_cover_the_tasks_in_order_and_shrink_to_single_tasks(n_tasks: int,
+                                                                    workers: int) -> None:
+    bounds = _chunk_bounds(n_tasks, workers, None)
+    assert bounds[0][0] == 0 and bounds[-1][1] == n_tasks
+    assert all(end == start for (_, end), (start, _) in zip(bounds, bounds[1:]))
+    sizes = [end - start for start, end in bounds]
+    assert sizes == sorted(sizes, reverse=True) and sizes[-1] == 1
+    assert max(sizes) == _chunk_size(n_tasks, workers)  # no chunk above the equal ones
+    assert _chunk_bounds(10, 2, 4) == [(0, 4), (4, 8), (8, 10)]  # a given size: equal chunks

@@ -83,3 +83,28 @@ def test_workers_print_no_pybullet_banner() -> None:
     done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
                           cwd=Path(__file__).resolve().parents[1], check=True)
     assert done.stdout.strip() == "[1, 2, 3, 4]", done.stdout
+
+
+def test_workers_first_used_by_a_thread_that_ends_outlive_it() -> None:
+    """The pipeline's environment threads (and a stage's) end before the pool does: workers
+    they started must live on (Linux sends a worker's die-with-parent signal when the thread
+    that spawned it ends)."""
+    import threading
+
+    with worker_pool(2) as pool:
+        first_user = threading.Thread(
+            target=lambda: parallel_map(_pid_after, [0.0] * 2, workers=2, chunk_size=1))
+        first_user.start()
+        first_user.join()
+        time.sleep(0.5)  # a signal from the thread's end would have arrived by now
+        assert all(process.is_alive() for process in pool._executor._processes.values())
+        assert len(set(parallel_map(_pid_after, [0.1] * 4, workers=2, chunk_size=1))) == 2
+
+
+def test_workers_launched_early_import_while_the_caller_works() -> None:
+    with worker_pool(2) as pool:
+        pool.launch_workers()
+        launched = set(pool._executor._processes)
+        assert len(launched) == 2  # spawned at once; the first map waits for their imports
+        assert set(parallel_map(_pid_after, [0.1] * 4, workers=2, chunk_size=1)) <= launched
+        assert pool.startup_s is not None and pool.start() == 0.0

@@ -14,13 +14,14 @@ import numpy as np
 
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.robots.kinematics import matrix_to_quaternion
+from locomo.sim.stability import FIELDS, StabilityValues
 
 
 class PlaybackWorld(Protocol):
     control_dt_s: float
 
     def set_joint_targets(self, q: np.ndarray) -> None: ...
-    def step(self) -> object: ...
+    def step(self) -> StabilityValues: ...
     def joint_positions(self) -> np.ndarray: ...
     def base_pose(self) -> np.ndarray: ...
 
@@ -57,23 +58,31 @@ def play(
     """
     times = tick_times(duration_s, world.control_dt_s)
     commands = keyframe_trajectory(keyframes, times)
+    # Per tick one tuple of values (no dict: this loop runs between every two physics steps);
+    # the columns are built once at the end.
     rows, measured = [], []
     for q_cmd in commands:
         world.set_joint_targets(q_cmd)
         values = world.step()
-        rows.append(values.as_dict() | _trunk_pose(world.base_pose(), values.feet_z_m))
+        rows.append(values.as_tuple() + _trunk_pose(world.base_pose(), values.feet_z_m))
         measured.append(world.joint_positions())
         if stop_early is not None and stop_early(values):
             break
     n = len(rows)
-    columns = {name: np.array([r[name] for r in rows]) for name in rows[0]}
+    columns = {name: np.array(column) for name, column in
+               zip((*FIELDS, *TRUNK_POSE_KEYS), zip(*rows, strict=True), strict=True)}
     return Recording(times[:n], commands[:n], np.array(measured), columns)
 
 
-def _trunk_pose(base: np.ndarray, feet_z_m: float) -> dict[str, float]:
+# The trunk pose values play records per tick, in _trunk_pose's order.
+TRUNK_POSE_KEYS = ("trunk_x_m", "trunk_y_m", "trunk_world_z_m", "trunk_qx", "trunk_qy",
+                   "trunk_qz", "trunk_qw", "trunk_z_m")
+
+
+def _trunk_pose(base: np.ndarray, feet_z_m: float) -> tuple[float, ...]:
     """Trunk frame in the world (position, quaternion xyzw) and its origin's height above the
-    soles along gravity, `trunk_z_m` (the trunk link origin is where the robot spec puts it)."""
+    soles along gravity, `trunk_z_m` (the trunk link origin is where the robot spec puts it):
+    the values of TRUNK_POSE_KEYS."""
     qx, qy, qz, qw = matrix_to_quaternion(base[:3, :3])
     x, y, z = base[:3, 3]
-    return {"trunk_x_m": x, "trunk_y_m": y, "trunk_world_z_m": z, "trunk_qx": qx, "trunk_qy": qy,
-            "trunk_qz": qz, "trunk_qw": qw, "trunk_z_m": z - feet_z_m}
+    return x, y, z, qx, qy, qz, qw, z - feet_z_m

@@ -15,7 +15,6 @@ from typing import Any, ClassVar
 
 import numpy as np
 import yaml
-from scipy.stats import qmc
 
 from locomo.ranges import Range, Rule
 from locomo.robots.robot import piece_path
@@ -101,6 +100,9 @@ def leg_pitch_indices(robot: RobotSpec) -> np.ndarray:
 
 def middle_postures_deg(library: StandupLibraryConfig) -> np.ndarray:
     """(n_motions, 3) hip, knee, ankle pitch (deg), a Halton sample of the middle-posture box."""
+    # Imported here: scipy.stats is half of a pool worker's start-up, and workers never sample.
+    from scipy.stats import qmc
+
     ranges = np.array([library.hip_pitch_deg, library.knee_deg, library.ankle_pitch_deg])
     unit = qmc.Halton(d=3, scramble=False).random(library.n_motions + 1)[1:]  # skip the corner
     return ranges[:, 0] + unit * (ranges[:, 1] - ranges[:, 0])
@@ -152,7 +154,8 @@ FALL_KEYS = ("body_pitch_rad", "floor_pelvis", "floor_other", "floor_l_hand", "f
 def _fall_mask(values: dict, test: StandupSuccessConfig) -> np.ndarray:
     """Per tick (or for one tick's scalars): the trunk tipped past the limit, or anything but
     the feet touches the floor."""
-    return (np.abs(values["body_pitch_rad"]) > math.radians(test.fall_pitch_deg)) \
+    # abs, not np.abs: the same for arrays, and no numpy scalars for one tick (fallen, per tick)
+    return (abs(values["body_pitch_rad"]) > math.radians(test.fall_pitch_deg)) \
         | values["floor_pelvis"] | values["floor_other"] | values["floor_l_hand"] \
         | values["floor_r_hand"]
 

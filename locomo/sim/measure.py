@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import chain
 
 import numpy as np
 import pybullet as p
@@ -46,6 +47,7 @@ class Meter:
         self._link_ids = [link_ids[n] for n in names]
         self._masses = np.array([spec.link(spec.trunk_link).mass_kg]
                                 + [spec.link(n).mass_kg for n in names])
+        self._n_positions = 3 * len(self._masses)  # the base's and every link's COM (x, y, z)
         self._total_mass = float(self._masses.sum())
         feet = [spec.foot("l_foot"), spec.foot("r_foot")]
         self._foot_rows = [names.index(f.link) for f in feet]
@@ -60,6 +62,8 @@ class Meter:
         self.foot_points: list[tuple[float, float, float]] = []
         self.feet_origin = (0.0, 0.0, 0.0)
         self.feet_yaw = 0.0
+        # The base position and rotation matrix read by the last measure (World.base_pose).
+        self.base: tuple[tuple[float, float, float], np.ndarray] | None = None
 
     def measure(self, t_s: float) -> StabilityValues:
         """Stability values of the current physics state (advances the finite differences)."""
@@ -69,9 +73,13 @@ class Meter:
         base_pos, base_orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         lin_vel, ang_vel = p.getBaseVelocity(body, physicsClientId=cid)
         total = self._total_mass
-        mx, my, mz = (self._masses @ np.array([base_pos, *(s[0] for s in states)])).tolist()
+        # fromiter: the (links, 3) array of COM positions at a third of np.array's cost
+        positions = np.fromiter(chain(base_pos, *[s[0] for s in states]), float,
+                                self._n_positions).reshape(-1, 3)
+        mx, my, mz = (self._masses @ positions).tolist()
         com = (mx / total, my / total, mz / total)
         rot = quaternion_to_matrix(base_orn)
+        self.base = base_pos, rot
         (ox, oy, oz), yaw = self._feet_frame(states, rot)
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy, com_z = com[0] - ox, com[1] - oy, com[2] - oz
@@ -79,11 +87,12 @@ class Meter:
         ax, ay = self._com_acceleration(com)
         zmp_x = com_x - com_z / self._g * (c * ax + s * ay)
         zmp_y = com_y - com_z / self._g * (-s * ax + c * ay)
-        pitch = math.atan2(-rot[2, 0], math.hypot(rot[2, 1], rot[2, 2]))
-        roll = math.atan2(rot[2, 1], rot[2, 2])
+        r20, r21, r22 = rot[2].tolist()
+        pitch = math.atan2(-r20, math.hypot(r21, r22))
+        roll = math.atan2(r21, r22)
         acc_imu, gyro = self._imu(rot, lin_vel, ang_vel)
-        return StabilityValues(t_s, *com, com_x, com_y, com_z, zmp_x, zmp_y, float(pitch),
-                               float(roll), *acc_imu, *gyro, ox, oy, oz, yaw, *self._contacts())
+        return StabilityValues(t_s, *com, com_x, com_y, com_z, zmp_x, zmp_y, pitch, roll,
+                               *acc_imu, *gyro, ox, oy, oz, yaw, *self._contacts())
 
     def support_polygon(self) -> list[tuple[float, float]]:
         """Convex hull (feet frame, x/y) of the last tick's foot-floor contact points."""
@@ -126,7 +135,7 @@ class Meter:
     def _imu(self, rot: np.ndarray, lin_vel: tuple[float, float, float],
              ang_vel: tuple[float, float, float]) -> tuple[list[float], list[float]]:
         """Specific force and angular velocity in the trunk frame at the IMU point."""
-        (rx, ry, rz), (wx, wy, wz) = rot @ self._imu_offset, ang_vel
+        (rx, ry, rz), (wx, wy, wz) = (rot @ self._imu_offset).tolist(), ang_vel
         velocity = np.array([lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
                              lin_vel[2] + wx * ry - wy * rx])
         previous = self.history.imu_velocity
@@ -147,23 +156,25 @@ class Meter:
         floor_force: list[float] = []
         chair_force: list[float] = []
         pelvis_chair_force: list[float] = []
-        self.foot_points = []
+        foot_points: list[tuple[float, float, float]] = []
+        part_of, floor_id, chair_id = self._part.get, self.floor_id, self.chair_id
         for contact in p.getContactPoints(bodyA=self._body, physicsClientId=self._client):
             normal = contact[9]
             if normal <= 0.0:
                 continue
-            part = self._part.get(contact[3], OTHER)
+            part = part_of(contact[3], OTHER)
             force[part].append(normal)
-            if contact[2] == self.floor_id:
+            if contact[2] == floor_id:
                 on_floor[part] = True
                 floor_force.append(normal)
                 if part in FOOT:
-                    self.foot_points.append(contact[6])
-            elif contact[2] == self.chair_id:
+                    foot_points.append(contact[6])
+            elif contact[2] == chair_id:
                 chair_force.append(normal)
                 if part == PELVIS:
                     pelvis_chair_force.append(normal)
-        self.foot_points.sort()
+        foot_points.sort()
+        self.foot_points = foot_points
         totals = [math.fsum(f) for f in force]
         pelvis_chair = math.fsum(pelvis_chair_force)
         return (*(f > 0.0 for f in totals), *totals, *on_floor, pelvis_chair > 0.0,

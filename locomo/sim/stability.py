@@ -16,6 +16,7 @@ force (reads +g upward at rest) and angular velocity.
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass, fields
 
 import polars as pl
@@ -74,10 +75,15 @@ class StabilityValues:
     force_chair_n: float  # all robot-chair normal force
 
     def as_dict(self) -> dict[str, float | bool]:
-        return {name: getattr(self, name) for name in FIELDS}
+        return dict(zip(FIELDS, _ALL_FIELDS(self), strict=True))
+
+    def as_tuple(self) -> tuple[float | bool, ...]:
+        """Every value in FIELDS order (one C-level attribute fetch: it runs every tick)."""
+        return _ALL_FIELDS(self)
 
 
 FIELDS: tuple[str, ...] = tuple(f.name for f in fields(StabilityValues))
+_ALL_FIELDS = operator.attrgetter(*FIELDS)
 
 
 # A physics state beyond these is a numerical blow-up, not motion: a humanoid's COM falling
@@ -91,10 +97,11 @@ def instability(values: StabilityValues, previous: StabilityValues | None,
                 dt_s: float) -> str | None:
     """Why this tick's state cannot be physical (a non-finite value, an exploding COM or trunk
     speed), or None if it can. `previous` is the tick before (None at the first)."""
-    for name in FIELDS:
-        value = getattr(values, name)
-        if not math.isfinite(value):
-            return f"{name} is {value!r} at t={values.t_s:.3f} s"
+    if not all(map(math.isfinite, values.as_tuple())):  # cheap every tick; names the value:
+        for name in FIELDS:
+            value = getattr(values, name)
+            if not math.isfinite(value):
+                return f"{name} is {value!r} at t={values.t_s:.3f} s"
     spin = max(abs(values.gyro_x_rad_s), abs(values.gyro_y_rad_s), abs(values.gyro_z_rad_s))
     if spin > MAX_ANGULAR_SPEED_RAD_S:
         return (f"trunk angular speed {spin:.3g} rad/s > {MAX_ANGULAR_SPEED_RAD_S:g} at "

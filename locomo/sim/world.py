@@ -100,6 +100,9 @@ class World:
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
         self.instability: str | None = None
+        # The base (position, rotation) the last step measured; None once anything but a step
+        # has moved the body (_clear_contacts: every restore and placement).
+        self._measured_base: tuple[tuple[float, float, float], np.ndarray] | None = None
         # Every placement starts from this untouched state (velocities, motors, contacts), so
         # nothing from earlier runs leaks into a new posture's settling.
         self._pristine = p.saveState(physicsClientId=self.client_id)
@@ -139,6 +142,7 @@ class World:
             p.stepSimulation(physicsClientId=self.client_id)
         self.t_s += self.control_dt_s
         previous, self.last = self.last, self.meter.measure(self.t_s)
+        self._measured_base = self.meter.base
         if self.instability is None:
             self.instability = instability(self.last, previous, self.control_dt_s)
         return self.last
@@ -186,8 +190,11 @@ class World:
 
     def base_pose(self) -> np.ndarray:
         """Trunk link frame in the world (4x4)."""
-        pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client_id)
-        rot = quaternion_to_matrix(orn)
+        if self._measured_base is None:
+            pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client_id)
+            rot = quaternion_to_matrix(orn)
+        else:  # the state is the last step's: its meter read the base already (every tick)
+            pos, rot = self._measured_base
         return pose(np.asarray(pos) - rot @ self._base_com, rot)
 
     def link_index(self, name: str) -> int:
@@ -285,6 +292,7 @@ class World:
         """Drop every cached contact (and its warm-start impulses) left by earlier runs: lift
         the robot clear of everything and run collision detection. pybullet's restoreState
         does not reset these caches fully, so every restore and placement starts here."""
+        self._measured_base = None
         p.resetBasePositionAndOrientation(self.body, [0.0, 0.0, FAR_AWAY_M], [0, 0, 0, 1],
                                           physicsClientId=self.client_id)
         p.performCollisionDetection(physicsClientId=self.client_id)

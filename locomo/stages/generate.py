@@ -29,7 +29,7 @@ from locomo.foxglove import episode_metadata
 from locomo.lake import DatasetWriter
 from locomo.lake.features import EPISODE_INDEX, Column, TableSchema
 from locomo.motions.standup import StandupLibraryConfig
-from locomo.parallel import parallel_map
+from locomo.parallel import parallel_map, start_workers_early
 from locomo.reads import config_part
 from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
@@ -88,6 +88,7 @@ TARGET = TableSchema("target", "GP_F: the settled posture every motion ends in (
 
 
 def build(ctx: StageContext, out: DatasetWriter) -> None:
+    start_workers_early()  # their start-up overlaps building the tasks (a world, settled here)
     robot, env, library = plain(ctx.cfg)
     middles, tasks = library_tasks(robot, env, library, ctx.cfg.seed)
     if ctx.cfg.lake.mcap:  # optional for bulk training episodes: one MCAP file per motion,
