@@ -15,7 +15,7 @@ from pathlib import Path
 
 from benchmarks import table
 
-SCRIPTS = ("sim_overhead", "pool", "lake", "c45", "paper1", "sweep")
+SCRIPTS = ("sim_overhead", "pool", "generate", "lake", "c45", "paper1", "sweep")
 RESULTS = Path(__file__).with_name("results.json")
 
 

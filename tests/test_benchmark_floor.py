@@ -44,3 +44,8 @@ def _spec(name: str):
 def test_early_stop_saving_is_a_share(load_benchmark) -> None:
     time_saved, ticks_saved = load_benchmark("paper1").early_stop_saving(1)  # motion 0 falls
     assert 0 < ticks_saved < 1 and time_saved < 1
+
+
+def test_in_process_generation_share_is_a_share(load_benchmark) -> None:
+    share = load_benchmark("generate").in_process_share(1)
+    assert 0 < share < 1  # stepSimulation's part of one training motion's CPU time
