@@ -19,7 +19,6 @@ average beside it. Quick: 48 motions; full: the library's 477. Target on 2 idle 
 
 from __future__ import annotations
 
-import subprocess
 import sys
 import tempfile
 import time
@@ -29,7 +28,6 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
 from benchmarks import table  # noqa: E402
 
-REPO = Path(__file__).resolve().parents[1]
 FLOOR_SHARE = 0.8
 IN_PROCESS_MOTIONS = 12  # as paper1.FLOOR_EPISODES
 

@@ -136,7 +136,7 @@ def test_chunks_cover_the_tasks_in_order_and_shrink_to_single_tasks(n_tasks: int
                                                                     workers: int) -> None:
     bounds = _chunk_bounds(n_tasks, workers, None)
     assert bounds[0][0] == 0 and bounds[-1][1] == n_tasks
-    assert all(end == start for (_, end), (start, _) in zip(bounds, bounds[1:]))
+    assert all(end == start for (_, end), (start, _) in zip(bounds, bounds[1:], strict=False))
     sizes = [end - start for start, end in bounds]
     assert sizes == sorted(sizes, reverse=True) and sizes[-1] == 1
     assert max(sizes) == _chunk_size(n_tasks, workers)  # no chunk above the equal ones
