@@ -18,6 +18,7 @@ from locomo.episodes import (
 )
 from locomo.motions.standup import (
     StandupLibraryConfig,
+    leg_pitch_indices,
     middle_postures_deg,
     training_keyframes,
     with_held,
@@ -34,15 +35,39 @@ def final_posture(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfi
 
 
 def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
-                      seed: int) -> tuple[np.ndarray, list[list[tuple[float, np.ndarray]]]]:
+                      seed: int, relative_to: EnvConfig | None = None,
+                      ) -> tuple[np.ndarray, list[list[tuple[float, np.ndarray]]]]:
     """The middle postures (deg) and each training motion's keyframes in this environment:
-    from its seated posture through the middle posture to its standing posture."""
+    from its seated posture through the middle posture to its standing posture.
+
+    With `relative_to` (the environment the library was trained in) each middle posture is
+    taken as a change of the legs from the seated posture (see seated_relative_middles), not
+    as absolute angles; the middle postures returned are then this environment's."""
     names = robot.joint_names
     seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
     standing_q = final_posture(robot, env, library)
     middles = middle_postures_deg(library)
+    if relative_to is not None:
+        trained_q = seated_posture(robot, relative_to, seed)
+        middles = seated_relative_middles(robot, middles, seated_q, trained_q)
     return middles, [training_keyframes(seated_q, with_legs(seated_q, robot, legs), standing_q,
                                         library) for legs in middles]
+
+
+def seated_relative_middles(robot: RobotSpec, middles_deg: np.ndarray, seated_q: np.ndarray,
+                            trained_seated_q: np.ndarray) -> np.ndarray:
+    """(n, 3) middle postures (deg) retargeted as the change of the legs from the seated posture:
+    this seat's seated hip, knee and ankle pitch plus each middle posture's offset from the
+    training seat's, within the joint limits. A motion that leans with the knees as they sat in
+    training keeps them as they sit here: on a lower seat the knees sit more flexed, and an
+    absolute middle posture would extend them while the seat still carries the pelvis, pushing
+    the feet forward (docs/paper1.md, "Library moves relative to the seated posture")."""
+    legs = leg_pitch_indices(robot)[:, 0]
+    offset_deg = np.degrees(seated_q[legs] - trained_seated_q[legs])
+    limits = [robot.joint(robot.joint_names[j]) for j in legs]
+    lower = np.array([j.lower_deg for j in limits])
+    upper = np.array([j.upper_deg for j in limits])
+    return np.clip(middles_deg + offset_deg, lower, upper)
 
 
 def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,

@@ -8,6 +8,7 @@ from typing import ClassVar
 from locomo.ranges import OneOf, Range, Rule
 
 CHECKS = ("simulate", "kinematic")  # search.check: how nodes are checked
+RETARGETS = ("seated_relative", "absolute")  # search.retarget: library moves on another seat
 
 
 @dataclass
@@ -21,6 +22,10 @@ class DfsConfig:
     # Also offer the training library's postures at each level time as children (the motion
     # space the guideposts were learned on), besides the joint-angle steps.
     library_moves: bool = True
+    # How a library motion is retargeted to the searched seat (locomo.stages.search.played_in):
+    # seated_relative = its middle posture as a change of the legs from the seated posture
+    # (the training seat's seated angles -> this seat's); absolute = the trained joint angles.
+    retarget: str = "seated_relative"
     # At most this many distinct children that meet the subgoal are kept per node.
     max_children: int = 6
     # Local descent steps that move a missing candidate's COM towards the guidepost box (for
@@ -76,6 +81,7 @@ class DfsConfig:
         "tries_per_node": Range(1, None),
         "node_budget": Range(1, None),
         "check": OneOf(CHECKS),
+        "retarget": OneOf(RETARGETS),
         "skip_after": Range(1, None),
         "out_of_reach_m": Range(0, None, unit="m"),
         "envelope_margin_m": Range(0, None, unit="m"),

@@ -155,20 +155,26 @@ def training_outcomes(ticks: pl.DataFrame, motions: pl.DataFrame,
 
 
 def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
-              env: EnvConfig, library: StandupLibraryConfig, seed: int) -> LibraryMoves:
+              env: EnvConfig, library: StandupLibraryConfig, seed: int,
+              retarget: str = "seated_relative") -> LibraryMoves:
     """The training motions as the search's moves in `env`, retargeted: each motion's middle
     posture, reached from this environment's seated posture and left for its standing posture
-    (a lower seat starts more flexed, a slope ends with the ankles turned). The COM each is
+    (a lower seat starts more flexed, a slope ends with the ankles turned). With `retarget`
+    seated_relative the middle posture is the motion's change of the legs from the training
+    seat's seated posture applied to this seat's (standup_library.seated_relative_middles);
+    absolute keeps the trained angles. The COM each is
     expected to reach is the training COM moved by the planted-feet kinematic difference
     between the posture here and in training at that time: exact where both motions sit, a
     guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
     times_s = np.array(trained.times_ms) / 1000
 
-    def postures(where: EnvConfig) -> np.ndarray:  # (n_motions, n_times, n_joints)
-        motions = library_keyframes(robot, where, library, seed)[1]
+    def postures(where: EnvConfig, relative_to: EnvConfig | None = None) -> np.ndarray:
+        motions = library_keyframes(robot, where, library, seed, relative_to)[1]
+        # (n_motions, n_times, n_joints)
         return np.stack([keyframe_trajectory(motions[i], times_s) for i in trained.episodes])
 
-    here, as_trained = postures(env), postures(train_env)
+    relative = train_env if retarget == "seated_relative" else None
+    here, as_trained = postures(env, relative), postures(train_env)
     shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
     left = leg_pitch_indices(robot)[:, 0].tolist()
     return LibraryMoves(trained.times_ms, here[..., left], trained.com + shift,
@@ -291,7 +297,8 @@ def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: Standup
     if not trained.episodes:  # level times off the control ticks: no motion has them all
         return None
     train_env = OmegaConf.to_object(ctx.cfg.train_env)
-    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed)
+    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed,
+                     ctx.cfg.search.retarget)
 
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
@@ -314,6 +321,7 @@ def check_ablation(cfg: DictConfig) -> None:
 
 # 7: declared tables; reads generate's episode_index.
 # 8: reads robot.joint_roles (issue 18).
-STAGE = Stage(name="search", schema_version=8, inputs=("generate", "learn"),
+# 9: library moves retargeted relative to the seated posture (search.retarget).
+STAGE = Stage(name="search", schema_version=9, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True, checks=(check_ablation,),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))

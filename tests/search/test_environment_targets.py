@@ -11,9 +11,9 @@ import pytest
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
-from locomo.episodes import standing_posture, world_for
+from locomo.episodes import seated_posture, standing_posture, world_for
 from locomo.motions.playback import play
-from locomo.motions.standup import middle_postures_deg, slipped
+from locomo.motions.standup import leg_pitch_indices, middle_postures_deg, slipped
 from locomo.stages.search import TrainingOutcomes, played_in
 
 
@@ -53,13 +53,36 @@ def test_library_motions_are_retargeted_to_the_searched_seat(parts):
     same = played_in(moves, robot, train_env, train_env, library, 0)
     np.testing.assert_allclose(same.com, 0.0, atol=1e-12)  # nothing to retarget
     lower = played_in(moves, robot, train_env, env_like(train_env, chair_height_mm=100.0),
-                      library, 0)
+                      library, 0, retarget="absolute")
     np.testing.assert_allclose(lower.legs[:, 1], np.radians(middle_postures_deg(library)),
                                atol=1e-9)  # through the same middle postures ...
     np.testing.assert_allclose(lower.com[:, 1], 0.0, atol=2e-3)  # ... so the same COM there
     assert np.all(lower.com[:, 0, 1] < -0.005)  # seated lower: expected lower at 400 ms
     assert not np.allclose(lower.legs[:, 0], same.legs[:, 0])
     assert lower.success.tolist() == [True, False, True] and lower.episodes == (0, 1, 2)
+
+
+def test_library_middle_postures_move_with_the_seated_posture(parts):
+    """seated_relative (the default): a middle posture is the motion's change of the legs
+    from the seated posture, so on a lower seat, where the knees sit more flexed, it keeps them
+    as flexed relative to sitting instead of extending them while the seat carries the pelvis."""
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
+    lower_env = env_like(train_env, chair_height_mm=100.0)
+    same = played_in(moves, robot, train_env, train_env, library, 0)
+    np.testing.assert_allclose(same.legs[:, 1], np.radians(middle_postures_deg(library)),
+                               atol=1e-9)  # on the training seat nothing changes
+    lower = played_in(moves, robot, train_env, lower_env, library, 0)
+    legs = leg_pitch_indices(robot)[:, 0]
+    offset = seated_posture(robot, lower_env, 0)[legs] - seated_posture(robot, train_env, 0)[legs]
+    assert offset[1] > math.radians(5)  # the knees sit more flexed on the lower seat
+    limits = [robot.joint(robot.joint_names[j]) for j in legs]
+    expected = np.clip(np.radians(middle_postures_deg(library)) + offset,
+                       np.radians([j.lower_deg for j in limits]),
+                       np.radians([j.upper_deg for j in limits]))
+    np.testing.assert_allclose(lower.legs[:, 1], expected, atol=1e-9)
 
 
 def test_feet_that_moved_beyond_the_limit_have_slipped(parts):
