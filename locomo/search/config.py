@@ -8,7 +8,8 @@ from typing import ClassVar
 from locomo.ranges import OneOf, Range, Rule
 
 CHECKS = ("simulate", "kinematic")  # search.check: how nodes are checked
-RETARGETS = ("seated_relative", "absolute")  # search.retarget: library moves on another seat
+# search.retarget: how library moves are read on another seat (DfsConfig.retarget)
+RETARGETS = ("lower_seat_relative", "seated_relative", "absolute")
 
 
 @dataclass
@@ -24,8 +25,9 @@ class DfsConfig:
     library_moves: bool = True
     # How a library motion is retargeted to the searched seat (locomo.stages.search.played_in):
     # seated_relative = its middle posture as a change of the legs from the seated posture
-    # (the training seat's seated angles -> this seat's); absolute = the trained joint angles.
-    retarget: str = "seated_relative"
+    # (the training seat's seated angles -> this seat's); absolute = the trained joint angles;
+    # lower_seat_relative = seated_relative on seats lower than the training one, else absolute.
+    retarget: str = "lower_seat_relative"
     # At most this many distinct children that meet the subgoal are kept per node.
     max_children: int = 6
     # Local descent steps that move a missing candidate's COM towards the guidepost box (for

@@ -156,13 +156,14 @@ def training_outcomes(ticks: pl.DataFrame, motions: pl.DataFrame,
 
 def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
               env: EnvConfig, library: StandupLibraryConfig, seed: int,
-              retarget: str = "seated_relative") -> LibraryMoves:
+              retarget: str = "lower_seat_relative") -> LibraryMoves:
     """The training motions as the search's moves in `env`, retargeted: each motion's middle
     posture, reached from this environment's seated posture and left for its standing posture
-    (a lower seat starts more flexed, a slope ends with the ankles turned). With `retarget`
-    seated_relative the middle posture is the motion's change of the legs from the training
-    seat's seated posture applied to this seat's (standup_library.seated_relative_middles);
-    absolute keeps the trained angles. The COM each is
+    (a lower seat starts more flexed, a slope ends with the ankles turned). Where `retarget`
+    reads it relative to the seated posture (seated_relative, below), the middle posture is the
+    motion's change of the legs from the training seat's seated posture applied to this seat's
+    (standup_library.seated_relative_middles); otherwise it keeps the trained angles. The COM
+    each is
     expected to reach is the training COM moved by the planted-feet kinematic difference
     between the posture here and in training at that time: exact where both motions sit, a
     guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
@@ -173,12 +174,23 @@ def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
         # (n_motions, n_times, n_joints)
         return np.stack([keyframe_trajectory(motions[i], times_s) for i in trained.episodes])
 
-    relative = train_env if retarget == "seated_relative" else None
+    relative = train_env if seated_relative(retarget, env, train_env) else None
     here, as_trained = postures(env, relative), postures(train_env)
     shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
     left = leg_pitch_indices(robot)[:, 0].tolist()
     return LibraryMoves(trained.times_ms, here[..., left], trained.com + shift,
                         trained.episodes, trained.success)
+
+
+def seated_relative(retarget: str, env: EnvConfig, train_env: EnvConfig) -> bool:
+    """Whether the library's middle postures are read relative to the seated posture here
+    (search.retarget). lower_seat_relative does so on a seat lower than the training one: there
+    the legs sit more flexed, and the trained angles would extend the knees and raise the trunk
+    while the seat still carries the pelvis, pushing the feet forward; on a higher seat the
+    trained angles flex the legs beyond sitting, drawing the feet back, as people do."""
+    if retarget == "lower_seat_relative":
+        return env.chair_height_mm < train_env.chair_height_mm
+    return retarget == "seated_relative"
 
 
 def _planted_com(robot: RobotSpec, env: EnvConfig, q: np.ndarray) -> np.ndarray:
@@ -321,7 +333,7 @@ def check_ablation(cfg: DictConfig) -> None:
 
 # 7: declared tables; reads generate's episode_index.
 # 8: reads robot.joint_roles (issue 18).
-# 9: library moves retargeted relative to the seated posture (search.retarget).
+# 9: library moves retargeted relative to the seated posture on lower seats (search.retarget).
 STAGE = Stage(name="search", schema_version=9, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True, checks=(check_ablation,),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))

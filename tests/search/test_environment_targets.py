@@ -93,3 +93,18 @@ def test_feet_that_moved_beyond_the_limit_have_slipped(parts):
     assert not slipped(feet, test, (0.10, 0.0))  # 0.85 of the limit
     assert slipped(feet, test, (0.10 - 0.5 * limit_m, 0.0))  # measured from the start
 
+
+
+def test_only_a_lower_seat_reads_the_library_relative_to_sitting(parts):
+    """lower_seat_relative (the default): on a higher seat the legs sit less flexed and the
+    trained angles already flex them beyond sitting, so the middle postures stay absolute."""
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
+    higher = env_like(train_env, chair_height_mm=140.0)
+    trained = np.radians(middle_postures_deg(library))
+    default = played_in(moves, robot, train_env, higher, library, 0)
+    np.testing.assert_allclose(default.legs[:, 1], trained, atol=1e-9)
+    relative = played_in(moves, robot, train_env, higher, library, 0, retarget="seated_relative")
+    assert np.abs(relative.legs[:, 1, 1] - trained[:, 1]).min() > math.radians(3)

@@ -1,0 +1,97 @@
+"""The training library played whole in one of paper 1's environments, outside the search: how
+many of its motions stand up there nominally within the search's margins, and how many of those
+also pass every world of the acceptance set (what the search's robust acceptance asks). Quoted
+in docs/paper1.md ("Library moves relative to the seated posture").
+
+    python docs/scripts/library_here.py ENVIRONMENT RETARGET [--levels] [--stride N] [--successes]
+
+RETARGET is a `search.retarget` rule (absolute, seated_relative: see
+locomo.standup_library.seated_relative_middles). `--levels` samples each motion at the search's
+level times (every search.step_ms) and plays those keyframes, as the search would follow the
+motion; without it the motion keeps its own keyframes (the middle posture at middle_at_ms).
+`--stride N` plays every Nth motion, `--successes` only the training library's successes (the
+generate dataset's labels, built in the lake if missing).
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+from dataclasses import replace
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from locomo.config import compose_config
+from locomo.episodes import StandupTask, freeze, perturbed_task, replay_standup, standing_trunk_z
+from locomo.lake import Lake
+from locomo.motions.interpolation import keyframe_trajectory
+from locomo.pipeline import config_for_environment, environments, run_pipeline
+from locomo.search.config import RETARGETS
+from locomo.stages.search import acceptance_set
+from locomo.standup_library import library_keyframes
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("environment")
+    parser.add_argument("retarget", choices=RETARGETS)
+    parser.add_argument("--levels", action="store_true")
+    parser.add_argument("--stride", type=int, default=1)
+    parser.add_argument("--successes", action="store_true")
+    args = parser.parse_args()
+    cfg = compose_config(["+experiment=paper1"])
+    scoped = config_for_environment(cfg, environments(cfg)[args.environment])
+    robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
+    library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
+    train_env = OmegaConf.to_object(scoped.train_env)
+    relative = train_env if args.retarget == "seated_relative" else None
+    motions = library_keyframes(robot, env, library, scoped.seed, relative)[1]
+    episodes = list(range(len(motions)))
+    if args.successes:
+        episodes = [i for i in episodes if _labels(scoped)[i]]
+    episodes = episodes[::args.stride]
+    trunk_z_m = standing_trunk_z(robot, env, scoped.seed)
+    duration_s = (library.duration_ms + library.settle_ms) / 1000
+    times_s = np.arange(0, library.duration_ms + 1, dfs.step_ms) / 1000
+    worlds, outcomes, robust = None, collections.Counter(), []
+    for i in episodes:
+        keyframes = motions[i]
+        if args.levels:
+            keyframes = list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s)))
+        task = StandupTask(robot, env, scoped.seed, freeze(keyframes), duration_s,
+                           library.success, trunk_z_m)
+        outcome = replay_standup(task, stop_at_fall=True)
+        m = outcome.margins
+        if not outcome.success:
+            outcomes[outcome.reason] += 1
+            continue
+        if m["max_foot_slip_mm"] > dfs.accept_max_foot_slip_mm \
+                or m["both_feet_off_ticks"] > dfs.accept_both_feet_off_ticks:
+            outcomes["success, beyond the search's margins"] += 1
+            continue
+        if worlds is None:
+            worlds = [perturbed_task(task, p) for p in acceptance_set(scoped)]
+        failed = [k for k, w in enumerate(worlds) if not replay_standup(
+            replace(w, keyframes=task.keyframes, duration_s=duration_s), True).success]
+        outcomes["robust on the acceptance set" if not failed
+                 else "success, fails an acceptance world"] += 1
+        if not failed:
+            robust.append(i)
+    print(f"{args.environment}, retarget {args.retarget}, "
+          f"{'sampled at the search levels' if args.levels else 'own keyframes'}: "
+          f"{len(episodes)} motions: {dict(outcomes)}")
+    print(f"robust: {robust}")
+
+
+def _labels(scoped) -> list[bool]:
+    training = scoped.copy()
+    OmegaConf.set_readonly(training, False)
+    training.pipeline = ["generate"]
+    built = run_pipeline(training, Lake(scoped.lake.root))
+    motions = built.single("generate").dataset.table("motions").sort("episode_index")
+    return motions["success"].to_list()
+
+
+if __name__ == "__main__":
+    main()
