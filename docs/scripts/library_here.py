@@ -4,13 +4,15 @@ also pass every world of the acceptance set (what the search's robust acceptance
 in docs/paper1.md ("Library moves relative to the seated posture").
 
     python docs/scripts/library_here.py ENVIRONMENT RETARGET [--levels] [--stride N] [--successes]
+                                        [--episodes I,J,...]
 
 RETARGET is a `search.retarget` rule (absolute, seated_relative: see
 locomo.standup_library.seated_relative_middles). `--levels` samples each motion at the search's
 level times (every search.step_ms) and plays those keyframes, as the search would follow the
 motion; without it the motion keeps its own keyframes (the middle posture at middle_at_ms).
 `--stride N` plays every Nth motion, `--successes` only the training library's successes (the
-generate dataset's labels, built in the lake if missing).
+generate dataset's labels, built in the lake if missing), `--episodes` only the motions listed
+(e.g. the robust ones a run without `--levels` printed).
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ def main() -> None:
     parser.add_argument("--levels", action="store_true")
     parser.add_argument("--stride", type=int, default=1)
     parser.add_argument("--successes", action="store_true")
+    parser.add_argument("--episodes", type=lambda text: [int(i) for i in text.split(",")])
     args = parser.parse_args()
     cfg = compose_config(["+experiment=paper1"])
     scoped = config_for_environment(cfg, environments(cfg)[args.environment])
@@ -50,6 +53,8 @@ def main() -> None:
     episodes = list(range(len(motions)))
     if args.successes:
         episodes = [i for i in episodes if _labels(scoped)[i]]
+    if args.episodes is not None:
+        episodes = [i for i in episodes if i in set(args.episodes)]
     episodes = episodes[::args.stride]
     trunk_z_m = standing_trunk_z(robot, env, scoped.seed)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
