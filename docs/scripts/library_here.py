@@ -63,7 +63,8 @@ def main() -> None:
     for i in episodes:
         keyframes = motions[i]
         if args.levels:
-            keyframes = list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s)))
+            keyframes = list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s),
+                                 strict=True))
         task = StandupTask(robot, env, scoped.seed, freeze(keyframes), duration_s,
                            library.success, trunk_z_m)
         outcome = replay_standup(task, stop_at_fall=True)
