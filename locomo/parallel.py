@@ -126,8 +126,8 @@ def resources() -> Resources:
 class WorkerPool:
     """Persistent worker processes for one run (see the module docstring). The processes start
     on the first task sent to them (a run that reuses every dataset starts none), on start(),
-    or early on launch_workers(); close() ends them and closes the resources. `executor` names where the run's
-    tasks go (locomo.plugins.EXECUTORS): parallel_map inside the pool uses it."""
+    or early on launch_workers(); close() ends them and closes the resources. `executor` names
+    where the run's tasks go (locomo.plugins.EXECUTORS): parallel_map inside the pool uses it."""
 
     def __init__(self, workers: int, executor: str = LOCAL) -> None:
         _check_workers(workers)

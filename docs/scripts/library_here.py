@@ -6,7 +6,7 @@ in docs/paper1.md ("Library moves relative to the seated posture").
     python docs/scripts/library_here.py ENVIRONMENT RETARGET [--levels] [--stride N] [--successes]
                                         [--episodes I,J,...]
 
-RETARGET is a `search.retarget` rule (absolute, seated_relative: see
+RETARGET is a `search.retarget` rule (lower_seat_relative, seated_relative, absolute: see
 locomo.standup_library.seated_relative_middles). `--levels` samples each motion at the search's
 level times (every search.step_ms) and plays those keyframes, as the search would follow the
 motion; without it the motion keeps its own keyframes (the middle posture at middle_at_ms).
@@ -22,7 +22,7 @@ import collections
 from dataclasses import replace
 
 import numpy as np
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import compose_config
 from locomo.episodes import StandupTask, freeze, perturbed_task, replay_standup, standing_trunk_z
@@ -30,7 +30,7 @@ from locomo.lake import Lake
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.pipeline import config_for_environment, environments, run_pipeline
 from locomo.search.config import RETARGETS
-from locomo.stages.search import acceptance_set
+from locomo.stages.search import acceptance_set, seated_relative
 from locomo.standup_library import library_keyframes
 
 
@@ -48,7 +48,7 @@ def main() -> None:
     robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
     library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
     train_env = OmegaConf.to_object(scoped.train_env)
-    relative = train_env if args.retarget == "seated_relative" else None
+    relative = train_env if seated_relative(args.retarget, env, train_env) else None
     motions = library_keyframes(robot, env, library, scoped.seed, relative)[1]
     episodes = list(range(len(motions)))
     if args.successes:
@@ -90,7 +90,7 @@ def main() -> None:
     print(f"robust: {robust}")
 
 
-def _labels(scoped) -> list[bool]:
+def _labels(scoped: DictConfig) -> list[bool]:
     training = scoped.copy()
     OmegaConf.set_readonly(training, False)
     training.pipeline = ["generate"]

@@ -156,7 +156,7 @@ def training_outcomes(ticks: pl.DataFrame, motions: pl.DataFrame,
 
 def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
               env: EnvConfig, library: StandupLibraryConfig, seed: int,
-              retarget: str = "lower_seat_relative") -> LibraryMoves:
+              retarget: str = DfsConfig.retarget) -> LibraryMoves:
     """The training motions as the search's moves in `env`, retargeted: each motion's middle
     posture, reached from this environment's seated posture and left for its standing posture
     (a lower seat starts more flexed, a slope ends with the ankles turned). Where `retarget`

@@ -63,7 +63,8 @@ def test_library_motions_are_retargeted_to_the_searched_seat(parts):
 
 
 def test_library_middle_postures_move_with_the_seated_posture(parts):
-    """seated_relative (the default): a middle posture is the motion's change of the legs
+    """seated_relative (the reading lower_seat_relative, the default, uses on seats lower than
+    the training one): a middle posture is the motion's change of the legs
     from the seated posture, so on a lower seat, where the knees sit more flexed, it keeps them
     as flexed relative to sitting instead of extending them while the seat carries the pelvis."""
     robot, train_env, library = parts
