@@ -6,7 +6,8 @@
 The training library and guideposts are built once; each timed sweep then starts from a copy of
 that lake, so every sweep computes the same 8 searches and evaluations. Measured twice:
 - `workers=1`: each job simulates in its own process only, so the ratio is the launcher's
-  job-level speed-up (target on 2 cores: >= 1.7x);
+  job-level speed-up (target on 2 cores: >= 1.7x); full mode repeats it as 3 interleaved pairs
+  and reports the medians;
 - default workers: each job's pool takes its share of the cores (1 job at a time: all cores,
   2: half each), as in any sweep; jobs run one at a time already use the cores their searches
   can fill, so this ratio, what a user gains from `hydra.launcher.n_jobs=2`, is smaller.
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -66,20 +68,29 @@ def timed_sweep(shared: Path, folder: Path, n_jobs: int, extra: list[str]) -> fl
 
 
 def compare(shared: Path, folder: Path, extra: list[str], label: str, mode: str,
-            target: float | None) -> list[dict[str, Any]]:
-    """Rows for the 1-job and 2-job sweeps and their ratio."""
-    one = timed_sweep(shared, folder / "one", 1, extra)
-    two = timed_sweep(shared, folder / "two", 2, extra)
-    ratio = one / two
+            target: float | None, rounds: int) -> list[dict[str, Any]]:
+    """Rows for the 1-job and 2-job sweeps and their ratio: `rounds` interleaved pairs (1 job,
+    then 2 jobs), the medians of the wall times and of the pairs' ratios, each side's load
+    average read just before it ran."""
+    ones, twos, loads = [], [], []
+    for r in range(rounds):
+        loads.append(table.load_average())
+        ones.append(timed_sweep(shared, folder / f"one_{r}", 1, extra))
+        loads.append(table.load_average())
+        twos.append(timed_sweep(shared, folder / f"two_{r}", 2, extra))
+    ratio = statistics.median(one / two for one, two in zip(ones, twos, strict=True))
+    runs = f"median of {rounds}" if rounds > 1 else "one run"
+    pairs = f"median of {rounds} interleaved pairs" if rounds > 1 else "one pair"
     rows = [{"figure": f"8-job sweep, {n} parallel job{'s' * (n > 1)}, {label}{mode}",
-             "value": round(wall, 1), "target": "", "met": True, "note": "wall s"}
-            for n, wall in ((1, one), (2, two))]
+             "value": round(statistics.median(walls), 1), "target": "", "met": True,
+             "note": f"wall s; {runs}: {', '.join(f'{w:.1f}' for w in walls)}"}
+            for n, walls in ((1, ones), (2, twos))]
     rows.append({"figure": f"sweep speed-up 2 vs 1 parallel jobs, {label}{mode}",
                  "value": round(ratio, 2),
                  "target": f">= {target}x on 2 cores" if target else "(what users get)",
                  "met": ratio >= target if target else ratio > 1,
-                 "note": f"{len(os.sched_getaffinity(0))} cores, load average "
-                         f"{os.getloadavg()[0]:.1f}"})
+                 "note": f"{pairs}; {len(os.sched_getaffinity(0))} cores, "
+                         f"load average {', '.join(f'{x:.1f}' for x in loads)}"})
     return rows
 
 
@@ -89,10 +100,12 @@ def run(quick: bool) -> list[dict[str, Any]]:
     with tempfile.TemporaryDirectory() as tmp:
         shared = Path(tmp) / "shared"
         build_shared(shared, Path(tmp) / "shared_run", extra)
+        # The target's pairs are repeated (3 in full mode); the default-workers figure, which
+        # only says what users get, is measured once to keep the benchmark under 20 minutes.
         return [*compare(shared, Path(tmp) / "single", [*extra, "workers=1"], "workers=1", mode,
-                         TARGET),
+                         TARGET, 1 if quick else 3),
                 *compare(shared, Path(tmp) / "shared_cores", extra, "default workers", mode,
-                         None)]
+                         None, 1)]
 
 
 def main(argv: list[str] | None = None) -> int:
