@@ -23,7 +23,7 @@ import pybullet as p
 from locomo.motions.mode_metrics import CRAWL_MAX_FORCE_BW
 from locomo.motions.runner import Trace
 from locomo.motions.runs import RunTask, simulate_run, weight_n
-from locomo.sim.world import World, instability
+from locomo.sim.world import World
 from locomo.tuning.heldout import heldout_tasks
 
 
@@ -34,7 +34,7 @@ class SubstepWorld(World):
         super().__init__(*args, **kwargs)
         self.substep_peak_n: list[float] = []  # per control tick, its largest physics step
 
-    def step(self):  # noqa: ANN201 - World.step's StabilityValues
+    def step_physics(self) -> None:
         peak = 0.0
         for _ in range(self.substeps):
             p.stepSimulation(physicsClientId=self.client_id)
@@ -42,12 +42,6 @@ class SubstepWorld(World):
                                           physicsClientId=self.client_id)
             peak = max(peak, sum(c[9] for c in contacts if c[9] > 0.0))
         self.substep_peak_n.append(peak)
-        # the rest of World.step, after its physics steps
-        self.t_s += self.control_dt_s
-        previous, self.last = self.last, self.meter.measure(self.t_s)
-        if self.instability is None:
-            self.instability = instability(self.last, previous, self.control_dt_s)
-        return self.last
 
 
 def peaks(task: RunTask) -> dict[str, Any]:

@@ -138,14 +138,18 @@ class World:
 
     def step(self) -> StabilityValues:
         """Advance one control tick and return its stability values."""
-        for _ in range(self.substeps):
-            p.stepSimulation(physicsClientId=self.client_id)
+        self.step_physics()
         self.t_s += self.control_dt_s
         previous, self.last = self.last, self.meter.measure(self.t_s)
         self._measured_base = self.meter.base
         if self.instability is None:
             self.instability = instability(self.last, previous, self.control_dt_s)
         return self.last
+
+    def step_physics(self) -> None:
+        """The control tick's physics steps (a subclass may observe each one)."""
+        for _ in range(self.substeps):
+            p.stepSimulation(physicsClientId=self.client_id)
 
     # ------------------------------------------------------------------ state
     def save_state(self) -> int:
