@@ -31,6 +31,8 @@ class RunWorld(Protocol):
     client_id: int
     scene: Any
     last: Any
+    foot_sides: dict[int, str]  # foot link index -> 'l' or 'r'
+    foot_soles: dict[int, np.ndarray]  # foot link index -> its sole's 4 corners (link frame)
 
     def set_joint_targets(self, q: dict[str, float]) -> None: ...
     def step(self) -> Any: ...
@@ -38,7 +40,6 @@ class RunWorld(Protocol):
     def joint_velocities(self) -> np.ndarray: ...
     def joint_torques(self) -> np.ndarray: ...
     def base_pose(self) -> np.ndarray: ...
-    def link_index(self, name: str) -> int: ...
 
 
 def floor_contacts(world: RunWorld) -> list[Any]:
@@ -66,7 +67,7 @@ def support_points_xy(world: RunWorld, contacts: Sequence[Any]) -> list[tuple[fl
     touches the floor (a rigid box foot touches at one corner when tilted by a fraction of a
     degree, so its contact points alone understate the support), plus every other contact
     point (hands, knees, head). `contacts`: this tick's floor_contacts."""
-    feet = _foot_soles(world)
+    feet = world.foot_soles
     points: list[tuple[float, float]] = []
     touching: set[int] = set()
     for c in contacts:
@@ -91,7 +92,7 @@ def foot_contact_values(world: RunWorld, floor: FloorContact) -> dict[str, float
     `support_points_xy` (m)."""
     contacts = floor.contacts
     values: dict[str, float] = {}
-    for link, side in _foot_sides(world).items():
+    for link, side in world.foot_sides.items():
         position, orientation = p.getLinkState(world.body, link,
                                                physicsClientId=world.client_id)[4:6]
         up_z = np.asarray(p.getMatrixFromQuaternion(orientation))[8]
@@ -106,17 +107,6 @@ def foot_contact_values(world: RunWorld, floor: FloorContact) -> dict[str, float
                math.fsum(c[9] * c[5][1] for c in contacts) / force)
         margin = support_margin_m(cop, floor.support_xy)
     return values | {"cop_x_m": cop[0], "cop_y_m": cop[1], "cop_margin_m": margin}
-
-
-def _foot_sides(world: RunWorld) -> dict[int, str]:
-    """pybullet link index of each foot -> 'l' or 'r'."""
-    return {world.link_index(foot.link): foot.part[0] for foot in world.robot.feet}
-
-
-def _foot_soles(world: RunWorld) -> dict[int, np.ndarray]:
-    """pybullet link index -> the 4 bottom corners of its sole box (link frame)."""
-    return {world.link_index(foot.link): np.array(foot.sole_corners_m())
-            for foot in world.robot.feet}
 
 
 def zmp_world_xy(values: Any) -> tuple[float, float]:

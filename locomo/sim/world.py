@@ -84,6 +84,11 @@ class World:
         self.body = p.loadURDF(str(urdf_path(robot)), flags=p.URDF_USE_INERTIA_FROM_FILE,
                                physicsClientId=self.client_id)
         self._joint_ids, self._link_ids = self._index_body()
+        # Each foot's pybullet link -> its side ('l', 'r') and its sole's 4 bottom corners (link
+        # frame): read every tick by the runner's contact values, so built once here.
+        self.foot_sides = {self._link_ids[f.link]: f.part[0] for f in robot.feet}
+        self.foot_soles = {self._link_ids[f.link]: np.array(f.sole_corners_m())
+                           for f in robot.feet}
         for link in self._link_ids.values():
             p.changeDynamics(self.body, link, lateralFriction=1.0, restitution=0.0,
                              physicsClientId=self.client_id)
@@ -200,10 +205,6 @@ class World:
         else:  # the state is the last step's: its meter read the base already (every tick)
             pos, rot = self._measured_base
         return pose(np.asarray(pos) - rot @ self._base_com, rot)
-
-    def link_index(self, name: str) -> int:
-        """pybullet's index of a link of the robot (-1: the trunk, pybullet's base)."""
-        return self._link_ids[name]
 
     def link_frames(self) -> np.ndarray:
         """All link frames in the world, spec link order, shape (n_links, 4, 4)."""

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import pybullet as p
 
-from locomo.motions.runner import _foot_sides
 from locomo.robots.spec import load_robot_spec
 from locomo.sim.config import load_env_config
 from locomo.sim.world import World
@@ -22,8 +21,8 @@ def test_a_reused_client_id_gets_the_new_worlds_feet() -> None:
     flat = load_env_config("flat")
     with World(load_robot_spec("darwin_op"), flat) as first:
         client, darwin_feet = first.client_id, feet_of(first)
-        assert _foot_sides(first) == darwin_feet
+        assert first.foot_sides == darwin_feet
     with World(load_robot_spec("hoap1"), flat) as second:
         assert second.client_id == client  # pybullet gave the closed world's id out again
         assert feet_of(second) != darwin_feet
-        assert _foot_sides(second) == feet_of(second)
+        assert second.foot_sides == feet_of(second)
