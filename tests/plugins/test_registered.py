@@ -151,6 +151,16 @@ def test_robot_configs_are_the_registered_robots_each_named_as_its_file() -> Non
         assert OmegaConf.load(CONF_DIR / "robot" / f"{stem}.yaml").name == stem
 
 
+@pytest.mark.parametrize(("piece", "tested"), [("robot_walk", WALKING),
+                                               ("robot_standup", STANDING_UP)])
+def test_every_robot_piece_file_gets_its_smoke_run(piece: str, tested: list[str]) -> None:
+    """The smoke runs below are collected from the piece files, so a piece named after no
+    registered robot, or a folder the glob no longer finds, would silently test nothing."""
+    files = sorted(f.stem for f in (CONF_DIR / "motion" / piece).glob("*.yaml"))
+    assert files, f"no conf/motion/{piece}/*.yaml found"
+    assert sorted(tested) == files
+
+
 @pytest.mark.parametrize("name", WALKING)
 def test_robot_with_walking_defaults_walks_a_moment(name: str) -> None:
     """`+experiment=walk robot=NAME`'s forward run, shortened: the CPG walk drives the robot's

@@ -1,7 +1,8 @@
-"""Issue 15, item 3: the library's crawl pages, played nominally as the locomote stage plays
-them (the entry, 6 cycles and the way back), are crawls on every stored control tick of the
-cycles: nothing airborne, no floor force above 6 body weights; and they still move at about
-the paper's speed and end standing."""
+"""Issue 15, item 3: the crawl pages that are crawls (today the backward one only; the forward
+page is a bound, docs/paper2.md), played nominally as the locomote stage plays them (the entry,
+6 cycles and the way back), are crawls on every stored control tick of the cycles: nothing
+airborne, no floor force above 6 body weights; and they still move at about the paper's speed
+and end standing. Slow (a whole crawl run): `make test-slow`."""
 
 from __future__ import annotations
 
