@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import os
 import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -78,11 +77,11 @@ def compare(shared: Path, folder: Path, extra: list[str], label: str, mode: str,
         ones.append(timed_sweep(shared, folder / f"one_{r}", 1, extra))
         loads.append(table.load_average())
         twos.append(timed_sweep(shared, folder / f"two_{r}", 2, extra))
-    ratio = statistics.median(one / two for one, two in zip(ones, twos, strict=True))
+    ratio = table.median([one / two for one, two in zip(ones, twos, strict=True)])
     runs = f"median of {rounds}" if rounds > 1 else "one run"
     pairs = f"median of {rounds} interleaved pairs" if rounds > 1 else "one pair"
     rows = [{"figure": f"8-job sweep, {n} parallel job{'s' * (n > 1)}, {label}{mode}",
-             "value": round(statistics.median(walls), 1), "target": "", "met": True,
+             "value": round(table.median(walls), 1), "target": "", "met": True,
              "note": f"wall s; {runs}: {', '.join(f'{w:.1f}' for w in walls)}"}
             for n, walls in ((1, ones), (2, twos))]
     rows.append({"figure": f"sweep speed-up 2 vs 1 parallel jobs, {label}{mode}",

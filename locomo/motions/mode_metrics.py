@@ -91,11 +91,17 @@ def in_posture(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
     raise ValueError(f"posture: unknown posture '{posture}'")
 
 
+def cycle_numbers(cycle: np.ndarray) -> list[int]:
+    """The passes of the cycle page a `cycle` column holds, in order (-1, off the cycles,
+    left out)."""
+    return sorted(set(cycle[cycle >= 0].tolist()))
+
+
 def cycle_displacements_m(columns: Columns, forward_m: np.ndarray) -> np.ndarray:
     """Forward travel (m) of each pass of the cycle page, in order."""
     cycle = _col(columns, "cycle")
     out = []
-    for k in sorted(set(cycle[cycle >= 0].tolist())):
+    for k in cycle_numbers(cycle):
         ticks = np.flatnonzero(cycle == k)
         before = max(ticks[0] - 1, 0)
         out.append(forward_m[ticks[-1]] - forward_m[before])
@@ -106,14 +112,14 @@ def flight_per_cycle_s(columns: Columns, dt_s: float) -> np.ndarray:
     """Longest airborne time (no part on the floor) within each cycle (s)."""
     cycle = _col(columns, "cycle")
     airborne = ~on_floor(columns)
-    cycles = sorted(set(cycle[cycle >= 0].tolist()))
+    cycles = cycle_numbers(cycle)
     return np.asarray([longest_true_s(airborne[cycle == k], dt_s) for k in cycles], dtype=float)
 
 
 def com_rise_per_cycle_m(columns: Columns) -> np.ndarray:
     """Highest COM within each cycle above the COM at the cycle's start (m): the hop height."""
     cycle, z = _col(columns, "cycle"), _col(columns, "com_world_z_m")
-    cycles = sorted(set(cycle[cycle >= 0].tolist()))
+    cycles = cycle_numbers(cycle)
     out = []
     for k in cycles:
         ticks = np.flatnonzero(cycle == k)
@@ -127,7 +133,7 @@ def flight_com_rise_per_cycle_m(columns: Columns) -> np.ndarray:
     com_rise_per_cycle_m this is the jump itself, not a rise while still pushing."""
     cycle, z = _col(columns, "cycle"), _col(columns, "com_world_z_m")
     airborne = ~on_floor(columns)
-    cycles = sorted(set(cycle[cycle >= 0].tolist()))
+    cycles = cycle_numbers(cycle)
     best = dict.fromkeys(cycles, 0.0)
     for start, stop in _true_runs(airborne):
         k = int(cycle[start])
@@ -198,7 +204,7 @@ def limb_alternation(columns: Columns, ticks: np.ndarray) -> dict[str, Any]:
     hand = on_floor(columns, ("l_hand", "r_hand"))[ticks]
     foot = on_floor(columns, ("l_foot", "r_foot"))[ticks]
     cycle = _col(columns, "cycle")[ticks]
-    cycles = sorted(set(cycle.tolist()))
+    cycles = cycle_numbers(cycle)
     stepping = []
     for limb in CRAWL_LIMBS:
         down = _col(columns, f"floor_{limb}").astype(bool)[ticks]

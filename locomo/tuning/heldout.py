@@ -28,7 +28,7 @@ from locomo.motions.runs import RunTask, robust_tasks, simulate_run
 from locomo.parallel import parallel_map
 from locomo.sim.perturb import PerturbationSuite
 from locomo.sim.world import World
-from locomo.tuning.pages import NOMINAL, composed, load_tuning, run_of
+from locomo.tuning.pages import NOMINAL, composed, load_tuning, run_of, run_refs
 
 ROW_KEYS = ("steady_bl_per_cycle", "airborne_tick_fraction", "peak_contact_force_bw",
             "hand_touchdowns_per_hand_per_cycle", "hand_and_foot_down_fraction",
@@ -57,7 +57,7 @@ def heldout_tasks(tuning_path: str | Path, page_file: str | Path | None) -> list
     if page_file is not None:
         motion = replace(motion, pages=with_page(motion.pages, page_file))
     run_of(tuning, motion)  # the run exists
-    group, _, name = (tuning.runs or [f"{tuning.group}.{tuning.mode}"])[0].partition(".")
+    group, _, name = run_refs(tuning)[0].partition(".")
     kind = {"modes": "mode", "basics": "basic"}[group]
     robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
     suite: PerturbationSuite = OmegaConf.to_object(cfg.perturbations)

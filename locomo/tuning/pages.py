@@ -31,7 +31,7 @@ from omegaconf import OmegaConf
 
 from locomo.config import compose_config
 from locomo.motions.locomotion import LocomotionConfig, page_library, with_cycles
-from locomo.motions.mode_metrics import mode_summary
+from locomo.motions.mode_metrics import cycle_numbers, mode_summary
 from locomo.motions.pages import MotionManager, PageLibrary
 from locomo.motions.runner import Trace, inside_flag, play_pages
 from locomo.motions.runs import weight_n
@@ -257,7 +257,7 @@ def impacts_per_cycle(columns: dict[str, Any], weight_n: float, max_force_bw: fl
     cycle = np.asarray(columns["cycle"])
     ticks = cycle >= 0
     over = np.asarray(columns["force_floor_n"])[ticks] > max_force_bw * weight_n
-    return float(over.sum()) / max(1, len(set(cycle[ticks].tolist())))
+    return float(over.sum()) / max(1, len(cycle_numbers(cycle)))
 
 
 BLOWN_UP_SCORE = -100.0  # a candidate that breaks the physics is never acceptable
