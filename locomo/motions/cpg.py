@@ -339,13 +339,20 @@ class WalkerBody:
         lag is harmless)."""
         return frozenset(name for side in SIDES for name in self.legs[side])
 
+    def check_params(self, params: CpgWalkParams) -> None:
+        """Raise ValueError naming the key if `params` cannot drive this body: pose_deg must
+        name joints of the robot that are not leg joints (legs come from IK)."""
+        bad = sorted(set(params.pose_rad) - (set(self.joint_names) - self.leg_joints))
+        if bad:
+            raise ValueError(f"cpg_walk: pose_deg: '{bad[0]}' is a leg joint or not a joint of "
+                             f"robot {self.robot} (legs come from IK)")
 
-def _check_pose(pose_rad: Mapping[str, float], body: WalkerBody) -> None:
-    """pose_deg names joints of the robot that are not leg joints (legs come from IK)."""
-    bad = sorted(set(pose_rad) - (set(body.joint_names) - body.leg_joints))
-    if bad:
-        raise ValueError(f"cpg_walk: pose_deg: '{bad[0]}' is a leg joint or not a joint of "
-                         f"robot {body.robot} (legs come from IK)")
+
+def check_walk(params: CpgWalkParams, spec: RobotSpec) -> None:
+    """What CpgWalker(params, WalkerBody.from_spec(spec)) checks, without building a walker:
+    the walk's joint roles and leg shape (MissingRole, LegShapeError) and the pose
+    (ValueError), each one line naming the robot or the key."""
+    WalkerBody.from_spec(spec).check_params(params)
 
 
 # ----------------------------------------------------------------------------- the walker
@@ -376,7 +383,7 @@ class CpgWalker:
     """
 
     def __init__(self, params: CpgWalkParams, body: WalkerBody) -> None:
-        _check_pose(params.pose_rad, body)
+        body.check_params(params)
         self.params = params
         self.body = body
         self.leg = body.leg

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
-from locomo.motions.cpg import LOCKED_OSCILLATORS, CpgWalker, CpgWalkParams, WalkerBody
+from locomo.motions.cpg import LOCKED_OSCILLATORS, CpgWalkParams, check_walk
 from locomo.motions.pages import ZMP_ACTIONS, Page, PageLibrary, page_library_from_mapping
 from locomo.ranges import OneOf, Range, Rule, check
 from locomo.robots.roles import hop_knees
@@ -169,7 +169,7 @@ def check_robot_has(cfg: LocomotionConfig, robot: RobotSpec) -> None:
         if not cfg.walk:
             raise MissingPiece(f"robot {robot.name} has no walking defaults (motion.walk_runs "
                                f"needs them: conf/motion/robot_walk/{robot.name}.yaml)")
-        CpgWalker(walk_params(cfg), WalkerBody.from_spec(robot))  # checks roles and pose
+        check_walk(walk_params(cfg), robot)  # the walk's roles, leg shape and pose
 
 
 def with_cycles(library: PageLibrary, run: PageRunConfig) -> PageLibrary:

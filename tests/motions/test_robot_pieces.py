@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from locomo.config import ConfigError, compose_config, validate
+from locomo.motions.cpg import CpgWalker
 from locomo.stages import get_stage
 
 REPO = Path(__file__).resolve().parents[2]
@@ -35,6 +36,17 @@ def test_missing_piece_is_one_line_naming_robot_and_piece(overrides: list[str],
                                                           message: str) -> None:
     with pytest.raises(ConfigError, match=message):
         validate(compose_config(overrides))
+
+
+@pytest.mark.parametrize("robot", ["darwin_op", "op3"])
+def test_the_walk_check_builds_no_walker(robot: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The start check validates the walking defaults against the robot (roles, leg shape,
+    pose) without constructing a CpgWalker, whose oscillators no check needs."""
+    def no_walker(*_: object) -> None:
+        raise AssertionError("the config check built a CpgWalker")
+
+    monkeypatch.setattr(CpgWalker, "__init__", no_walker)
+    validate(compose_config(["+experiment=walk", f"robot={robot}"]))
 
 
 @pytest.mark.parametrize("robot", ["darwin_op", "op3"])
