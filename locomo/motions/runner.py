@@ -17,7 +17,7 @@ from typing import Any, Protocol
 import numpy as np
 import pybullet as p
 
-from locomo.motions.cpg import CpgWalker, CpgWalkParams, WalkerBody
+from locomo.motions.cpg import CpgWalker
 from locomo.motions.locomotion import READY_PAGE, PageRunConfig, WalkRunConfig, with_cycles
 from locomo.motions.pages import MotionManager, Page, PageLibrary, Step
 from locomo.motions.zmp import feet_to_world_xy, support_margin_m
@@ -266,13 +266,15 @@ def ready_library(walker: CpgWalker) -> PageLibrary:
     return PageLibrary({READY_PAGE: page}, walker.body.joint_names, source="walker standing pose")
 
 
-def run_walk(world: Any, library: PageLibrary | None, params: CpgWalkParams,
-             run: WalkRunConfig, trace: Trace) -> Trace:
+def run_walk(world: Any, library: PageLibrary | None, walker: CpgWalker, run: WalkRunConfig,
+             trace: Trace) -> Trace:
     """A walk from standing: play READY_PAGE (the walker's standing pose; from the robot's page
-    library, or `ready_library` for a robot without one), then walk. The leg geometry and
-    joints are the world's robot's (WalkerBody.from_spec)."""
+    library, or `ready_library` for a robot without one), then walk. `walker`: a new one, over
+    the world's robot (its body is built once per robot: locomo.motions.runs.RobotRuns)."""
+    if walker.body.robot != world.robot.name:
+        raise ValueError(f"run_walk: the walker drives robot {walker.body.robot}, the world "
+                         f"holds robot {world.robot.name}")
     world.reset("standing")
-    walker = CpgWalker(params, WalkerBody.from_spec(world.robot))
     ready = library if library is not None else ready_library(walker)
     manager = MotionManager(ready, world.control_dt_s, zmp_inside=inside_flag)
     play_pages(world, manager, [READY_PAGE], trace, hold_s=0.5)

@@ -5,12 +5,18 @@ single ones, so all three measure a run the same way.
 
 from __future__ import annotations
 
+import functools
+import pickle
+from collections import OrderedDict
 from dataclasses import dataclass, replace
 from typing import Any
 
+from locomo.motions.cpg import CpgWalker, CpgWalkParams, WalkerBody
 from locomo.motions.locomotion import LocomotionConfig, PageRunConfig, page_library, walk_params
 from locomo.motions.mode_metrics import mode_summary, walk_summary
+from locomo.motions.pages import PageLibrary
 from locomo.motions.runner import Trace, run_pages, run_walk
+from locomo.parallel import resources
 from locomo.robots.roles import hop_knees
 from locomo.robots.spec import RobotSpec
 from locomo.sim.config import EnvConfig
@@ -39,17 +45,63 @@ def tasks_for(robot: RobotSpec, env: EnvConfig, motion: LocomotionConfig,
             for kind in KINDS for name in names[kind]]
 
 
+class RobotRuns:
+    """What every run of one robot and motion config reads and no run changes: the page
+    library, the walking defaults and the walker's body (joint roles, leg geometry). Each is
+    built on first use; `robot_runs` keeps one per robot and config in a process, so a worker
+    builds them once, not once per run."""
+
+    def __init__(self, robot: RobotSpec, motion: LocomotionConfig) -> None:
+        self.robot, self.motion = robot, motion
+
+    @functools.cached_property
+    def library(self) -> PageLibrary | None:
+        return page_library(self.motion, self.robot.joint_names)
+
+    @functools.cached_property
+    def walk_params(self) -> CpgWalkParams:
+        return walk_params(self.motion)
+
+    @functools.cached_property
+    def walker_body(self) -> WalkerBody:
+        return WalkerBody.from_spec(self.robot)
+
+    def walker(self) -> CpgWalker:
+        """A new walker (its state is one run's) over the shared parameters and body."""
+        return CpgWalker(self.walk_params, self.walker_body)
+
+
+# The robot and config pairs one process keeps: a run's nominal one and one per evaluation
+# perturbation (each scales the robot), with room to spare.
+MAX_ROBOT_RUNS = 32
+
+
+def robot_runs(robot: RobotSpec, motion: LocomotionConfig) -> RobotRuns:
+    """This process's RobotRuns for (robot, motion), made on first use."""
+    shared = resources().get("robot_runs", OrderedDict)
+    # As locomo.episodes.world_for: pickles are the content (equal ones, equal keys); the
+    # motion's pages and walking defaults are all RobotRuns reads of it.
+    key = (pickle.dumps(robot), pickle.dumps((motion.pages, motion.walk)))
+    if key in shared:
+        shared.move_to_end(key)
+        return shared[key]
+    shared[key] = RobotRuns(robot, motion)
+    while len(shared) > MAX_ROBOT_RUNS:
+        shared.popitem(last=False)
+    return shared[key]
+
+
 def simulate_run(task: RunTask, world: World, trace: Trace) -> dict[str, Any]:
     """Play the run into `trace` and measure it."""
     motion = task.motion
     standing_com_z_m = world.reset("standing").com_z_m
-    library = page_library(motion, task.robot.joint_names)
+    pieces = robot_runs(task.robot, motion)
     if task.kind == "walk":
         walk = motion.walk_runs[task.name]
-        run_walk(world, library, walk_params(motion), walk, trace)
+        run_walk(world, pieces.library, pieces.walker(), walk, trace)
         return walk_summary(trace.columns, walk.duration_s, motion.fall, walk.phase_kick_s)
     run = _page_run(motion, task)
-    run_pages(world, library, run, trace)
+    run_pages(world, pieces.library, run, trace)
     return mode_summary(trace.columns, run, motion.fall, world.control_dt_s,
                         motion.body_length_m, standing_com_z_m, motion.min_flight_s,
                         weight_n(task.robot, task.env),

@@ -9,6 +9,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
+from locomo.motions.cpg import CpgWalker, WalkerBody
 from locomo.motions.locomotion import (
     LocomotionConfig,
     WalkRunConfig,
@@ -35,7 +36,8 @@ def _walk(setup, run: WalkRunConfig) -> tuple[dict, dict]:
     robot, env, motion = setup
     trace = Trace(robot.joint_names)
     with World(robot, env, seed=0) as world:
-        run_walk(world, page_library(motion, robot.joint_names), walk_params(motion), run, trace)
+        walker = CpgWalker(walk_params(motion), WalkerBody.from_spec(robot))
+        run_walk(world, page_library(motion, robot.joint_names), walker, run, trace)
     return walk_summary(trace.columns, run.duration_s, motion.fall, run.phase_kick_s), \
         trace.columns
 

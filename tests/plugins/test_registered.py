@@ -167,6 +167,7 @@ def test_robot_with_walking_defaults_walks_a_moment(name: str) -> None:
     own leg joints (through its roles) and moves it forward without a fall."""
     from dataclasses import replace
 
+    from locomo.motions.cpg import CpgWalker, WalkerBody
     from locomo.motions.locomotion import page_library, walk_params
     from locomo.motions.mode_metrics import walk_summary
     from locomo.motions.runner import Trace, run_walk
@@ -180,7 +181,8 @@ def test_robot_with_walking_defaults_walks_a_moment(name: str) -> None:
     run = replace(motion.walk_runs["forward"], duration_s=SHORT_WALK_S, stop_s=0.5)
     trace = Trace(robot.joint_names)
     with World(robot, env, seed=0) as world:
-        run_walk(world, page_library(motion, robot.joint_names), walk_params(motion), run, trace)
+        walker = CpgWalker(walk_params(motion), WalkerBody.from_spec(robot))
+        run_walk(world, page_library(motion, robot.joint_names), walker, run, trace)
     summary = walk_summary(trace.columns, run.duration_s, motion.fall, run.phase_kick_s)
     assert not summary["fell"] and summary["forward_m"] > 0.05  # darwin_op 0.19 m, op3 0.12 m
     legs = [robot.role(side_role(side, role)) for side in SIDES for role in LEG_ROLES]
