@@ -16,7 +16,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from locomo.config import ConfigError
+from locomo.config import ConfigError, validate
 from locomo.lake import Lake, Materialized
 from locomo.naming import environment_name
 from locomo.parallel import WorkerPool, default_workers, worker_pool
@@ -127,11 +127,32 @@ def check_stage_order(pipeline: list[str]) -> None:
                              f"earlier in the pipeline; pipeline: [{', '.join(pipeline)}]")
 
 
+def check_start(cfg: DictConfig, lake: Lake) -> None:
+    """The checks before a run's first stage (ConfigError, one line naming the key): every
+    value (locomo.config.validate: ranges, environments, perturbations, the stages' own
+    checks, and the lake root, here the root of the lake the stages write to) and the stage
+    order. The command line makes them too (locomo.run), with its own (the robot file, the
+    report's prerequisites)."""
+    scoped = cfg.copy()
+    OmegaConf.set_readonly(scoped, False)
+    scoped.lake.root = str(lake.root)
+    validate(scoped)
+    check_stage_order(list(cfg.pipeline))
+
+
 def run_pipeline(cfg: DictConfig, lake: Lake) -> PipelineResult:
-    """Run the stages in order, with one worker pool for all of them. A run of consecutive
-    per-environment stages (search, evaluate) goes environment by environment side by side,
-    each in its own thread, so one environment's stages fill the workers another leaves idle;
-    the datasets are the same as run one after another (every task is deterministic)."""
+    """A library caller's run: check_start, then run_checked. A bad value stops the run with
+    one line before any stage, as on the command line."""
+    check_start(cfg, lake)
+    return run_checked(cfg, lake)
+
+
+def run_checked(cfg: DictConfig, lake: Lake) -> PipelineResult:
+    """Run the stages of a checked config (check_start, or the command line's checks) in
+    order, with one worker pool for all of them. A run of consecutive per-environment stages
+    (search, evaluate) goes environment by environment side by side, each in its own thread,
+    so one environment's stages fill the workers another leaves idle; the datasets are the
+    same as run one after another (every task is deterministic)."""
     result = PipelineResult()
     envs = environments(cfg)
     with worker_pool(cfg.workers or default_workers(), cfg.executor.name) as pool:

@@ -15,7 +15,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import ConfigError, check_robot_file, validate
 from locomo.lake import Lake, LakeError
-from locomo.pipeline import check_stage_order, environments, run_pipeline
+from locomo.pipeline import check_stage_order, environments, run_checked
 from locomo.report import METRICS_FILE, write_run_report
 from locomo.report.prerequisites import NO_REPORT, check_report
 from locomo.sweep.manifest import error_line
@@ -85,7 +85,7 @@ def run_experiment(cfg: DictConfig) -> None:
         check_prerequisites(cfg)
         lake = Lake(cfg.lake.root)
         log.info(start_line(cfg, lake))
-        result = run_pipeline(cfg, lake)
+        result = run_checked(cfg, lake)  # checked above (run_pipeline would check again)
         write_run_report(cfg, result, lake, run_dir())
         if cfg.viz.rerun:
             write_run_replays(cfg, result.stage_metrics(), lake, run_dir())
