@@ -191,21 +191,49 @@ def test_robot_with_walking_defaults_walks_a_moment(name: str) -> None:
 
 @pytest.mark.parametrize("name", STANDING_UP)
 def test_robot_with_standup_defaults_runs_training_motions(name: str) -> None:
-    """`+experiment=standup robot=NAME`'s first two training motions: middle postures inside
-    the robot's own box, simulated on its training chair without the physics breaking."""
+    """`+experiment=standup robot=NAME`'s first two training motions, simulated on its
+    training chair without the physics breaking."""
     from locomo.episodes import run_standup
-    from locomo.motions.standup import BOX_KEYS
     from locomo.stages.generate import library_tasks
 
     cfg = _composed(("+experiment=standup", f"robot={name}", "motion.n_motions=2"))
     validate(cfg)
     robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.train_env)
-    library = OmegaConf.to_object(cfg.motion)
-    middles, tasks = library_tasks(robot, env, library, 0)
-    box = np.array([getattr(library, key) for key in BOX_KEYS])  # (3, 2) lower, upper
-    assert middles.shape == (2, 3) and ((box.min(1) <= middles) & (middles <= box.max(1))).all()
+    _, tasks = library_tasks(robot, env, OmegaConf.to_object(cfg.motion), 0)
     results = [run_standup(task) for task in tasks]
     assert all(r.outcome.reason != "sim_unstable" and len(r.recording.t_s) for r in results)
+
+
+# robot_standup/darwin_op.yaml is HOAP-1's box (its comment says so): hip pitch down to -115 deg
+# against the DARwIn-OP's -100 deg limit, which the servos clip the targets to.
+BOX_BEYOND_LIMITS = {"darwin_op"}
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(name, marks=pytest.mark.xfail(strict=True, reason="box beyond joint limits"))
+    if name in BOX_BEYOND_LIMITS else name for name in STANDING_UP])
+def test_standup_middle_postures_are_within_the_joint_limits(name: str) -> None:
+    """The stand-up box and the middle keyframes against the robot's joint limits (its robot
+    config, from its URDF or CAD), not against the box the postures are sampled from."""
+    from locomo.motions.standup import BOX_KEYS, leg_pitch_indices
+    from locomo.stages.generate import library_tasks
+
+    cfg = _composed(("+experiment=standup", f"robot={name}", "motion.n_motions=24"))
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.train_env)
+    library = OmegaConf.to_object(cfg.motion)
+    lower_deg = np.array([joint.lower_deg for joint in robot.joints])
+    upper_deg = np.array([joint.upper_deg for joint in robot.joints])
+    legs = leg_pitch_indices(robot)  # (3, 2): hip, knee, ankle pitch x left, right
+    box = np.array([getattr(library, key) for key in BOX_KEYS])  # (3, 2) low, high
+    # Every posture the box can give (its corners bound it) is one each leg joint can take.
+    assert (lower_deg[legs] <= box.min(1, keepdims=True)).all(), (box, lower_deg[legs])
+    assert (box.max(1, keepdims=True) <= upper_deg[legs]).all(), (box, upper_deg[legs])
+    # The motions' middle keyframes (the sampled legs, the held joints, the rest as seated;
+    # the seated angles are measured, so within a settling error of the limits).
+    middles, tasks = library_tasks(robot, env, library, 0)
+    middle_deg = np.degrees([task.keyframes[1][1] for task in tasks])
+    assert np.allclose(middle_deg[:, legs], middles[:, :, None])
+    assert ((lower_deg - 1e-4 <= middle_deg) & (middle_deg <= upper_deg + 1e-4)).all()
 
 
 @pytest.mark.parametrize("name", ENV_CONFIGS)
