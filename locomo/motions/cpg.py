@@ -251,43 +251,50 @@ class CpgWalkParams:
         return cls(**values)
 
 
+def _from_milli(raw: Any) -> float:
+    """A config's mm or ms value in m or s."""
+    return float(raw) / 1000.0
+
+
+def _from_deg(raw: Any) -> float:
+    return math.radians(float(raw))
+
+
 def _deg_map(raw: Mapping[str, Any]) -> dict[str, float]:
-    return {str(k): math.radians(float(v)) for k, v in dict(raw).items()}
+    return {str(k): _from_deg(v) for k, v in dict(raw).items()}
 
 
 _CONFIG_KEYS: dict[str, tuple[str, Any]] = {
-    "tick_ms": ("tick_s", lambda v: float(v) / 1000.0),
-    "period_ms": ("period_s", lambda v: float(v) / 1000.0),
+    "tick_ms": ("tick_s", _from_milli),
+    "period_ms": ("period_s", _from_milli),
     "dsp_ratio": ("dsp_ratio", float),
-    "foot_height_mm": ("foot_height_m", lambda v: float(v) / 1000.0),
-    "swing_rl_mm": ("swing_rl_m", lambda v: float(v) / 1000.0),
-    "swing_td_mm": ("swing_td_m", lambda v: float(v) / 1000.0),
-    "x_offset_mm": ("x_offset_m", lambda v: float(v) / 1000.0),
-    "y_offset_mm": ("y_offset_m", lambda v: float(v) / 1000.0),
-    "z_offset_mm": ("z_offset_m", lambda v: float(v) / 1000.0),
-    "hip_pitch_offset_deg": ("hip_pitch_offset_rad", lambda v: math.radians(float(v))),
-    "arm_swing_gain_deg_per_mm": (
-        "arm_swing_gain_rad_per_m", lambda v: math.radians(float(v)) * 1000.0
-    ),
-    "x_max_mm": ("x_max_m", lambda v: float(v) / 1000.0),
-    "y_max_mm": ("y_max_m", lambda v: float(v) / 1000.0),
-    "a_max_deg": ("a_max_rad", lambda v: math.radians(float(v))),
+    "foot_height_mm": ("foot_height_m", _from_milli),
+    "swing_rl_mm": ("swing_rl_m", _from_milli),
+    "swing_td_mm": ("swing_td_m", _from_milli),
+    "x_offset_mm": ("x_offset_m", _from_milli),
+    "y_offset_mm": ("y_offset_m", _from_milli),
+    "z_offset_mm": ("z_offset_m", _from_milli),
+    "hip_pitch_offset_deg": ("hip_pitch_offset_rad", _from_deg),
+    "arm_swing_gain_deg_per_mm": ("arm_swing_gain_rad_per_m", lambda v: _from_deg(v) * 1000.0),
+    "x_max_mm": ("x_max_m", _from_milli),
+    "y_max_mm": ("y_max_m", _from_milli),
+    "a_max_deg": ("a_max_rad", _from_deg),
     "alpha": ("alpha", float),
     "beta": ("beta", float),
     "coupling_per_s": ("coupling_per_s", float),
     "start_ramp_s": ("start_ramp_s", float),
     "stop_amplitude": ("stop_amplitude", float),
-    "initial_phase_deg": ("initial_phase_rad", lambda v: math.radians(float(v))),
+    "initial_phase_deg": ("initial_phase_rad", _from_deg),
     "phase_offsets_deg": ("phase_offsets_rad", _deg_map),
-    "bob_phase_offset_deg": ("bob_phase_offset_rad", lambda v: math.radians(float(v))),
+    "bob_phase_offset_deg": ("bob_phase_offset_rad", _from_deg),
     "pose_deg": ("pose_rad", _deg_map),
     "balance_hip_roll_s": ("balance_hip_roll_s", float),
     "balance_ankle_roll_s": ("balance_ankle_roll_s", float),
     "balance_knee_s": ("balance_knee_s", float),
     "balance_ankle_pitch_s": ("balance_ankle_pitch_s", float),
-    "servo_lead_ms": ("servo_lead_s", lambda v: float(v) / 1000.0),
-    "zmp_tolerance_mm": ("zmp_tolerance_m", lambda v: float(v) / 1000.0),
-    "zmp_filter_ms": ("zmp_filter_s", lambda v: float(v) / 1000.0),
+    "servo_lead_ms": ("servo_lead_s", _from_milli),
+    "zmp_tolerance_mm": ("zmp_tolerance_m", _from_milli),
+    "zmp_filter_ms": ("zmp_filter_s", _from_milli),
     "zmp_slow_per_mm": ("zmp_slow_per_m", lambda v: float(v) * 1000.0),
     "zmp_min_speed_scale": ("zmp_min_speed_scale", float),
     "heading_hold_per_rad": ("heading_hold_per_rad", float),
