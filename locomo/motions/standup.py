@@ -89,6 +89,19 @@ def check_robot_has(library: StandupLibraryConfig, robot: RobotSpec) -> None:
     unknown = sorted(set(library.hold_deg) - set(robot.joint_names))
     if unknown:
         raise ValueError(f"motion.hold_deg: {unknown[0]!r} is not a joint of robot {robot.name}")
+    _check_box_within_limits(library, robot)
+
+
+def _check_box_within_limits(library: StandupLibraryConfig, robot: RobotSpec) -> None:
+    """A box beyond a leg joint's limits asks for postures the servos clip without a word."""
+    for key, pair in zip(BOX_KEYS, leg_pitch_indices(robot), strict=True):
+        low_deg, high_deg = getattr(library, key)
+        for index in pair:
+            joint = robot.joints[index]
+            if low_deg < joint.lower_deg or high_deg > joint.upper_deg:
+                raise ValueError(
+                    f"motion.{key}: [{low_deg}, {high_deg}] passes robot {robot.name}'s "
+                    f"{joint.name} limits [{joint.lower_deg}, {joint.upper_deg}] deg")
 
 
 def leg_pitch_indices(robot: RobotSpec) -> np.ndarray:

@@ -29,6 +29,8 @@ REPO = Path(__file__).resolve().parents[2]
     (["+experiment=standup", "motion.knee_deg=[]"],
      r"^robot hoap1 has no stand-up defaults \(motion.knee_deg is empty: "
      r"conf/motion/robot_standup/hoap1.yaml\)$"),
+    (["+experiment=standup", "robot=op3", "motion.hip_pitch_deg=[-150,-95]"],
+     r"^motion.hip_pitch_deg: \[-150.0, -95.0\] passes robot op3's [lr]_hip_pitch limits "),
     (["+experiment=walk", "robot=op3", "+motion.walk.pose_deg.r_hip_pitch=3"],
      r"^cpg_walk: pose_deg: 'r_hip_pitch' is a leg joint or not a joint of robot op3"),
 ])

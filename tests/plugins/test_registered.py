@@ -204,14 +204,7 @@ def test_robot_with_standup_defaults_runs_training_motions(name: str) -> None:
     assert all(r.outcome.reason != "sim_unstable" and len(r.recording.t_s) for r in results)
 
 
-# robot_standup/darwin_op.yaml is HOAP-1's box (its comment says so): hip pitch down to -115 deg
-# against the DARwIn-OP's -100 deg limit, which the servos clip the targets to.
-BOX_BEYOND_LIMITS = {"darwin_op"}
-
-
-@pytest.mark.parametrize("name", [
-    pytest.param(name, marks=pytest.mark.xfail(strict=True, reason="box beyond joint limits"))
-    if name in BOX_BEYOND_LIMITS else name for name in STANDING_UP])
+@pytest.mark.parametrize("name", STANDING_UP)
 def test_standup_middle_postures_are_within_the_joint_limits(name: str) -> None:
     """The stand-up box and the middle keyframes against the robot's joint limits (its robot
     config, from its URDF or CAD), not against the box the postures are sampled from."""
