@@ -4,6 +4,11 @@ A parameter sets one or more slots: `{step: 0, joint: l_shoulder_pitch}` (deg) o
 `{step: 0, time: move_s}` (s). `mirror_steps: {2: 0}` makes step 2 the left-right mirror of
 step 0 after the parameters are applied (l_/r_ swapped; roll and yaw angles change sign), so
 a symmetric gait has half the parameters.
+
+A slot with `add: true` adds `scale * parameter` to the value the parameters before it set
+there, so a gait can be written as a centre plus a phase-weighted amplitude (e.g. a stance
+limb at phase p: centre + p * reach) with one parameter each; every slot value is then linear
+in the parameters, which is how `current_values` reads them back from a page.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ class SlotConfig:
     joint: str | None = None
     time: str | None = None  # "move_s" or "pause_s"
     scale: float = 1.0  # slot value = scale * parameter (e.g. -1 for an opposite joint)
+    add: bool = False  # True: add scale * parameter to the value set before (in param order)
 
 
 @dataclass
@@ -61,19 +67,40 @@ def mirrored(step: Step) -> Step:
     return Step(targets, step.move_s, step.pause_s)
 
 
+def _slot_key(slot: SlotConfig) -> tuple[int, str]:
+    return slot.step, slot.joint if slot.joint is not None else f"time:{slot.time}"
+
+
+def _slot_value(page: Page, slot: SlotConfig) -> float:
+    step = page.steps[slot.step]
+    if slot.joint is not None:
+        return math.degrees(step.targets_rad.get(slot.joint, 0.0))
+    return float(getattr(step, slot.time))
+
+
 def current_values(tuning: PageTuningConfig, library: PageLibrary) -> np.ndarray:
-    """Each parameter's value in the library as it is (its first slot; deg or s)."""
+    """Each parameter's value in the library as it is (deg or s), clipped to its bounds.
+
+    Every slot value is linear in the parameters (a set, then adds), so the values are the
+    least-squares solution of slot values = coefficients x parameters over every slot; without
+    `add` slots that is each parameter's first slot / its scale."""
     page = library[tuning.page]
-    out = []
-    for param in tuning.params:
-        slot = param.slots[0]
-        step = page.steps[slot.step]
-        if slot.joint is not None:
-            value = math.degrees(step.targets_rad.get(slot.joint, 0.0)) / slot.scale
-        else:
-            value = getattr(step, slot.time) / slot.scale
-        out.append(float(np.clip(value, param.low, param.high)))
-    return np.asarray(out)
+    rows: dict[tuple[int, str], np.ndarray] = {}
+    values: dict[tuple[int, str], float] = {}
+    for i, param in enumerate(tuning.params):
+        for slot in param.slots:
+            key = _slot_key(slot)
+            if slot.add and key not in rows:
+                raise ValueError(f"tuning: {param.name}: an add slot (step {slot.step}, "
+                                 f"{key[1]}) needs an earlier parameter that sets it")
+            if not slot.add:
+                rows[key] = np.zeros(len(tuning.params))
+            rows[key][i] += slot.scale
+            values[key] = _slot_value(page, slot)
+    keys = list(rows)
+    solved = np.linalg.lstsq(np.array([rows[k] for k in keys]),
+                             np.array([values[k] for k in keys]), rcond=None)[0]
+    return np.clip(solved, [p.low for p in tuning.params], [p.high for p in tuning.params])
 
 
 def apply(tuning: PageTuningConfig, library: PageLibrary, values: np.ndarray) -> PageLibrary:
@@ -87,10 +114,12 @@ def apply(tuning: PageTuningConfig, library: PageLibrary, values: np.ndarray) ->
                                  f"'{page.name}' ({len(steps)} steps)")
             step = steps[slot.step]
             if slot.joint is not None:
-                step.targets_rad[slot.joint] = math.radians(slot.scale * value)  # type: ignore[index]
+                base = step.targets_rad.get(slot.joint, 0.0) if slot.add else 0.0
+                step.targets_rad[slot.joint] = base + math.radians(slot.scale * value)  # type: ignore[index]
             elif slot.time in ("move_s", "pause_s"):
+                base = getattr(step, slot.time) if slot.add else 0.0
                 timed = {"move_s": step.move_s, "pause_s": step.pause_s,
-                         slot.time: slot.scale * float(value)}
+                         slot.time: base + slot.scale * float(value)}
                 steps[slot.step] = Step(step.targets_rad, **timed)
             else:
                 raise ValueError(f"tuning: {param.name}: a slot needs joint or time "

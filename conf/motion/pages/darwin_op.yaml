@@ -330,6 +330,137 @@ pages:
         l_knee: 58.3
         l_ankle_pitch: -72.0
 
+  to_crawl_walk:
+    next: forward_walk
+    steps:
+    - move_s: 0.8
+      joints_deg: *leaning_squat
+    - move_s: 0.6
+      joints_deg: *hands_and_feet
+    - move_s: 0.6
+      joints_deg: *crawl_pose
+    - move_s: 0.6
+      pause_s: 0.2
+      joints_deg: {l_elbow: 0.0, r_elbow: -30.0, l_shoulder_pitch: -102.0, r_shoulder_pitch: -105.0, l_hip_pitch: -56.3, r_hip_pitch: -83.7, l_knee: 18.9, r_knee: 54.6, l_ankle_pitch: -58.2, r_ankle_pitch: -66.5, l_shoulder_roll: 20.0, r_shoulder_roll: -20.0, l_ankle_roll: 0.0, r_ankle_roll: 0.0}
+
+  forward_walk:
+    repeat: 6
+    next: from_crawl
+    exit: from_crawl
+    steps:
+    - move_s: 0.25
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -96.0
+        r_shoulder_pitch: -120.0
+        l_hip_pitch: -75.0
+        r_hip_pitch: -78.0
+        l_knee: 65.0
+        r_knee: 48.5
+        l_ankle_pitch: -65.6
+        r_ankle_pitch: -66.1
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.25
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -90.0
+        r_shoulder_pitch: -114.0
+        l_hip_pitch: -89.2
+        r_hip_pitch: -71.9
+        l_knee: 59.8
+        r_knee: 41.2
+        l_ankle_pitch: -66.2
+        r_ankle_pitch: -64.9
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.3
+      joints_deg:
+        l_elbow: -30.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -105.0
+        r_shoulder_pitch: -108.0
+        l_hip_pitch: -83.7
+        r_hip_pitch: -65.0
+        l_knee: 54.6
+        r_knee: 32.0
+        l_ankle_pitch: -66.5
+        r_ankle_pitch: -62.6
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.25
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -120.0
+        r_shoulder_pitch: -102.0
+        l_hip_pitch: -78.0
+        r_hip_pitch: -56.3
+        l_knee: 48.5
+        r_knee: 18.9
+        l_ankle_pitch: -66.1
+        r_ankle_pitch: -58.2
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.3
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -114.0
+        r_shoulder_pitch: -96.0
+        l_hip_pitch: -71.9
+        r_hip_pitch: -75.0
+        l_knee: 41.2
+        r_knee: 65.0
+        l_ankle_pitch: -64.9
+        r_ankle_pitch: -65.6
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.25
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -108.0
+        r_shoulder_pitch: -90.0
+        l_hip_pitch: -65.0
+        r_hip_pitch: -89.2
+        l_knee: 32.0
+        r_knee: 59.8
+        l_ankle_pitch: -62.6
+        r_ankle_pitch: -66.2
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+    - move_s: 0.3
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: -30.0
+        l_shoulder_pitch: -102.0
+        r_shoulder_pitch: -105.0
+        l_hip_pitch: -56.3
+        r_hip_pitch: -83.7
+        l_knee: 18.9
+        r_knee: 54.6
+        l_ankle_pitch: -58.2
+        r_ankle_pitch: -66.5
+        l_shoulder_roll: 20.0
+        r_shoulder_roll: -20.0
+        l_ankle_roll: 0.0
+        r_ankle_roll: 0.0
+
   # The forward cycle reversed: the lifted limbs swing back while the planted ones push the
   # body backwards. Keyframes tuned by conf/tuning/backward_crawl.yaml, then
   # conf/tuning/backward_crawl_refine.yaml (robust, with physical penalties; issue 15, judged
