@@ -165,17 +165,26 @@ HOP_MIN_RISE_M = 0.008
 HANDSTAND_MIN_HELD_S = 1.0
 
 
-def crawl_quality(columns: Columns, weight_n: float) -> dict[str, Any]:
+# crawl_quality's count of the cycle ticks over a force limit, per cycle (tuning's `impacts`)
+IMPACTS_KEY = "ticks_over_force_limit_per_cycle"
+
+
+def crawl_quality(columns: Columns, weight_n: float,
+                  max_force_bw: float | None = None) -> dict[str, Any]:
     """How the cycles of a crawl meet the floor, on every control tick of the cycles: the share
     of ticks with nothing on the floor, the peak floor normal force in body weights, hand
     touchdowns per hand and cycle (1 = one clean placement; more = chattering), the feet's
     slip (their horizontal travel while on the floor on consecutive ticks, over the COM's
     travel: rolling on a sole edge counts as slip too, so it is an upper bound), how hands and
     feet alternate (limb_alternation), and whether that is a crawl (no airborne tick, force
-    <= CRAWL_MAX_FORCE_BW)."""
+    <= CRAWL_MAX_FORCE_BW). With `max_force_bw`, also the ticks whose floor normal force is
+    above that many body weights, per cycle (IMPACTS_KEY: the peak is one sampled tick, the
+    count is the smoother signal a search needs beside it)."""
     cycle = _col(columns, "cycle")
     ticks = cycle >= 0
     n_cycles = len(set(cycle[ticks].tolist()))
+    impacts = ({} if max_force_bw is None
+               else {IMPACTS_KEY: ticks_over_force_per_cycle(columns, weight_n, max_force_bw)})
     airborne = float(np.mean(~on_floor(columns)[ticks])) if ticks.any() else 0.0
     peak_bw = float(_col(columns, "force_floor_n")[ticks].max()) / weight_n if ticks.any() \
         else 0.0
@@ -190,7 +199,15 @@ def crawl_quality(columns: Columns, weight_n: float) -> dict[str, Any]:
         if ticks.any() else 0.0,
         "foot_slip_fraction": foot_slip_fraction(columns, ticks),
         "is_crawl": airborne == 0.0 and peak_bw <= CRAWL_MAX_FORCE_BW,
+        **impacts,
     }
+
+
+def ticks_over_force_per_cycle(columns: Columns, weight_n: float, max_force_bw: float) -> float:
+    """Cycle ticks whose floor normal force exceeds max_force_bw body weights, per cycle."""
+    cycle = _col(columns, "cycle")
+    over = _col(columns, "force_floor_n")[cycle >= 0] > max_force_bw * weight_n
+    return float(over.sum()) / max(1, len(cycle_numbers(cycle)))
 
 
 CRAWL_LIMBS = ("l_hand", "r_hand", "l_foot", "r_foot")
@@ -306,12 +323,14 @@ def time_to_stand_s(columns: Columns, fall: FallConfig, standing_com_z_m: float)
 def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: float,
                  body_length_m: float, standing_com_z_m: float,
                  min_flight_s: float, weight_n: float | None = None,
-                 knees: tuple[str, ...] = ()) -> dict[str, Any]:
+                 knees: tuple[str, ...] = (), max_force_bw: float | None = None
+                 ) -> dict[str, Any]:
     """The metrics of one mode run (issue 6 metrics.json layout, plus diagnostics, the steady
     state and issue 15's physical quality: crawl_quality, the hop's rise in flight,
     handstand_quality). `weight_n`: the robot's weight; a crawl's quality figures (forces in
     body weights) need it. `knees`: the robot's knee joints (locomo.robots.roles.knee_joint_names);
-    a hop's peak knee speed needs them."""
+    a hop's peak knee speed needs them. `max_force_bw`: a crawl's figures also count its ticks
+    over this force (crawl_quality; the tuning objective's limit)."""
     forward, left = facing_components(columns)
     per_cycle = cycle_displacements_m(columns, forward) * run.direction
     cycle = _col(columns, "cycle")
@@ -352,7 +371,7 @@ def mode_summary(columns: Columns, run: PageRunConfig, fall: FallConfig, dt_s: f
     }
     summary["held_and_stood"] = not summary["fell"] and summary["ended_standing"]
     if run.posture == "crawl" and weight_n is not None:
-        summary |= crawl_quality(columns, weight_n)
+        summary |= crawl_quality(columns, weight_n, max_force_bw)
     if run.posture == "hop":
         flights = flight_per_cycle_s(columns, dt_s)
         summary["flight_s_per_cycle"] = _mean(flights)

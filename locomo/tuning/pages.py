@@ -31,7 +31,7 @@ from omegaconf import OmegaConf
 
 from locomo.config import compose_config
 from locomo.motions.locomotion import LocomotionConfig, page_library, with_cycles
-from locomo.motions.mode_metrics import cycle_numbers, mode_summary
+from locomo.motions.mode_metrics import IMPACTS_KEY, mode_summary
 from locomo.motions.pages import MotionManager, PageLibrary
 from locomo.motions.runner import Trace, inside_flag, play_pages
 from locomo.motions.runs import weight_n
@@ -240,24 +240,11 @@ def evaluate(tuning: TuningConfig, values: np.ndarray, ref: str | None = None,
     trace = Trace(b.world.robot.joint_names)
     play_pages(b.world, manager, [tuning.tune.page], trace, run.cycle_page, tuning.hold_s,
                b.q_cmd)
-    summary = mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
-                           b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
-                           b.weight_n, knees=hop_knees(b.world.robot))
-    if run.posture == "crawl":
-        summary[IMPACTS_KEY] = impacts_per_cycle(trace.columns, b.weight_n,
-                                                 tuning.objective.max_force_bw)
-    return summary
-
-
-IMPACTS_KEY = "ticks_over_force_limit_per_cycle"
-
-
-def impacts_per_cycle(columns: dict[str, Any], weight_n: float, max_force_bw: float) -> float:
-    """Cycle ticks whose floor normal force exceeds max_force_bw body weights, per cycle."""
-    cycle = np.asarray(columns["cycle"])
-    ticks = cycle >= 0
-    over = np.asarray(columns["force_floor_n"])[ticks] > max_force_bw * weight_n
-    return float(over.sum()) / max(1, len(cycle_numbers(cycle)))
+    # the objective's force limit, so a crawl's figures count the impacts over it
+    return mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
+                        b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
+                        b.weight_n, knees=hop_knees(b.world.robot),
+                        max_force_bw=tuning.objective.max_force_bw)
 
 
 BLOWN_UP_SCORE = -100.0  # a candidate that breaks the physics is never acceptable
@@ -367,10 +354,12 @@ def aggregate_worlds(tuning: TuningConfig, scores: list[float]) -> float:
     return float(np.mean(scores))
 
 
-def candidate_scores(tuning: TuningConfig, xs: list[np.ndarray], workers: int) -> list[float]:
+def candidate_scores(tuning: TuningConfig, xs: list[np.ndarray], workers: int,
+                     worlds: list[str] | None = None) -> list[float]:
     """Every candidate scored in every world (one task per candidate and world, so the workers
-    stay busy), aggregated over the worlds, minus the pinned-parameter penalty."""
-    worlds = world_names(tuning)
+    stay busy), aggregated over the worlds, minus the pinned-parameter penalty. `worlds`: the
+    checked world_names(tuning), which a search computes once; None computes them here."""
+    worlds = world_names(tuning) if worlds is None else worlds
     tasks = [(tuning, tuple(float(v) for v in x), w) for x in xs for w in worlds]
     flat = parallel_map(_score_task, tasks, workers, desc="tuning", progress=False)
     out = []
@@ -392,17 +381,20 @@ def tune(tuning: TuningConfig, workers: int, log=print) -> tuple[PageLibrary, di
     x0 = current_values(tuning.tune, b.library)
     with worker_pool(workers):  # one pool for the search: each worker builds its benches once
         def many(xs: list[np.ndarray]) -> list[float]:
-            return candidate_scores(tuning, xs, workers)
+            return candidate_scores(tuning, xs, workers, worlds)
 
         result = cem_maximise(lambda x: many([x])[0], x0, low, high, tuning.search, many, log)
     best = apply(tuning.tune, b.library, result.best_x)
     refs = run_refs(tuning)
-    per_run = {ref: evaluate(tuning, result.best_x, ref, worlds[0]) for ref in refs}
+    # the first run in every world, the other runs in the first world: each simulated once
+    per_world = {w: evaluate(tuning, result.best_x, refs[0], w) for w in worlds}
+    per_run = {refs[0]: per_world[worlds[0]],
+               **{ref: evaluate(tuning, result.best_x, ref, worlds[0]) for ref in refs[1:]}}
+    figures = {w: _world_figures(s) for w, s in per_world.items()}
     summary = per_run[refs[0]]
     if len(refs) > 1:
         summary["ended_standing_per_run"] = {ref: s["ended_standing"] for ref, s in per_run.items()}
-    summary["per_world"] = {w: _world_figures(evaluate(tuning, result.best_x, refs[0], w))
-                            for w in worlds}
+    summary["per_world"] = figures
     summary["score"] = result.best_score
     summary["params"] = {p.name: float(v) for p, v in zip(params, result.best_x, strict=True)}
     summary["pinned_params"] = pinned_params(tuning, result.best_x)

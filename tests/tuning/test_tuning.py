@@ -106,3 +106,29 @@ def test_chest_down_term_rewards_lying_face_down() -> None:
     face_down = score(objective, 1.0, base | {"final_trunk_front_z": -1.0})
     face_up = score(objective, 1.0, base | {"final_trunk_front_z": 1.0})
     assert face_down == pytest.approx(1.0) and face_up == pytest.approx(-1.0)
+
+
+def test_add_slots_write_a_centre_plus_a_phase_weighted_reach_and_read_back() -> None:
+    # a stance limb at phases +1 and -1/3: hip = centre - phase * reach
+    page = Page("gait", (Step({"l_hip_pitch": 0.0}, 0.2), Step({"l_hip_pitch": 0.0}, 0.2)))
+    library = PageLibrary({"gait": page}, JOINTS)
+    tuning = PageTuningConfig(page="gait", params=[
+        ParamConfig("centre", -90, -50, [SlotConfig(step=0, joint="l_hip_pitch"),
+                                         SlotConfig(step=1, joint="l_hip_pitch")]),
+        ParamConfig("reach", 0, 30, [SlotConfig(step=0, joint="l_hip_pitch", scale=-1.0, add=True),
+                                     SlotConfig(step=1, joint="l_hip_pitch", scale=1 / 3,
+                                                add=True)]),
+    ])
+    tuned = apply(tuning, library, np.array([-70.0, 15.0]))["gait"]
+    assert math.degrees(tuned.steps[0].targets_rad["l_hip_pitch"]) == pytest.approx(-85.0)
+    assert math.degrees(tuned.steps[1].targets_rad["l_hip_pitch"]) == pytest.approx(-65.0)
+    assert current_values(tuning, PageLibrary({"gait": tuned}, JOINTS)) == pytest.approx(
+        [-70.0, 15.0])
+
+
+def test_an_add_slot_without_an_earlier_setter_is_refused() -> None:
+    page = Page("gait", (Step({"l_hip_pitch": 0.0}, 0.2),))
+    tuning = PageTuningConfig(page="gait", params=[
+        ParamConfig("reach", 0, 30, [SlotConfig(step=0, joint="l_hip_pitch", add=True)])])
+    with pytest.raises(ValueError, match="reach: an add slot .*needs an earlier parameter"):
+        current_values(tuning, PageLibrary({"gait": page}, JOINTS))

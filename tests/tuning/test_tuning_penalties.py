@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from locomo.motions.mode_metrics import ticks_over_force_per_cycle
 from locomo.tuning import pages
 from locomo.tuning.pages import (
     NOMINAL,
@@ -43,8 +44,8 @@ def test_every_impact_over_the_limit_costs_beside_the_peak() -> None:
     limit, one impact per cycle; the same peak with one impact costs half as much."""
     columns = {"cycle": np.array([-1, 0, 0, 0, 0, 1, 1, 1, 1]),
                "force_floor_n": 0.8 * np.array([20.0, 1.0, 5.0, 1.0, 2.0, 1.0, 1.0, 9.0, 3.0])}
-    assert pages.impacts_per_cycle(columns, 0.8, 4.0) == pytest.approx(1.0)
-    assert pages.impacts_per_cycle(columns, 0.8, 6.0) == pytest.approx(0.5)  # the 9 BW tick
+    assert ticks_over_force_per_cycle(columns, 0.8, 4.0) == pytest.approx(1.0)
+    assert ticks_over_force_per_cycle(columns, 0.8, 6.0) == pytest.approx(0.5)  # the 9 BW tick
     objective = ObjectiveConfig(displacement=1.0, impacts=0.2, max_force_bw=4.0)
     twice = CLEAN | {pages.IMPACTS_KEY: 1.0, "peak_contact_force_bw": 9.0}
     once = twice | {pages.IMPACTS_KEY: 0.5}
@@ -139,6 +140,7 @@ def test_a_candidate_is_measured_in_a_perturbed_world_with_that_worlds_weight() 
     assert heavy_b.weight_n == pytest.approx(1.03 * nominal_b.weight_n)
     summary = pages.evaluate(tuning, np.array([0.26]), None, heavy)
     assert summary["peak_contact_force_bw"] > 0.5 and "airborne_tick_fraction" in summary
+    assert pages.IMPACTS_KEY in summary  # counted at the objective's limit, for `impacts`
 
 
 def test_held_out_judging_swaps_in_the_tuned_page_and_names_an_unknown_one(tmp_path) -> None:
@@ -158,3 +160,35 @@ def test_held_out_judging_swaps_in_the_tuned_page_and_names_an_unknown_one(tmp_p
     page.write_text("crawl_fast: {steps: []}\n")
     with pytest.raises(ValueError, match="page 'crawl_fast' is not in the library"):
         with_page(library, page)
+
+
+def test_a_search_checks_its_worlds_once_and_simulates_the_best_page_once_per_world(
+        monkeypatch) -> None:
+    """No physics: a two-generation search of one parameter over nominal and two acceptance
+    worlds. The worlds are checked once per search (not per generation), and after it the
+    best page is simulated once in each world (its summary is the first world's)."""
+    from locomo.motions.pages import Page, PageLibrary, Step
+    from locomo.tuning.cem import CemResult
+
+    library = PageLibrary({"gait": Page("gait", (Step({"l_knee": 0.5}, 0.2),))}, ("l_knee",))
+    monkeypatch.setattr(pages, "bench", lambda tuning, *rest: type("B", (), {"library": library}))
+    monkeypatch.setattr(pages, "_score_task", lambda task: 1.0)
+    checks, runs = [], []
+    real_world_names = pages.world_names
+    monkeypatch.setattr(pages, "world_names", lambda t: checks.append(1) or real_world_names(t))
+    monkeypatch.setattr(pages, "evaluate", lambda tuning, x, ref, world: runs.append(
+        (ref, world)) or {"displacement_bl_per_cycle": 0.1, "world": world})
+
+    def two_generations(score, x0, low, high, cfg, many, log):
+        many([x0]), many([x0, x0])
+        return CemResult(np.asarray(x0), 1.0)
+
+    monkeypatch.setattr(pages, "cem_maximise", two_generations)
+    tuning = TuningConfig(mode="forward_crawl", worlds=[NOMINAL, "friction_85pct",
+                                                        "friction_115pct"],
+                          tune=PageTuningConfig(page="gait", params=[
+                              ParamConfig("knee", 0.0, 60.0, [SlotConfig(joint="l_knee")])]))
+    _, summary = pages.tune(tuning, 1, log=lambda m: None)
+    assert len(checks) == 1
+    assert sorted(runs) == sorted(("modes.forward_crawl", w) for w in tuning.worlds)
+    assert summary["world"] == NOMINAL and set(summary["per_world"]) == set(tuning.worlds)

@@ -330,6 +330,11 @@ pages:
         l_knee: 58.3
         l_ankle_pitch: -72.0
 
+  # --- The 4-beat forward crawl (issue 15, session 8; judged in docs/paper2.md)
+  # to_crawl's entry, then a settle into the last keyframe of forward_walk (the right hand
+  # lifted, three limbs down), so the walk's first step is one of its own steps: from the crawl
+  # pose the first step dropped the body onto the limbs (airborne ticks in cycle 1). The
+  # settle pose is that of the first draft (the search tunes forward_walk only).
   to_crawl_walk:
     next: forward_walk
     steps:
@@ -343,6 +348,12 @@ pages:
       pause_s: 0.2
       joints_deg: {l_elbow: 0.0, r_elbow: -30.0, l_shoulder_pitch: -102.0, r_shoulder_pitch: -105.0, l_hip_pitch: -56.3, r_hip_pitch: -83.7, l_knee: 18.9, r_knee: 54.6, l_ankle_pitch: -58.2, r_ankle_pitch: -66.5, l_shoulder_roll: 20.0, r_shoulder_roll: -20.0, l_ankle_roll: 0.0, r_ankle_roll: 0.0}
 
+  # A lateral-sequence walk on hands and feet: the left foot, left hand, right foot, right
+  # hand swing in turn, each lifted (knee or elbow bent) at one keyframe while the three others
+  # push back; 7 keyframes because a page holds 7 steps, so the right hand plants on step 0
+  # while the left foot lifts (the one step with two limbs, a diagonal pair, in the air).
+  # Keyframes tuned by conf/tuning/forward_walk.yaml (its header: the phases, the legs' stance
+  # profile, the sway); tests/tuning/test_forward_walk_page.py checks the footfall order.
   forward_walk:
     repeat: 6
     next: from_crawl
