@@ -23,9 +23,9 @@ walk_runs:
 # page runs to the end of its next-chain, which includes the way back to standing (judged by
 # ended_standing / time_to_stand_s). `cycle_page` passes are the measured cycles.
 modes:
-  forward_crawl:
-    pages: [walk_ready, to_crawl]
-    cycle_page: forward_crawl
+  forward_crawl:  # the 4-beat walk (pages forward_walk; the trot forward_crawl kept, unused)
+    pages: [walk_ready, to_crawl_walk]
+    cycle_page: forward_walk
     cycles: 6
     posture: crawl
     direction: 1

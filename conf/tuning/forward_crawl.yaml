@@ -29,7 +29,10 @@
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
-overrides: ["+experiment=paper2"]
+# The forward_crawl mode plays the 4-beat walk since session 8 (conf/tuning/forward_walk.yaml);
+# these overrides play the trot again.
+overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_crawl]",
+            "motion.modes.forward_crawl.cycle_page=forward_crawl"]
 aggregate: quantile
 quantile: 0.25
 search: {population: 16, elite: 4, iterations: 5, seed: 0, init_sigma_fraction: 0.25}

@@ -2,8 +2,8 @@
 #   python -m locomo.tuning.pages conf/tuning/forward_walk.yaml --workers 2 --out best.yaml
 # A lateral-sequence walk on hands and feet (left foot, left hand, right foot, right hand; one
 # limb in the air at a time, the three others on the floor), played from the crawl pose by
-# to_crawl_walk (the run is the forward_crawl mode with its pages and cycle page overridden
-# below, so the library's forward_crawl mode keeps the trot). 7 keyframes (a page holds at most
+# to_crawl_walk: Table I's forward crawl since session 8 (the forward_crawl mode's pages,
+# conf/motion/locomotion.yaml; the trot is conf/tuning/forward_crawl.yaml). 7 keyframes (a page holds at most
 # 7 steps): limb j lifts at keyframe 2j and plants at 2j+1; the right hand plants at keyframe 0
 # of the next pass, so step 0 is the one step with two limbs in the air (right hand down, left
 # foot up: a diagonal pair). In stance a limb's phase p falls from +1 (planted, front) to -1
@@ -16,13 +16,17 @@
 # Angles in deg, times in s. Scored on 4 cycles, in the nominal world and the 6 worlds of the
 # perturbation suite's acceptance set (never its evaluation set); a candidate's score is the
 # 25 % quantile of its 7 worlds' scores. Objective as conf/tuning/forward_crawl.yaml (issue 15).
+# Compute: population 12, elite 3, 3 iterations, sigma 0.2 of each range (the brief's small
+# search): 37 candidates x 7 worlds + 7 = 266 rollouts of ~4-7 s of a core each; 19.5 min of
+# wall time on --workers 2 at load 4-7 (session 8, 16:19-16:39 UTC). Best score 0.366 (the
+# draft's 7 worlds: 0.04-0.30), found in iteration 1; ankle_centre pinned at its -70 bound,
+# which keeps the stance ankle (centre + stride x -1.0 at phase 0.6) inside the -72 limit.
 # Bounds keep every keyframe inside the Robotis joint limits (hip pitch >= -100, ankle pitch
 # >= -72, knee <= 130) for every value in the box.
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
-overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_crawl_walk]",
-            "motion.modes.forward_crawl.cycle_page=forward_walk"]
+overrides: ["+experiment=paper2"]
 aggregate: quantile
 quantile: 0.25
 search: {population: 12, elite: 3, iterations: 3, seed: 0, init_sigma_fraction: 0.2}

@@ -14,7 +14,7 @@
 # handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
 
 modes:
-  forward_crawl: to_crawl
+  forward_crawl: to_crawl_walk  # the 4-beat walk; the trot (to_crawl) is kept, unused
   backward_crawl: to_back_crawl
   handstand: to_handstand
   in_place_hop: in_place_hop
@@ -359,118 +359,118 @@ pages:
     next: from_crawl
     exit: from_crawl
     steps:
-    - move_s: 0.25
+    - move_s: 0.226
       joints_deg:
         l_elbow: 0.0
         r_elbow: 0.0
-        l_shoulder_pitch: -96.0
-        r_shoulder_pitch: -120.0
-        l_hip_pitch: -75.0
-        r_hip_pitch: -78.0
-        l_knee: 65.0
-        r_knee: 48.5
-        l_ankle_pitch: -65.6
-        r_ankle_pitch: -66.1
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.25
+        l_shoulder_pitch: -111.7
+        r_shoulder_pitch: -148.9
+        l_hip_pitch: -76.2
+        r_hip_pitch: -79.5
+        l_knee: 61.8
+        r_knee: 46.8
+        l_ankle_pitch: -70.0
+        r_ankle_pitch: -70.5
+        l_shoulder_roll: 30.4
+        r_shoulder_roll: -26.2
+        l_ankle_roll: -11.7
+        r_ankle_roll: -11.7
+    - move_s: 0.276
       joints_deg:
         l_elbow: 0.0
         r_elbow: 0.0
-        l_shoulder_pitch: -90.0
-        r_shoulder_pitch: -114.0
-        l_hip_pitch: -89.2
-        r_hip_pitch: -71.9
-        l_knee: 59.8
-        r_knee: 41.2
-        l_ankle_pitch: -66.2
-        r_ankle_pitch: -64.9
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.3
+        l_shoulder_pitch: -102.4
+        r_shoulder_pitch: -139.6
+        l_hip_pitch: -91.7
+        r_hip_pitch: -72.7
+        l_knee: 59.2
+        r_knee: 38.8
+        l_ankle_pitch: -70.7
+        r_ankle_pitch: -69.2
+        l_shoulder_roll: 27.4
+        r_shoulder_roll: -29.2
+        l_ankle_roll: -13.4
+        r_ankle_roll: -13.4
+    - move_s: 0.272
       joints_deg:
-        l_elbow: -30.0
+        l_elbow: -64.8
         r_elbow: 0.0
-        l_shoulder_pitch: -105.0
-        r_shoulder_pitch: -108.0
-        l_hip_pitch: -83.7
-        r_hip_pitch: -65.0
-        l_knee: 54.6
-        r_knee: 32.0
-        l_ankle_pitch: -66.5
-        r_ankle_pitch: -62.6
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.25
+        l_shoulder_pitch: -125.6
+        r_shoulder_pitch: -130.3
+        l_hip_pitch: -85.7
+        r_hip_pitch: -65.2
+        l_knee: 53.5
+        r_knee: 28.7
+        l_ankle_pitch: -71.0
+        r_ankle_pitch: -66.7
+        l_shoulder_roll: 25.1
+        r_shoulder_roll: -31.6
+        l_ankle_roll: -5.1
+        r_ankle_roll: -5.1
+    - move_s: 0.276
       joints_deg:
         l_elbow: 0.0
         r_elbow: 0.0
-        l_shoulder_pitch: -120.0
-        r_shoulder_pitch: -102.0
-        l_hip_pitch: -78.0
-        r_hip_pitch: -56.3
-        l_knee: 48.5
-        r_knee: 18.9
-        l_ankle_pitch: -66.1
-        r_ankle_pitch: -58.2
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.3
+        l_shoulder_pitch: -148.9
+        r_shoulder_pitch: -121.0
+        l_hip_pitch: -79.5
+        r_hip_pitch: -55.7
+        l_knee: 46.8
+        r_knee: 14.4
+        l_ankle_pitch: -70.5
+        r_ankle_pitch: -61.9
+        l_shoulder_roll: 25.2
+        r_shoulder_roll: -31.5
+        l_ankle_roll: 7.1
+        r_ankle_roll: 7.1
+    - move_s: 0.272
       joints_deg:
         l_elbow: 0.0
         r_elbow: 0.0
-        l_shoulder_pitch: -114.0
-        r_shoulder_pitch: -96.0
-        l_hip_pitch: -71.9
-        r_hip_pitch: -75.0
-        l_knee: 41.2
-        r_knee: 65.0
-        l_ankle_pitch: -64.9
-        r_ankle_pitch: -65.6
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.25
+        l_shoulder_pitch: -139.6
+        r_shoulder_pitch: -111.7
+        l_hip_pitch: -72.7
+        r_hip_pitch: -76.2
+        l_knee: 38.8
+        r_knee: 61.8
+        l_ankle_pitch: -69.2
+        r_ankle_pitch: -70.0
+        l_shoulder_roll: 27.7
+        r_shoulder_roll: -29.0
+        l_ankle_roll: 13.9
+        r_ankle_roll: 13.9
+    - move_s: 0.276
       joints_deg:
         l_elbow: 0.0
         r_elbow: 0.0
-        l_shoulder_pitch: -108.0
-        r_shoulder_pitch: -90.0
-        l_hip_pitch: -65.0
-        r_hip_pitch: -89.2
-        l_knee: 32.0
-        r_knee: 59.8
-        l_ankle_pitch: -62.6
-        r_ankle_pitch: -66.2
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
-    - move_s: 0.3
+        l_shoulder_pitch: -130.3
+        r_shoulder_pitch: -102.4
+        l_hip_pitch: -65.2
+        r_hip_pitch: -91.7
+        l_knee: 28.7
+        r_knee: 59.2
+        l_ankle_pitch: -66.7
+        r_ankle_pitch: -70.7
+        l_shoulder_roll: 30.6
+        r_shoulder_roll: -26.0
+        l_ankle_roll: 10.2
+        r_ankle_roll: 10.2
+    - move_s: 0.272
       joints_deg:
         l_elbow: 0.0
-        r_elbow: -30.0
-        l_shoulder_pitch: -102.0
-        r_shoulder_pitch: -105.0
-        l_hip_pitch: -56.3
-        r_hip_pitch: -83.7
-        l_knee: 18.9
-        r_knee: 54.6
-        l_ankle_pitch: -58.2
-        r_ankle_pitch: -66.5
-        l_shoulder_roll: 20.0
-        r_shoulder_roll: -20.0
-        l_ankle_roll: 0.0
-        r_ankle_roll: 0.0
+        r_elbow: -64.8
+        l_shoulder_pitch: -121.0
+        r_shoulder_pitch: -125.6
+        l_hip_pitch: -55.7
+        r_hip_pitch: -85.7
+        l_knee: 14.4
+        r_knee: 53.5
+        l_ankle_pitch: -61.9
+        r_ankle_pitch: -71.0
+        l_shoulder_roll: 31.9
+        r_shoulder_roll: -24.8
+        l_ankle_roll: -1.1
+        r_ankle_roll: -1.1
 
   # The forward cycle reversed: the lifted limbs swing back while the planted ones push the
   # body backwards. Keyframes tuned by conf/tuning/backward_crawl.yaml, then
