@@ -1,8 +1,9 @@
-"""Issue 15, item 3: the crawl pages that are crawls (today the backward one only; the forward
-page is a bound, docs/paper2.md), played nominally as the locomote stage plays them (the entry,
-6 cycles and the way back), are crawls on every stored control tick of the cycles: nothing
-airborne, no floor force above 6 body weights; and they still move at about the paper's speed
-and end standing. Slow (a whole crawl run): `make test-slow`."""
+"""Issue 15, item 3: the crawl pages that are crawls (the backward trot and, since session 8,
+the forward 4-beat walk; the forward trot is a bound, docs/paper2.md), played nominally as the
+locomote stage plays them (the entry, 6 cycles and the way back), are crawls on every stored
+control tick of the cycles: nothing airborne, no floor force above 6 body weights; and they
+keep their speed (the backward one the paper's) and end standing. Slow (a whole crawl run):
+`make test-slow`."""
 
 from __future__ import annotations
 
@@ -10,8 +11,9 @@ import pytest
 
 from locomo.tuning.heldout import heldout_tasks, judge
 
-# tuning config -> the least steady displacement kept (BL/cycle; the paper: ~0.5 and ~0.25)
-CRAWLS = {"conf/tuning/backward_crawl.yaml": 0.25}
+# tuning config -> the least steady displacement kept (BL/cycle; the paper: ~0.5 and ~0.25; the
+# forward walk's legs reach for ~0.2 without slip, docs/scripts/crawl_leg_reach.py)
+CRAWLS = {"conf/tuning/backward_crawl.yaml": 0.25, "conf/tuning/forward_walk.yaml": 0.2}
 
 
 @pytest.mark.slow

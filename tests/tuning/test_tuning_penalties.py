@@ -132,13 +132,13 @@ def test_a_candidate_is_measured_in_a_perturbed_world_with_that_worlds_weight() 
     """Physics: the crawl from its saved state, nominal and in the heavier acceptance world;
     the tuning's summary carries the crawl's quality figures, forces in that world's BW."""
     tuning = TuningConfig(mode="forward_crawl", cycles=1, hold_s=0.0,
-                          tune=PageTuningConfig(page="forward_crawl", params=[
-                              ParamConfig("push_s", 0.12, 0.6, [SlotConfig(
+                          tune=PageTuningConfig(page="forward_walk", params=[
+                              ParamConfig("swap_s", 0.05, 0.3, [SlotConfig(
                                   step=0, time="move_s")])]))
     heavy = "mass_103pct_torque_93pct"
     nominal_b, heavy_b = pages.bench(tuning), pages.bench(tuning, None, heavy)
     assert heavy_b.weight_n == pytest.approx(1.03 * nominal_b.weight_n)
-    summary = pages.evaluate(tuning, np.array([0.26]), None, heavy)
+    summary = pages.evaluate(tuning, np.array([0.226]), None, heavy)
     assert summary["peak_contact_force_bw"] > 0.5 and "airborne_tick_fraction" in summary
     assert pages.IMPACTS_KEY in summary  # counted at the objective's limit, for `impacts`
 
