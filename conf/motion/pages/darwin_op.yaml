@@ -14,7 +14,7 @@
 # handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
 
 modes:
-  forward_crawl: to_crawl
+  forward_crawl: to_crawl_walk  # the 4-beat walk; the trot (to_crawl) is kept, unused
   backward_crawl: to_back_crawl
   handstand: to_handstand
   in_place_hop: in_place_hop
@@ -329,6 +329,148 @@ pages:
         r_elbow: -4.5
         l_knee: 58.3
         l_ankle_pitch: -72.0
+
+  # --- The 4-beat forward crawl (issue 15, session 8; judged in docs/paper2.md)
+  # to_crawl's entry, then a settle into the last keyframe of forward_walk (the right hand
+  # lifted, three limbs down), so the walk's first step is one of its own steps: from the crawl
+  # pose the first step dropped the body onto the limbs (airborne ticks in cycle 1). The
+  # settle pose is that of the first draft (the search tunes forward_walk only).
+  to_crawl_walk:
+    next: forward_walk
+    steps:
+    - move_s: 0.8
+      joints_deg: *leaning_squat
+    - move_s: 0.6
+      joints_deg: *hands_and_feet
+    - move_s: 0.6
+      joints_deg: *crawl_pose
+    - move_s: 0.6
+      pause_s: 0.2
+      joints_deg: {l_elbow: 0.0, r_elbow: -30.0, l_shoulder_pitch: -102.0, r_shoulder_pitch: -105.0, l_hip_pitch: -56.3, r_hip_pitch: -83.7, l_knee: 18.9, r_knee: 54.6, l_ankle_pitch: -58.2, r_ankle_pitch: -66.5, l_shoulder_roll: 20.0, r_shoulder_roll: -20.0, l_ankle_roll: 0.0, r_ankle_roll: 0.0}
+
+  # A lateral-sequence walk on hands and feet: the left foot, left hand, right foot, right
+  # hand swing in turn, each lifted (knee or elbow bent) at one keyframe while the three others
+  # push back; 7 keyframes because a page holds 7 steps, so the right hand plants on step 0
+  # while the left foot lifts (the one step with two limbs, a diagonal pair, in the air).
+  # Keyframes tuned by conf/tuning/forward_walk.yaml (its header: the phases, the legs' stance
+  # profile, the sway); tests/tuning/test_forward_walk_page.py checks the footfall order.
+  forward_walk:
+    repeat: 6
+    next: from_crawl
+    exit: from_crawl
+    steps:
+    - move_s: 0.226
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -111.7
+        r_shoulder_pitch: -148.9
+        l_hip_pitch: -76.2
+        r_hip_pitch: -79.5
+        l_knee: 61.8
+        r_knee: 46.8
+        l_ankle_pitch: -70.0
+        r_ankle_pitch: -70.5
+        l_shoulder_roll: 30.4
+        r_shoulder_roll: -26.2
+        l_ankle_roll: -11.7
+        r_ankle_roll: -11.7
+    - move_s: 0.276
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -102.4
+        r_shoulder_pitch: -139.6
+        l_hip_pitch: -91.7
+        r_hip_pitch: -72.7
+        l_knee: 59.2
+        r_knee: 38.8
+        l_ankle_pitch: -70.7
+        r_ankle_pitch: -69.2
+        l_shoulder_roll: 27.4
+        r_shoulder_roll: -29.2
+        l_ankle_roll: -13.4
+        r_ankle_roll: -13.4
+    - move_s: 0.272
+      joints_deg:
+        l_elbow: -64.8
+        r_elbow: 0.0
+        l_shoulder_pitch: -125.6
+        r_shoulder_pitch: -130.3
+        l_hip_pitch: -85.7
+        r_hip_pitch: -65.2
+        l_knee: 53.5
+        r_knee: 28.7
+        l_ankle_pitch: -71.0
+        r_ankle_pitch: -66.7
+        l_shoulder_roll: 25.1
+        r_shoulder_roll: -31.6
+        l_ankle_roll: -5.1
+        r_ankle_roll: -5.1
+    - move_s: 0.276
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -148.9
+        r_shoulder_pitch: -121.0
+        l_hip_pitch: -79.5
+        r_hip_pitch: -55.7
+        l_knee: 46.8
+        r_knee: 14.4
+        l_ankle_pitch: -70.5
+        r_ankle_pitch: -61.9
+        l_shoulder_roll: 25.2
+        r_shoulder_roll: -31.5
+        l_ankle_roll: 7.1
+        r_ankle_roll: 7.1
+    - move_s: 0.272
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -139.6
+        r_shoulder_pitch: -111.7
+        l_hip_pitch: -72.7
+        r_hip_pitch: -76.2
+        l_knee: 38.8
+        r_knee: 61.8
+        l_ankle_pitch: -69.2
+        r_ankle_pitch: -70.0
+        l_shoulder_roll: 27.7
+        r_shoulder_roll: -29.0
+        l_ankle_roll: 13.9
+        r_ankle_roll: 13.9
+    - move_s: 0.276
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: 0.0
+        l_shoulder_pitch: -130.3
+        r_shoulder_pitch: -102.4
+        l_hip_pitch: -65.2
+        r_hip_pitch: -91.7
+        l_knee: 28.7
+        r_knee: 59.2
+        l_ankle_pitch: -66.7
+        r_ankle_pitch: -70.7
+        l_shoulder_roll: 30.6
+        r_shoulder_roll: -26.0
+        l_ankle_roll: 10.2
+        r_ankle_roll: 10.2
+    - move_s: 0.272
+      joints_deg:
+        l_elbow: 0.0
+        r_elbow: -64.8
+        l_shoulder_pitch: -121.0
+        r_shoulder_pitch: -125.6
+        l_hip_pitch: -55.7
+        r_hip_pitch: -85.7
+        l_knee: 14.4
+        r_knee: 53.5
+        l_ankle_pitch: -61.9
+        r_ankle_pitch: -71.0
+        l_shoulder_roll: 31.9
+        r_shoulder_roll: -24.8
+        l_ankle_roll: -1.1
+        r_ankle_roll: -1.1
 
   # The forward cycle reversed: the lifted limbs swing back while the planted ones push the
   # body backwards. Keyframes tuned by conf/tuning/backward_crawl.yaml, then
