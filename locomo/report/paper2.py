@@ -52,7 +52,9 @@ PREREQUISITES = Prerequisites(
 
 
 MODE_NOTES = (
-    "The crawl pages are diagonal trots on hands and feet. The handstand page is a tripod on "
+    "The forward crawl page is a 4-beat walk on hands and feet (one limb swings at a time, "
+    "but for one step of seven where a diagonal pair swaps); the backward crawl page is a "
+    "diagonal trot. The handstand page is a tripod on "
     "the head and both hands (the model's point hands cannot balance a two-hand handstand "
     "without active control): 'held' counts ticks with the trunk head-down and the feet off "
     "the floor. Table I names each mode after its measurements (table above), not its pages. Hop "
