@@ -54,6 +54,15 @@ def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryC
                                         library) for legs in middles]
 
 
+def library_keyframe_times_ms(library: StandupLibraryConfig) -> tuple[int, ...]:
+    """The times (ms) of every library motion's own keyframes after the start (the middle
+    posture at motion.middle_at_ms, standing at motion.duration_ms), as training_keyframes
+    places them: search.library_levels makes them search levels."""
+    empty = np.zeros(0)
+    return tuple(round(t_s * 1000) for t_s, _ in training_keyframes(empty, empty, empty, library)
+                 if t_s > 0)
+
+
 def seated_relative_middles(robot: RobotSpec, middles_deg: np.ndarray, seated_q: np.ndarray,
                             trained_seated_q: np.ndarray) -> np.ndarray:
     """(n, 3) middle postures (deg) retargeted as the change of the legs from the seated posture:

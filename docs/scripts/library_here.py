@@ -4,12 +4,13 @@ also pass every world of the acceptance set (what the search's robust acceptance
 in docs/paper1.md ("Library moves relative to the seated posture").
 
     python docs/scripts/library_here.py ENVIRONMENT RETARGET [--levels] [--stride N] [--successes]
-                                        [--episodes I,J,...]
+                                        [--episodes I,J,...] [--set KEY=VALUE ...]
 
 RETARGET is a `search.retarget` rule (lower_seat_relative, seated_relative, absolute: see
 locomo.standup_library.seated_relative_middles). `--levels` samples each motion at the search's
-level times (every search.step_ms) and plays those keyframes, as the search would follow the
-motion; without it the motion keeps its own keyframes (the middle posture at middle_at_ms).
+level times (every search.step_ms, and the library's own keyframe times with
+search.library_levels; `--set search.library_levels=false` for the step_ms levels alone) and
+plays those keyframes, as the search would follow the motion; without it the motion keeps its own keyframes (the middle posture at middle_at_ms).
 `--stride N` plays every Nth motion, `--successes` only the training library's successes (the
 generate dataset's labels, built in the lake if missing), `--episodes` only the motions listed
 (e.g. the robust ones a run without `--levels` printed).
@@ -30,7 +31,7 @@ from locomo.lake import Lake
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.pipeline import config_for_environment, environments, run_pipeline
 from locomo.search.config import RETARGETS
-from locomo.stages.search import acceptance_set, seated_relative
+from locomo.stages.search import acceptance_set, library_levels_ms, seated_relative
 from locomo.standup_library import library_keyframes
 
 
@@ -42,8 +43,10 @@ def main() -> None:
     parser.add_argument("--stride", type=int, default=1)
     parser.add_argument("--successes", action="store_true")
     parser.add_argument("--episodes", type=lambda text: [int(i) for i in text.split(",")])
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a config override, e.g. search.library_levels=false")
     args = parser.parse_args()
-    cfg = compose_config(["+experiment=paper1"])
+    cfg = compose_config(["+experiment=paper1", *args.set])
     scoped = config_for_environment(cfg, environments(cfg)[args.environment])
     robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
     library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
@@ -58,7 +61,7 @@ def main() -> None:
     episodes = episodes[::args.stride]
     trunk_z_m = standing_trunk_z(robot, env, scoped.seed)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
-    times_s = np.arange(0, library.duration_ms + 1, dfs.step_ms) / 1000
+    times_s = np.array([0, *library_levels_ms(dfs, library)]) / 1000
     worlds, outcomes, robust = None, collections.Counter(), []
     for i in episodes:
         keyframes = motions[i]

@@ -37,8 +37,7 @@ def main(environment: str, label: str, overrides: list[str]) -> None:
     robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
     library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
     records = tuple(inputs["learn"].json("guideposts"))
-    levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
-    hints = None if label == stage.BLIND else stage._hints(ctx, robot, env, library, levels,
+    hints = None if label == stage.BLIND else stage._hints(ctx, robot, env, library, dfs,
                                                            records)
     replays, prunes = _watch()
     task = stage.SearchTask(label, robot, env, library, dfs, scoped.seed, records,

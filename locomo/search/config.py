@@ -17,6 +17,12 @@ class DfsConfig:
     name: str = "dfs"
     # One search level per guidepost time: a node is a keyframe reached after `step_ms`.
     step_ms: int = 400
+    # Where the search has library moves, also a level at each of the training library's own
+    # keyframe times (motion.middle_at_ms, the middle posture: the motion's deepest lean), so
+    # a library child there is the motion's keyframe itself and a motion followed level by level
+    # is replayed exactly instead of cut at its corner (locomo.search.dfs.level_times_ms).
+    # Guideposts stay at their own times; a grid step scales with its level's duration.
+    library_levels: bool = True
     # Candidate keyframes: each joint changes by k * step_deg, k in -reach..reach.
     step_deg: float = 15.0
     reach: int = 2

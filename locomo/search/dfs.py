@@ -1,11 +1,12 @@
 """Guidepost-tracking depth-first search in joint space (paper 1 Fig. 4).
 
-The search builds a stand-up motion as keyframes, one search level per `step_ms`: a node holds
+The search builds a stand-up motion as keyframes, one search level per `step_ms` (and, with
+`library_levels`, one at each of the library motions' own keyframe times: level_times_ms): a node holds
 its time, its keyframe posture, the simulator state reached there, the stability values, its
 subgoal (the next guidepost) and its parent. Children are keyframes one step later: the training
 library's keyframes (retargeted to this environment, ordered by how close the COM each motion is
 expected to reach passes the guideposts still ahead) and joint-angle changes of k * step_deg
-(|k| <= reach) of the leg pitch joints (ordered by a planted-feet kinematic prediction of their
+per step_ms of the level's duration (|k| <= reach) of the leg pitch joints (ordered by a planted-feet kinematic prediction of their
 COM, once the pelvis has left the seat). A child is simulated; one that falls, slips, or strays
 farther from the standing COM than any successful training motion did is pruned; one whose
 stability values break the guidepost due at its time is refined towards the box by local descent,
@@ -26,7 +27,7 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -53,13 +54,16 @@ class LibraryMoves:
     """The training motions as candidate keyframes: at each of `times_ms`, every motion's leg
     angles (`legs`: (n_motions, n_times, 3) hip/knee/ankle pitch, rad) and the COM_x/COM_z it is
     expected to reach then (`com`: (n_motions, n_times, 2), m); `episodes` are the motions'
-    indices in the training library, `success` their labels."""
+    indices in the training library, `success` their labels; `keyframe_times_ms` the times of
+    the motions' own keyframes after the start (the middle posture, standing), which
+    search.library_levels makes search levels."""
 
     times_ms: tuple[int, ...]
     legs: np.ndarray
     com: np.ndarray
     episodes: tuple[int, ...]
     success: np.ndarray
+    keyframe_times_ms: tuple[int, ...] = ()
 
     def legs_at(self, t_ms: int) -> np.ndarray:
         return self.legs[:, self.times_ms.index(t_ms)]
@@ -125,6 +129,18 @@ class BudgetExhausted(Exception):
     pass
 
 
+def level_times_ms(settings: DfsConfig, duration_ms: int,
+                   keyframe_times_ms: Iterable[int] = ()) -> list[int]:
+    """The search's level times after the start (ms): every step_ms up to duration_ms (the
+    guidepost times) and, with settings.library_levels, the library motions' own keyframe times
+    within (0, duration_ms]. Sampled only every step_ms, a motion followed level by level cuts
+    the corner at its middle posture, its deepest lean."""
+    levels = set(range(settings.step_ms, duration_ms + 1, settings.step_ms))
+    if settings.library_levels:
+        levels |= {int(t) for t in keyframe_times_ms if 0 < t <= duration_ms}
+    return sorted(levels)
+
+
 @dataclass
 class _Run:
     """Mutable bookkeeping of one search."""
@@ -165,7 +181,7 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     motion space the guideposts were learned on (see LibraryMoves).
     """
     started = time.perf_counter()
-    levels = list(range(settings.step_ms, duration_ms + 1, settings.step_ms))
+    levels = level_times_ms(settings, duration_ms, hints.keyframe_times_ms if hints else ())
     grid_speed = settings.reach * math.radians(settings.step_deg) / (settings.step_ms / 1000)
     top_speed = np.full(3, grid_speed)
     target_com = np.asarray(target_com, dtype=float)
@@ -279,8 +295,9 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
     """Keyframe postures one step on, reachable from here, best first: the training library's
     postures at t_next (by the COM each motion is expected to reach), then joint-angle steps
     from here (by the kinematic prediction of their COM, a less trusted guess; last of all
-    while the seat still carries the pelvis)."""
-    step = math.radians(run.settings.step_deg)
+    while the seat still carries the pelvis). A grid step is step_deg per step_ms of this
+    level's duration: the same joint speeds whatever the level times (level_times_ms)."""
+    step = math.radians(run.settings.step_deg) * (t_next - node.t_ms) / run.settings.step_ms
     reach = run.settings.reach
     offsets = np.array(list(itertools.product(range(-reach, reach + 1), repeat=3))) * step
     grid = np.clip(node.q[run.joints[:, 0]] + offsets, run.lower, run.upper)

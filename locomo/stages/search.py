@@ -38,14 +38,14 @@ from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.acceptance import NominalMargins, RobustAcceptance
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import LIFT_OFF_M, LibraryMoves, SearchResult, search
+from locomo.search.dfs import LIFT_OFF_M, LibraryMoves, SearchResult, level_times_ms, search
 from locomo.search.keyframes import keyframes_frame, keyframes_schema
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments
 from locomo.search.stage_config import search_reads
 from locomo.sim.config import EnvConfig
 from locomo.sim.perturb import Perturbation
 from locomo.stages.base import WORLD_KEYS, Stage, StageContext
-from locomo.standup_library import final_posture, library_keyframes
+from locomo.standup_library import final_posture, library_keyframe_times_ms, library_keyframes
 
 UNGUIDED = "unguided"  # the library-unguided baseline (metric keys keep this name)
 BLIND = "blind"
@@ -179,7 +179,7 @@ def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
     shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
     left = leg_pitch_indices(robot)[:, 0].tolist()
     return LibraryMoves(trained.times_ms, here[..., left], trained.com + shift,
-                        trained.episodes, trained.success)
+                        trained.episodes, trained.success, library_keyframe_times_ms(library))
 
 
 def seated_relative(retarget: str, env: EnvConfig, train_env: EnvConfig) -> bool:
@@ -253,8 +253,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
     library, dfs = OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search)
     records = tuple(ctx.inputs["learn"].json("guideposts"))
-    levels = list(range(dfs.step_ms, library.duration_ms, dfs.step_ms))
-    hints = _hints(ctx, robot, env, library, levels, records) if dfs.library_moves else None
+    hints = _hints(ctx, robot, env, library, dfs, records) if dfs.library_moves else None
     runs = labels(dfs)
     target = ctx.inputs["learn"].json("target")
     accept = acceptance_set(cfg)
@@ -298,19 +297,24 @@ def search_chunk_size(ctx: StageContext, n_tasks: int) -> int:
     return math.ceil(n_tasks / max(1, ctx.workers // environments))
 
 
+def library_levels_ms(dfs: DfsConfig, library: StandupLibraryConfig) -> list[int]:
+    """The level times of a search with library moves (locomo.search.dfs.level_times_ms): every
+    step_ms and, with search.library_levels, the library motions' own keyframe times."""
+    return level_times_ms(dfs, library.duration_ms, library_keyframe_times_ms(library))
+
+
 def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
-           levels: list[int], guideposts: tuple[dict, ...]) -> LibraryMoves | None:
+           dfs: DfsConfig, guideposts: tuple[dict, ...]) -> LibraryMoves | None:
     """Library moves played in the searched environment (see played_in) at every level time,
     every guidepost's time and the motion's end (the times the search orders candidates by)."""
-    times = sorted({*levels, library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
+    times = sorted({*library_levels_ms(dfs, library), library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
     generated = ctx.inputs["generate"]
     ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
     trained = training_outcomes(ticks, generated.table("motions"), times)
     if not trained.episodes:  # level times off the control ticks: no motion has them all
         return None
     train_env = OmegaConf.to_object(ctx.cfg.train_env)
-    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed,
-                     ctx.cfg.search.retarget)
+    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed, dfs.retarget)
 
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
@@ -334,6 +338,8 @@ def check_ablation(cfg: DictConfig) -> None:
 # 7: declared tables; reads generate's episode_index.
 # 8: reads robot.joint_roles (issue 18).
 # 9: library moves retargeted relative to the seated posture on lower seats (search.retarget).
-STAGE = Stage(name="search", schema_version=9, inputs=("generate", "learn"),
+# 10: a level at the library's own keyframe times (search.library_levels); grid steps scale
+#     with a level's duration.
+STAGE = Stage(name="search", schema_version=10, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True, checks=(check_ablation,),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))

@@ -10,7 +10,7 @@ import pytest
 
 from locomo.learn import Condition, Guidepost
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import LibraryMoves, search
+from locomo.search.dfs import LibraryMoves, level_times_ms, search
 
 LEGS = np.array([[0, 1], [2, 3], [4, 5]])  # hip, knee, ankle pitch of both legs
 START = np.radians([-70.0, -70.0, 90.0, 90.0, -20.0, -20.0])
@@ -208,3 +208,65 @@ def test_library_moves_are_tried_first_while_the_seat_carries_the_pelvis():
     library_400 = straight_motion((400,)).legs[0, 0]
     np.testing.assert_allclose(sim.segments[0][LEGS[:, 0]], library_400, atol=1e-12)
     assert result.success
+
+
+def corner_motion() -> LibraryMoves:
+    """One library motion with its own keyframe at 1000 ms (its deepest lean): the legs go
+    from START to a middle posture and on to TARGET, sampled at the 400 ms levels and there."""
+    middle = np.radians([-100.0, 100.0, -30.0])
+    times_ms = (400, 800, 1000, 1200, 1600, 2000)
+    start = START[LEGS[:, 0]]
+    legs = np.stack([start + (middle - start) * t / 1000 if t <= 1000
+                     else middle + (TARGET[LEGS[:, 0]] - middle) * (t - 1000) / 1000
+                     for t in times_ms])[None]
+    com = toy_com(np.repeat(legs[0], 2, axis=1))[None, :, :2]
+    return LibraryMoves(times_ms, legs, com, (0,), np.array([True]), (1000, 2000))
+
+
+def test_the_library_keyframe_time_is_a_level_with_library_levels():
+    settings = DfsConfig()
+    assert level_times_ms(settings, 2000, (1000, 2000)) == [400, 800, 1000, 1200, 1600, 2000]
+    assert level_times_ms(settings, 2000, (900, 2000)) == [400, 800, 900, 1200, 1600, 2000]
+    off = DfsConfig(library_levels=False)
+    assert level_times_ms(off, 2000, (1000, 2000)) == [400, 800, 1200, 1600, 2000]
+
+
+def test_a_motion_followed_level_by_level_keeps_its_own_middle_keyframe():
+    hints = corner_motion()
+    lower, upper = np.radians([-120.0, 0.0, -60.0]), np.radians([0.0, 130.0, 30.0])
+    result = search(ToySim(), DfsConfig(), START, TARGET, LEGS, lower, upper, 2000, [], ATTRS,
+                    target_com=toy_com(TARGET)[0, :2], hints=hints)
+    assert result.success
+    assert [round(t * 1000) for t, _ in result.keyframes] == [0, 400, 800, 1000, 1200, 1600,
+                                                              2000]
+    at_1000 = next(q for t, q in result.keyframes if round(t * 1000) == 1000)
+    np.testing.assert_array_equal(at_1000[LEGS[:, 0]], hints.legs_at(1000)[0])
+
+
+class RefusedLibrarySim(ToySim):
+    """Every segment to the library's middle posture falls, so the level at 1000 ms tries grid
+    steps; records each segment's duration and legs reached."""
+
+    def __init__(self, refused: np.ndarray):
+        super().__init__()
+        self.refused = refused
+        self.moves: list[tuple[float, np.ndarray, np.ndarray]] = []
+
+    def segment(self, state, q_from, q_to, duration_s):
+        self.moves.append((duration_s, q_from[LEGS[:, 0]], q_to[LEGS[:, 0]]))
+        state, values, fell, q = super().segment(state, q_from, q_to, duration_s)
+        return state, values, fell or np.allclose(q_to[LEGS[:, 0]], self.refused), q
+
+
+def test_grid_steps_keep_their_joint_speed_on_a_shorter_level():
+    hints = corner_motion()
+    sim = RefusedLibrarySim(hints.legs_at(1000)[0])
+    lower, upper = np.radians([-120.0, 0.0, -60.0]), np.radians([0.0, 130.0, 30.0])
+    search(sim, DfsConfig(node_budget=60), START, TARGET, LEGS, lower, upper, 2000, [], ATTRS,
+           target_com=toy_com(TARGET)[0, :2], hints=hints)
+    grid = [to - at for duration_s, at, to in sim.moves if math.isclose(duration_s, 0.2)
+            and not any(np.allclose(to, library) for library in hints.legs[0])]
+    assert grid  # grid steps were tried on the 200 ms levels
+    steps = np.degrees(np.concatenate(grid)) / 7.5  # 15 deg per 400 ms: 7.5 deg per 200 ms
+    np.testing.assert_allclose(steps, np.round(steps), atol=1e-9)
+    assert np.abs(steps).max() == pytest.approx(2.0)

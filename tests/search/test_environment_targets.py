@@ -5,6 +5,7 @@ motion goes (pybullet worlds of the real HOAP-1 model)."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -14,7 +15,9 @@ from locomo.config import compose_config
 from locomo.episodes import seated_posture, standing_posture, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import leg_pitch_indices, middle_postures_deg, slipped
-from locomo.stages.search import TrainingOutcomes, played_in
+from locomo.search.config import DfsConfig
+from locomo.stages.search import TrainingOutcomes, library_levels_ms, played_in, seated_relative
+from locomo.standup_library import library_keyframes
 
 
 @pytest.fixture(scope="module")
@@ -109,3 +112,31 @@ def test_only_a_lower_seat_reads_the_library_relative_to_sitting(parts):
     np.testing.assert_allclose(default.legs[:, 1], trained, atol=1e-9)
     relative = played_in(moves, robot, train_env, higher, library, 0, retarget="seated_relative")
     assert np.abs(relative.legs[:, 1, 1] - trained[:, 1]).min() > math.radians(3)
+
+
+def test_the_library_middle_keyframe_time_is_a_search_level(parts):
+    """search.library_levels: the levels are every step_ms and the library's own keyframe
+    times, read from the motion config (middle_at_ms), not a constant."""
+    _, _, library = parts
+    assert library_levels_ms(DfsConfig(), library) == [400, 800, 1000, 1200, 1600, 2000]
+    earlier = replace(library, middle_at_ms=900)
+    assert library_levels_ms(DfsConfig(), earlier) == [400, 800, 900, 1200, 1600, 2000]
+    assert library_levels_ms(DfsConfig(library_levels=False), library) == [400, 800, 1200,
+                                                                          1600, 2000]
+
+
+@pytest.mark.parametrize("changes", [{"slope_deg": 10.0}, {"chair_height_mm": 100.0}])
+def test_a_library_child_at_the_middle_level_is_the_retargeted_middle_keyframe(parts, changes):
+    robot, train_env, library = parts
+    times_ms = tuple(library_levels_ms(DfsConfig(), library))
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, len(times_ms), 2)),
+                             np.array([True, False, True]))
+    env = env_like(train_env, **changes)
+    played = played_in(moves, robot, train_env, env, library, 0)
+    assert played.keyframe_times_ms == (library.middle_at_ms, library.duration_ms)
+    relative = train_env if seated_relative(DfsConfig.retarget, env, train_env) else None
+    keyframes = library_keyframes(robot, env, library, 0, relative)[1]
+    legs = leg_pitch_indices(robot)[:, 0]
+    middle = np.stack([dict((round(t * 1000), q) for t, q in k)[library.middle_at_ms][legs]
+                       for k in keyframes])
+    np.testing.assert_array_equal(played.legs_at(library.middle_at_ms), middle)
