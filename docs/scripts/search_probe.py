@@ -1,5 +1,7 @@
 """One paper-1 search in one environment, outside the pipeline: its result, every whole-motion
-replay of its robust acceptance, and what pruned its segments. Quoted in docs/paper1.md.
+replay of its robust acceptance, what pruned its segments, the children tried and kept at each
+level, and the start's children in the order tried (a library motion by its episode index, or
+a grid step). Quoted in docs/paper1.md.
 
     python docs/scripts/search_probe.py ENVIRONMENT LABEL [OVERRIDES...]
     python docs/scripts/search_probe.py chair_100 all search.node_budget=2000
@@ -20,7 +22,7 @@ from omegaconf import OmegaConf
 from locomo.config import compose_config
 from locomo.lake import Lake
 from locomo.pipeline import config_for_environment, environments, run_pipeline
-from locomo.search import acceptance, simulator
+from locomo.search import acceptance, dfs, simulator
 from locomo.stages import search as stage
 from locomo.stages.base import StageContext
 
@@ -40,6 +42,7 @@ def main(environment: str, label: str, overrides: list[str]) -> None:
     hints = None if label == stage.BLIND else stage._hints(ctx, robot, env, library, dfs,
                                                            records)
     replays, prunes = _watch()
+    levels, first = _watch_children()
     task = stage.SearchTask(label, robot, env, library, dfs, scoped.seed, records,
                             inputs["learn"].json("target"), hints, stage.acceptance_set(scoped))
     result = stage.run_search(task)
@@ -49,6 +52,37 @@ def main(environment: str, label: str, overrides: list[str]) -> None:
         print(f"replay {world}: {'ok' if ok else reason} x{n}")
     for why, n in sorted(prunes.items()):
         print(f"segment pruned: {why} x{n}")
+    for (t_from, t_to), (tried, kept) in sorted(levels.items()):
+        print(f"level {t_from}->{t_to} ms: {tried} children tried, {kept} kept")
+    print("start's children: " + ", ".join(f"{who} ({'kept' if ok else 'pruned'})"
+                                           for who, ok in first))
+
+
+def _watch_children() -> tuple[dict[tuple[int, int], list[int]], list[tuple[str, bool]]]:
+    """Count the children tried and kept per level, and name the start's children."""
+    levels: dict[tuple[int, int], list[int]] = collections.defaultdict(lambda: [0, 0])
+    first: list[tuple[str, bool]] = []
+    simulate = dfs._simulate_child
+
+    def counted(run, node, q, t_next, guidepost):
+        child = simulate(run, node, q, t_next, guidepost)
+        levels[(node.t_ms, t_next)][0] += 1
+        levels[(node.t_ms, t_next)][1] += child is not None
+        if node.parent is None:
+            first.append((_which(run, q, t_next), child is not None))
+        return child
+
+    dfs._simulate_child = counted
+    return levels, first
+
+
+def _which(run, q: np.ndarray, t_ms: int) -> str:
+    """The library motion whose keyframe at t_ms q is (by episode index), else a grid step."""
+    if run.hints is None or t_ms not in run.hints.times_ms:
+        return "grid"
+    legs = np.clip(run.hints.legs_at(t_ms), run.lower, run.upper)
+    hit = np.flatnonzero(np.all(np.abs(legs - q[run.joints[:, 0]]) < 1e-9, axis=1))
+    return f"library {run.hints.episodes[hit[0]]}" if len(hit) else "grid"
 
 
 def _watch() -> tuple[collections.Counter, collections.Counter]:

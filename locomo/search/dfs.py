@@ -1,16 +1,17 @@
 """Guidepost-tracking depth-first search in joint space (paper 1 Fig. 4).
 
 The search builds a stand-up motion as keyframes, one search level per `step_ms` (and, with
-`library_levels`, one at each of the library motions' own keyframe times: level_times_ms): a node holds
-its time, its keyframe posture, the simulator state reached there, the stability values, its
-subgoal (the next guidepost) and its parent. Children are keyframes one step later: the training
-library's keyframes (retargeted to this environment, ordered by how close the COM each motion is
-expected to reach passes the guideposts still ahead) and joint-angle changes of k * step_deg
-per step_ms of the level's duration (|k| <= reach) of the leg pitch joints (ordered by a planted-feet kinematic prediction of their
-COM, once the pelvis has left the seat). A child is simulated; one that falls, slips, or strays
-farther from the standing COM than any successful training motion did is pruned; one whose
-stability values break the guidepost due at its time is refined towards the box by local descent,
-then pruned if it still misses, and the search backtracks. The last level is the standing target
+`library_levels`, one at each of the library motions' own keyframe times: level_times_ms): a
+node holds its time, its keyframe posture, the simulator state reached there, the stability
+values, its subgoal (the next guidepost) and its parent. Children are keyframes one level later:
+the training library's keyframes (retargeted to this environment, ordered by how close the COM
+each motion is expected to reach passes the guideposts still ahead) and joint-angle changes of
+k * step_deg per step_ms of the level's duration (|k| <= reach) of the leg pitch joints (ordered
+by a planted-feet kinematic prediction of their COM, once the pelvis has left the seat). A child
+is simulated; one that falls, slips, or strays farther from the standing COM than any successful
+training motion did is pruned; one whose stability values break the guidepost due at its time is
+refined towards the box by local descent, then pruned if it still misses, and the search
+backtracks. The last level is the standing target
 itself; a complete path is accepted only if the whole motion passes the stand-up success test.
 
 Mistracking recovery: a guidepost every library motion is expected to miss here is skipped before

@@ -307,7 +307,8 @@ def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: Standup
            dfs: DfsConfig, guideposts: tuple[dict, ...]) -> LibraryMoves | None:
     """Library moves played in the searched environment (see played_in) at every level time,
     every guidepost's time and the motion's end (the times the search orders candidates by)."""
-    times = sorted({*library_levels_ms(dfs, library), library.duration_ms, *(int(g["t_ms"]) for g in guideposts)})
+    times = sorted({*library_levels_ms(dfs, library), library.duration_ms,
+                    *(int(g["t_ms"]) for g in guideposts)})
     generated = ctx.inputs["generate"]
     ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
     trained = training_outcomes(ticks, generated.table("motions"), times)
