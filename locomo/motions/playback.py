@@ -13,7 +13,6 @@ from typing import Any, Protocol
 import numpy as np
 
 from locomo.motions.interpolation import keyframe_trajectory
-from locomo.robots.kinematics import matrix_to_quaternion
 from locomo.sim.stability import FIELDS, StabilityValues
 
 
@@ -23,7 +22,7 @@ class PlaybackWorld(Protocol):
     def set_joint_targets(self, q: np.ndarray) -> None: ...
     def step(self) -> StabilityValues: ...
     def joint_positions(self) -> np.ndarray: ...
-    def base_pose(self) -> np.ndarray: ...
+    def trunk_pose(self) -> tuple[float, ...]: ...
 
 
 @dataclass
@@ -64,7 +63,7 @@ def play(
     for q_cmd in commands:
         world.set_joint_targets(q_cmd)
         values = world.step()
-        rows.append(values.as_tuple() + _trunk_pose(world.base_pose(), values.feet_z_m))
+        rows.append(values.as_tuple() + _trunk_pose(world.trunk_pose(), values.feet_z_m))
         measured.append(world.joint_positions())
         if stop_early is not None and stop_early(values):
             break
@@ -79,10 +78,8 @@ TRUNK_POSE_KEYS = ("trunk_x_m", "trunk_y_m", "trunk_world_z_m", "trunk_qx", "tru
                    "trunk_qz", "trunk_qw", "trunk_z_m")
 
 
-def _trunk_pose(base: np.ndarray, feet_z_m: float) -> tuple[float, ...]:
-    """Trunk frame in the world (position, quaternion xyzw) and its origin's height above the
-    soles along gravity, `trunk_z_m` (the trunk link origin is where the robot spec puts it):
-    the values of TRUNK_POSE_KEYS."""
-    qx, qy, qz, qw = matrix_to_quaternion(base[:3, :3])
-    x, y, z = base[:3, 3]
-    return x, y, z, qx, qy, qz, qw, z - feet_z_m
+def _trunk_pose(trunk: tuple[float, ...], feet_z_m: float) -> tuple[float, ...]:
+    """The trunk frame in the world (World.trunk_pose: position, quaternion xyzw) and its
+    origin's height above the soles along gravity, `trunk_z_m` (the trunk link origin is where
+    the robot spec puts it): the values of TRUNK_POSE_KEYS."""
+    return (*trunk, trunk[2] - feet_z_m)

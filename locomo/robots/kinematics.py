@@ -48,27 +48,36 @@ def rot_z(angle_rad: float) -> np.ndarray:
 
 def quaternion_to_matrix(quat: tuple[float, float, float, float]) -> np.ndarray:
     """(x, y, z, w) quaternion, pybullet order, as a 3x3 rotation."""
+    return np.array(quaternion_rows(quat))
+
+
+def quaternion_rows(quat: tuple[float, float, float, float]) -> list[list[float]]:
+    """quaternion_to_matrix's rows as nested lists (Python floats for a scalar quaternion: the
+    per-tick meter reads single entries, which cost more from an array)."""
     x, y, z, w = quat
-    return np.array([
+    return [
         [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+    ]
 
 
-def matrix_to_quaternion(m: np.ndarray) -> tuple[float, float, float, float]:
-    """3x3 rotation as an (x, y, z, w) quaternion (pybullet order)."""
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
+def matrix_to_quaternion(m: np.ndarray | list[list[float]]) -> tuple[float, float, float, float]:
+    """3x3 rotation (an array or its rows) as an (x, y, z, w) quaternion (pybullet order), in
+    Python floats: the same arithmetic as on the array's entries, at a fraction of the cost."""
+    m = m.tolist() if isinstance(m, np.ndarray) else m
+    trace = m[0][0] + m[1][1] + m[2][2]
     if trace > 0:
         s = 2.0 * math.sqrt(trace + 1.0)
-        return ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
-    i = int(np.argmax([m[0, 0], m[1, 1], m[2, 2]]))
+        return ((m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s,
+                s / 4)
+    i = int(np.argmax([m[0][0], m[1][1], m[2][2]]))
     j, k = (i + 1) % 3, (i + 2) % 3
-    s = 2.0 * math.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k])
-    q = [0.0, 0.0, 0.0, (m[k, j] - m[j, k]) / s]
+    s = 2.0 * math.sqrt(1.0 + m[i][i] - m[j][j] - m[k][k])
+    q = [0.0, 0.0, 0.0, (m[k][j] - m[j][k]) / s]
     q[i] = s / 4
-    q[j] = (m[j, i] + m[i, j]) / s
-    q[k] = (m[k, i] + m[i, k]) / s
+    q[j] = (m[j][i] + m[i][j]) / s
+    q[k] = (m[k][i] + m[i][k]) / s
     return q[0], q[1], q[2], q[3]
 
 

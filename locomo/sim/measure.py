@@ -16,7 +16,7 @@ import numpy as np
 import pybullet as p
 
 from locomo.polygon import convex_hull
-from locomo.robots.kinematics import quaternion_to_matrix
+from locomo.robots.kinematics import quaternion_rows
 from locomo.robots.postures import pelvis_links
 from locomo.robots.spec import RobotSpec
 from locomo.sim.stability import PARTS, StabilityValues
@@ -30,7 +30,7 @@ class History:
     """Last two world COMs and the last IMU velocity (None until a tick has filled them)."""
 
     com: list[tuple[float, float, float]]
-    imu_velocity: np.ndarray | None = None
+    imu_velocity: tuple[float, float, float] | None = None
 
     def copy(self) -> History:
         return History(list(self.com), self.imu_velocity)
@@ -62,8 +62,9 @@ class Meter:
         self.foot_points: list[tuple[float, float, float]] = []
         self.feet_origin = (0.0, 0.0, 0.0)
         self.feet_yaw = 0.0
-        # The base position and rotation matrix read by the last measure (World.base_pose).
-        self.base: tuple[tuple[float, float, float], np.ndarray] | None = None
+        # The base position, rotation matrix and its rows read by the last measure
+        # (World.base_pose, World.trunk_pose).
+        self.base: tuple[tuple[float, float, float], np.ndarray, list[list[float]]] | None = None
 
     def measure(self, t_s: float) -> StabilityValues:
         """Stability values of the current physics state (advances the finite differences)."""
@@ -78,16 +79,17 @@ class Meter:
                                 self._n_positions).reshape(-1, 3)
         mx, my, mz = (self._masses @ positions).tolist()
         com = (mx / total, my / total, mz / total)
-        rot = quaternion_to_matrix(base_orn)
-        self.base = base_pos, rot
-        (ox, oy, oz), yaw = self._feet_frame(states, rot)
+        rows = quaternion_rows(base_orn)  # entries read as Python floats, products by numpy
+        rot = np.array(rows)
+        self.base = base_pos, rot, rows
+        (ox, oy, oz), yaw = self._feet_frame(states, rows)
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy, com_z = com[0] - ox, com[1] - oy, com[2] - oz
         com_x, com_y = c * dx + s * dy, -s * dx + c * dy
         ax, ay = self._com_acceleration(com)
         zmp_x = com_x - com_z / self._g * (c * ax + s * ay)
         zmp_y = com_y - com_z / self._g * (-s * ax + c * ay)
-        r20, r21, r22 = rot[2].tolist()
+        r20, r21, r22 = rows[2]
         pitch = math.atan2(-r20, math.hypot(r21, r22))
         roll = math.atan2(r21, r22)
         acc_imu, gyro = self._imu(rot, lin_vel, ang_vel)
@@ -101,11 +103,11 @@ class Meter:
         return convex_hull([(c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy))
                             for x, y, _ in self.foot_points])
 
-    def _feet_frame(self, states: list, trunk: np.ndarray
+    def _feet_frame(self, states: list, trunk: list[list[float]]
                     ) -> tuple[tuple[float, float, float], float]:
         """Feet-frame origin (world) and heading. The heading falls back to the trunk's x axis,
         then its z axis (where the head points), while the feet are too steep to define it,
-        e.g. lying on the floor."""
+        e.g. lying on the floor. `trunk`: the trunk's rotation matrix rows."""
         soles, hx, hy, ax, ay = [], 0.0, 0.0, 0.0, 0.0
         for row, (sx, sy, sz) in zip(self._foot_rows, self._sole, strict=True):
             pos, (x, y, z, w) = states[row][4], states[row][5]
@@ -114,10 +116,10 @@ class Meter:
             hx, hy = hx + 1 - 2 * (y * y + z * z), hy + 2 * (x * y + z * w)
             soles.append(pos[2] + 2 * (x * z - y * w) * sx + 2 * (y * z + x * w) * sy
                          + (1 - 2 * (x * x + y * y)) * sz)
-        for fallback in (trunk[:2, 0], trunk[:2, 2]):
+        for column in (0, 2):
             if math.hypot(hx, hy) >= MIN_HEADING:
                 break
-            hx, hy = 2 * fallback
+            hx, hy = 2 * trunk[0][column], 2 * trunk[1][column]
         self.feet_yaw = math.atan2(hy, hx)
         self.feet_origin = (ax, ay, min(soles))
         return self.feet_origin, self.feet_yaw
@@ -135,14 +137,19 @@ class Meter:
     def _imu(self, rot: np.ndarray, lin_vel: tuple[float, float, float],
              ang_vel: tuple[float, float, float]) -> tuple[list[float], list[float]]:
         """Specific force and angular velocity in the trunk frame at the IMU point."""
+        # Elementwise arithmetic in Python floats (the same IEEE operations as numpy's); the
+        # products stay numpy's (its BLAS rounds differently from a written-out sum), and both
+        # vectors go through one (2, 3) @ (3, 3) product, whose rows equal the two separate
+        # vector products bit for bit (tests/sim/test_meter_products.py).
         (rx, ry, rz), (wx, wy, wz) = (rot @ self._imu_offset).tolist(), ang_vel
-        velocity = np.array([lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
-                             lin_vel[2] + wx * ry - wy * rx])
-        previous = self.history.imu_velocity
-        acc = np.zeros(3) if previous is None else (velocity - previous) / self._dt
+        vx, vy, vz = velocity = (lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
+                                 lin_vel[2] + wx * ry - wy * rx)
+        previous, dt = self.history.imu_velocity, self._dt
+        acc = (0.0, 0.0, self._g) if previous is None else (
+            (vx - previous[0]) / dt, (vy - previous[1]) / dt, (vz - previous[2]) / dt + self._g)
         self.history.imu_velocity = velocity
-        acc[2] += self._g
-        return (acc @ rot).tolist(), (np.asarray(ang_vel) @ rot).tolist()
+        specific_force, gyro = (np.array((acc, ang_vel)) @ rot).tolist()
+        return specific_force, gyro
 
     def _contacts(self) -> tuple[bool | float, ...]:
         """The contact fields of StabilityValues, in their order: contact_<part>,

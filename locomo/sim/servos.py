@@ -50,7 +50,9 @@ class ServoBank:
         makes the servo follow more slowly; it does not make it sag under a static load, since
         the velocity-constraint motor holds any load up to max_torque_nm at zero error.
         """
-        self.targets = np.clip(np.asarray(targets, dtype=float), self.lower, self.upper)
+        # ndarray.clip is np.clip's own implementation without its dispatch (a microsecond per
+        # control tick)
+        self.targets = np.asarray(targets, dtype=float).clip(self.lower, self.upper)
         gains = self._kp if kp_scale is None else (np.asarray(self._kp) * kp_scale).tolist()
         p.setJointMotorControlArray(
             self._body, self._ids, p.POSITION_CONTROL, targetPositions=self.targets.tolist(),

@@ -97,7 +97,10 @@ def instability(values: StabilityValues, previous: StabilityValues | None,
                 dt_s: float) -> str | None:
     """Why this tick's state cannot be physical (a non-finite value, an exploding COM or trunk
     speed), or None if it can. `previous` is the tick before (None at the first)."""
-    if not all(map(math.isfinite, values.as_tuple())):  # cheap every tick; names the value:
+    # One C-level sum every tick: it is finite if every value is (an overflow of a sum of
+    # finite values only sends it to the search below, which then finds none); the search
+    # names the value.
+    if not math.isfinite(sum(values.as_tuple())):
         for name in FIELDS:
             value = getattr(values, name)
             if not math.isfinite(value):

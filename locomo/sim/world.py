@@ -20,7 +20,7 @@ import numpy as np
 import pybullet as p
 
 from locomo.robots import postures as named
-from locomo.robots.kinematics import Kinematics, matrix_to_quaternion, pose, quaternion_to_matrix
+from locomo.robots.kinematics import Kinematics, matrix_to_quaternion, pose, quaternion_rows
 from locomo.robots.postures import Placement, Postures
 from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
@@ -105,9 +105,10 @@ class World:
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
         self.instability: str | None = None
-        # The base (position, rotation) the last step measured; None once anything but a step
-        # has moved the body (_clear_contacts: every restore and placement).
-        self._measured_base: tuple[tuple[float, float, float], np.ndarray] | None = None
+        # The base (position, rotation, its rows) the last step measured; None once anything
+        # but a step has moved the body (_clear_contacts: every restore and placement).
+        self._measured_base: tuple[tuple[float, float, float], np.ndarray,
+                                   list[list[float]]] | None = None
         # Every placement starts from this untouched state (velocities, motors, contacts), so
         # nothing from earlier runs leaks into a new posture's settling.
         self._pristine = p.saveState(physicsClientId=self.client_id)
@@ -199,12 +200,25 @@ class World:
 
     def base_pose(self) -> np.ndarray:
         """Trunk link frame in the world (4x4)."""
+        origin, rot, _ = self._trunk_frame()
+        return pose(origin, rot)
+
+    def trunk_pose(self) -> tuple[float, float, float, float, float, float, float]:
+        """base_pose as (x, y, z, qx, qy, qz, qw), Python floats: what a per-tick record
+        stores, without building the 4x4 (the quaternion is matrix_to_quaternion's of its
+        rotation, not pybullet's own, as recorded before)."""
+        origin, _, rows = self._trunk_frame()
+        return (*origin.tolist(), *matrix_to_quaternion(rows))
+
+    def _trunk_frame(self) -> tuple[np.ndarray, np.ndarray, list[list[float]]]:
+        """The trunk link origin in the world, its rotation and the rotation's rows."""
         if self._measured_base is None:
             pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client_id)
-            rot = quaternion_to_matrix(orn)
+            rows = quaternion_rows(orn)
+            rot = np.array(rows)
         else:  # the state is the last step's: its meter read the base already (every tick)
-            pos, rot = self._measured_base
-        return pose(np.asarray(pos) - rot @ self._base_com, rot)
+            pos, rot, rows = self._measured_base
+        return np.asarray(pos) - rot @ self._base_com, rot, rows
 
     def link_frames(self) -> np.ndarray:
         """All link frames in the world, spec link order, shape (n_links, 4, 4)."""
