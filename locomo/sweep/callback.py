@@ -40,6 +40,9 @@ from locomo.sweep.manifest import (
 )
 
 log = logging.getLogger("locomo.sweep")
+# What each sweep varies, by sweep id: a launcher's worker process runs many jobs of a sweep,
+# and each job's end would parse every job's overrides again (Hydra's override parser).
+_SWEPT: dict[str, Swept] = {}
 
 
 def _in_sweep(config: DictConfig) -> bool:
@@ -79,8 +82,7 @@ class SweepCallback(Callback):
         # Under Ray this runs in a worker whose log lines may not reach the terminal; the Ray
         # launcher logs the progress in the driver instead.
         if OmegaConf.select(config, "hydra.launcher._target_") != RAY_LAUNCHER:
-            log_progress(sweep_dir, manifest, Swept.of_manifest(manifest), record.num,
-                         record.status)
+            log_progress(sweep_dir, manifest, swept_of(manifest), record.num, record.status)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from locomo.sweep.summary import write_summary  # polars, matplotlib: only at the end
@@ -106,6 +108,15 @@ class SweepCallback(Callback):
             else:
                 os.environ[key] = value
         self._saved_env = {}
+
+
+def swept_of(manifest: dict[str, Any]) -> Swept:
+    """Swept.of_manifest, parsed once per sweep in this process (a sweep id names one job
+    list; a rerun into the same dir writes a new one)."""
+    sweep_id = manifest["sweep_id"]
+    if sweep_id not in _SWEPT:
+        _SWEPT[sweep_id] = Swept.of_manifest(manifest)
+    return _SWEPT[sweep_id]
 
 
 def log_progress(sweep_dir: Path, manifest: dict[str, Any], swept: Swept, num: int,

@@ -50,3 +50,33 @@ def test_unwritable_summary_exits_1(tmp_path: Path, capsys: pytest.CaptureFixtur
         SweepCallback().on_multirun_end(config=config)
     assert stop.value.code == 1
     assert "locomo: error: sweep: no summary of" in capsys.readouterr().err
+
+
+def test_job_ends_parse_the_sweeps_overrides_once_per_process(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A launcher's worker runs many jobs of one sweep: their ends share one parse of the job
+    list (Hydra's override parser), and the progress lines still name each job's override."""
+    from hydra.core.utils import JobReturn, JobStatus
+    from hydra.types import RunMode
+
+    from locomo.sweep import manifest as manifest_module
+
+    jobs = [[f"env.slope_deg={5 * n}"] for n in range(3)]
+    write_manifest(tmp_path / "sweep", jobs)
+    parses = []
+    real_of = manifest_module.Swept.of.__func__
+    monkeypatch.setattr(manifest_module.Swept, "of", classmethod(
+        lambda cls, job_list: parses.append(1) or real_of(cls, job_list)))
+    lines = []
+    monkeypatch.setattr("locomo.sweep.callback.log.info",
+                        lambda message, *args: lines.append(message % args))
+    for num in range(3):
+        config = OmegaConf.create({"hydra": {
+            "mode": RunMode.MULTIRUN, "sweep": {"dir": str(tmp_path / "sweep")},
+            "job": {"num": num}, "runtime": {"output_dir": str(tmp_path / "sweep" / str(num))},
+            "launcher": {"_target_": "joblib"}}})
+        job_return = JobReturn(overrides=jobs[num], status=JobStatus.COMPLETED)
+        SweepCallback().on_job_end(config=config, job_return=job_return)
+    assert len(parses) == 1
+    assert [line.split("(")[1] for line in lines] == [
+        "job #0 env.slope_deg=0: ok)", "job #1 env.slope_deg=5: ok)", "job #2 env.slope_deg=10: ok)"]
