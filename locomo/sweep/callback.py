@@ -9,6 +9,8 @@ non-zero if any job failed. Single runs are left alone.
 
 from __future__ import annotations
 
+import ctypes
+import gc
 import logging
 import os
 import sys
@@ -79,6 +81,7 @@ class SweepCallback(Callback):
                            status=OK if job_return.status == JobStatus.COMPLETED else FAILED,
                            error=job_error(job_return))
         write_job_record(Path(config.hydra.runtime.output_dir), record)
+        release_freed_memory()
         # Under Ray this runs in a worker whose log lines may not reach the terminal; the Ray
         # launcher logs the progress in the driver instead.
         if OmegaConf.select(config, "hydra.launcher._target_") != RAY_LAUNCHER:
@@ -108,6 +111,19 @@ class SweepCallback(Callback):
             else:
                 os.environ[key] = value
         self._saved_env = {}
+
+
+def release_freed_memory() -> None:
+    """Give the memory a finished job freed back to the system (glibc's malloc_trim; elsewhere
+    nothing). A launcher that reuses its worker processes for several jobs (joblib's loky)
+    replaces a worker whose resident memory has grown by 300 MB since its first job, as a leak:
+    the freed heap a long search leaves behind looked like one, and the new worker's spawn and
+    imports stalled its slot of the sweep for seconds."""
+    gc.collect()
+    trim = getattr(ctypes.CDLL(None), "malloc_trim", None) if sys.platform.startswith("linux") \
+        else None
+    if trim is not None:
+        trim(0)
 
 
 def swept_of(manifest: dict[str, Any]) -> Swept:

@@ -3,6 +3,7 @@ sweep with exit status 1 and one `locomo: error:` line; a clean sweep returns no
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import polars as pl
@@ -80,3 +81,34 @@ def test_job_ends_parse_the_sweeps_overrides_once_per_process(
     assert len(parses) == 1
     assert [line.split("(")[1] for line in lines] == [
         "job #0 env.slope_deg=0: ok)", "job #1 env.slope_deg=5: ok)", "job #2 env.slope_deg=10: ok)"]
+
+
+def _resident_mb() -> float:
+    return int(Path("/proc/self/statm").read_text().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+@pytest.mark.skipif(not Path("/proc/self/statm").is_file(), reason="reads Linux's /proc")
+def test_a_jobs_end_gives_its_freed_heap_back(tmp_path: Path) -> None:
+    """joblib's loky replaces a reused worker whose resident memory grew by 300 MB since its
+    first job (a new worker's spawn and imports stall the sweep): the heap a job freed but the
+    allocator kept (here 200 MB of 96 KB blocks between small live ones) goes back at its end."""
+    import numpy as np
+    from hydra.core.utils import JobReturn, JobStatus
+    from hydra.types import RunMode
+
+    write_manifest(tmp_path / "sweep", [["env.slope_deg=0"]])
+    freed, live = [], []
+    for _ in range(2000):
+        freed.append(np.ones(12_000))  # below malloc's mmap threshold: on the heap
+        live.append(np.ones(200))
+    before = _resident_mb()
+    del freed
+    assert _resident_mb() > before - 50  # freed, but still resident
+    config = OmegaConf.create({"hydra": {
+        "mode": RunMode.MULTIRUN, "sweep": {"dir": str(tmp_path / "sweep")}, "job": {"num": 0},
+        "runtime": {"output_dir": str(tmp_path / "sweep" / "0")},
+        "launcher": {"_target_": "joblib"}}})
+    SweepCallback().on_job_end(config=config, job_return=JobReturn(
+        overrides=["env.slope_deg=0"], status=JobStatus.COMPLETED))
+    assert _resident_mb() < before - 150
+    assert len(live) == 2000
