@@ -49,3 +49,12 @@ def test_early_stop_saving_is_a_share(load_benchmark) -> None:
 def test_in_process_generation_share_is_a_share(load_benchmark) -> None:
     share = load_benchmark("generate").in_process_share(1)
     assert 0 < share < 1  # stepSimulation's part of one training motion's CPU time
+
+
+def test_tick_ab_measures_a_checkout_in_its_own_process(load_benchmark) -> None:
+    from pathlib import Path
+
+    bench = load_benchmark("tick_ab")
+    row = bench.measure(Path(__file__).resolve().parents[1], 1)
+    assert 0 < row["step_s"] < row["cpu_s"] and row["ticks"] > 100
+    assert row["digest"] == bench.measure(Path(__file__).resolve().parents[1], 1)["digest"]

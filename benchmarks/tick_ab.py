@@ -1,0 +1,111 @@
+"""Per-tick cost of two checkouts of locomo, side by side: the CPU time per control tick outside
+`stepSimulation` of the library's first training motions, played as generate plays them, and
+`stepSimulation`'s share of it (what benchmarks/generate.py reports as the in-process share),
+with a digest of every recorded value, so a speed-up is seen to change no bit.
+
+    python benchmarks/tick_ab.py OLD_CHECKOUT NEW_CHECKOUT [--rounds 6] [--motions 12]
+
+Each round runs OLD then NEW, each in a fresh process importing its own `locomo`; thread CPU
+time, so other processes on a loaded machine slow both sides alike (they still add noise:
+compare medians of several rounds, and the load average printed beside each). Not part of
+`python -m benchmarks`: it measures code changes, not the code.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+
+def episode_cost(n_motions: int) -> dict[str, Any]:
+    """In this process (its `locomo`): the first n training motions, timed after a warm-up
+    episode; CPU s in total and in stepSimulation, ticks, and a digest of the recordings and
+    outcomes."""
+    import numpy as np
+    import pybullet
+
+    from benchmarks.training import training_tasks
+    from locomo import episodes as ep
+    from locomo.parallel import worker_pool
+
+    tasks = training_tasks(n_motions)
+    step, stepping_s = pybullet.stepSimulation, [0.0]
+
+    def timed_step(*args: Any, **kwargs: Any) -> Any:
+        started = time.thread_time()
+        out = step(*args, **kwargs)
+        stepping_s[0] += time.thread_time() - started
+        return out
+
+    with worker_pool(1):
+        ep.run_standup(tasks[0])  # the world built and settled before timing
+        pybullet.stepSimulation = timed_step
+        try:
+            started = time.thread_time()
+            results = [ep.run_standup(task) for task in tasks]
+            total_s = time.thread_time() - started
+        finally:
+            pybullet.stepSimulation = step
+    digest = hashlib.sha256()
+    for result in results:
+        rec = result.recording
+        arrays = [rec.t_s, rec.q_cmd, rec.q, *(rec.values[k] for k in sorted(rec.values))]
+        for array in arrays:
+            digest.update(str(array.dtype).encode() + np.ascontiguousarray(array).tobytes())
+        digest.update(repr((result.outcome, result.stop)).encode())
+    ticks = sum(len(r.recording.t_s) for r in results)
+    return {"cpu_s": total_s, "step_s": stepping_s[0], "ticks": ticks,
+            "digest": digest.hexdigest()[:16], "load": round(os.getloadavg()[0], 1)}
+
+
+def measure(checkout: Path, n_motions: int) -> dict[str, Any]:
+    """episode_cost (of this file: an older checkout may not have it) in a fresh process that
+    imports `checkout`'s locomo and benchmarks.training."""
+    code = ("import importlib.util, json, sys; sys.path.insert(0, sys.argv[1]); "
+            "spec = importlib.util.spec_from_file_location('tick_ab', sys.argv[3]); "
+            "module = importlib.util.module_from_spec(spec); spec.loader.exec_module(module); "
+            "print(json.dumps(module.episode_cost(int(sys.argv[2]))))")
+    done = subprocess.run([sys.executable, "-c", code, str(checkout), str(n_motions), __file__],
+                          cwd=checkout, capture_output=True, text=True, check=True)
+    return json.loads(done.stdout.splitlines()[-1])
+
+
+def median(values: list[float]) -> float:
+    ordered = sorted(values)
+    mid = len(ordered) // 2
+    return ordered[mid] if len(ordered) % 2 else (ordered[mid - 1] + ordered[mid]) / 2
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old", type=Path)
+    parser.add_argument("new", type=Path)
+    parser.add_argument("--rounds", type=int, default=6)
+    parser.add_argument("--motions", type=int, default=12)
+    args = parser.parse_args(argv)
+    runs: dict[Path, list[dict[str, Any]]] = {args.old: [], args.new: []}
+    for _ in range(args.rounds):
+        for checkout in (args.old, args.new):
+            runs[checkout].append(measure(checkout.resolve(), args.motions))
+    for checkout, rows in runs.items():
+        over = [(r["cpu_s"] - r["step_s"]) / r["ticks"] * 1e6 for r in rows]
+        share = [r["step_s"] / r["cpu_s"] for r in rows]
+        print(f"{checkout}: outside stepSimulation {median(over):.1f} us/tick (median; best "
+              f"{min(over):.1f}), stepSimulation share {median(share):.3f} (best "
+              f"{max(share):.3f}); {rows[0]['ticks']} ticks; digests "
+              f"{sorted({r['digest'] for r in rows})}; load average "
+              f"{', '.join(str(r['load']) for r in rows)}")
+    same = {r["digest"] for rows in runs.values() for r in rows}
+    print("recordings identical" if len(same) == 1 else "RECORDINGS DIFFER")
+    return 0 if len(same) == 1 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
