@@ -91,6 +91,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     start_workers_early()  # their start-up overlaps building the tasks (a world, settled here)
     robot, env, library = plain(ctx.cfg)
     middles, tasks = library_tasks(robot, env, library, ctx.cfg.seed)
+    # Simulated here while the workers still start (the first map waits for them), not after
+    # the map, while they idle.
+    target = standing_target(robot, env, ctx.cfg.seed, library)
     if ctx.cfg.lake.mcap:  # optional for bulk training episodes: one MCAP file per motion,
         # recorded in the workers next to the physics
         record = partial(run_standup_recorded, episode_metadata(out, robot, env))
@@ -111,7 +114,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         "stop_t_ms": pl.Series([round(r.recording.t_s[-1] * 1000) if len(r.recording.t_s)
                                 else None for r in results], dtype=pl.Int32),
     }), MOTIONS)
-    out.write_table("target", standing_target(robot, env, ctx.cfg.seed, library), TARGET)
+    out.write_table("target", target, TARGET)
     out.write_table("ticks", pl.concat([
         ticks_frame(i, r.recording, robot.joint_names) for i, r in enumerate(results)
     ]), ticks_schema(robot.joint_names))
