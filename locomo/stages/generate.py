@@ -9,6 +9,7 @@ StandupLibraryConfig.early_stop) and
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import partial
 from typing import Any
 
@@ -18,6 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import ConfigError, check_standup_motion
 from locomo.episodes import (
+    StandupTask,
     run_standup,
     run_standup_recorded,
     standing_trunk_z,
@@ -28,7 +30,7 @@ from locomo.episodes import (
 from locomo.foxglove import episode_metadata
 from locomo.lake import DatasetWriter
 from locomo.lake.features import EPISODE_INDEX, Column, TableSchema
-from locomo.motions.standup import StandupLibraryConfig
+from locomo.motions.standup import Outcome, StandupLibraryConfig
 from locomo.parallel import parallel_map, start_workers_early
 from locomo.reads import config_part
 from locomo.robots.spec import RobotSpec
@@ -94,33 +96,59 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     # Simulated here while the workers still start (the first map waits for them), not after
     # the map, while they idle.
     target = standing_target(robot, env, ctx.cfg.seed, library)
-    if ctx.cfg.lake.mcap:  # optional for bulk training episodes: one MCAP file per motion,
-        # recorded in the workers next to the physics
-        record = partial(run_standup_recorded, episode_metadata(out, robot, env))
-        recorded = parallel_map(record, tasks, ctx.workers, desc="generate: training motions")
-        results = [result for result, _ in recorded]
-    else:
-        results = parallel_map(run_standup, tasks, ctx.workers, desc="generate: training motions")
+    # MCAP (optional for bulk training episodes: one file per motion) is recorded in the
+    # workers next to the physics.
+    metadata = episode_metadata(out, robot, env) if ctx.cfg.lake.mcap else None
+    motions = parallel_map(partial(generate_motion, robot.joint_names, metadata),
+                           list(enumerate(tasks)), ctx.workers,
+                           desc="generate: training motions")
     out.write_table("motions", pl.DataFrame({
         EPISODE_INDEX: np.arange(len(tasks), dtype=np.int32),
         "hip_pitch_deg": middles[:, 0],
         "knee_deg": middles[:, 1],
         "ankle_pitch_deg": middles[:, 2],
-        "success": [r.outcome.success for r in results],
-        "reason": [r.outcome.reason for r in results],
+        "success": [m.outcome.success for m in motions],
+        "reason": [m.outcome.reason for m in motions],
         # Where and why each motion's ticks end: "end" (the whole settle time), "fallen"
         # (motion.early_stop) or "sim_unstable"; stop_t_ms is its last tick (null: none kept).
-        "stop": [r.stop for r in results],
-        "stop_t_ms": pl.Series([round(r.recording.t_s[-1] * 1000) if len(r.recording.t_s)
-                                else None for r in results], dtype=pl.Int32),
+        "stop": [m.stop for m in motions],
+        "stop_t_ms": pl.Series([m.stop_t_ms for m in motions], dtype=pl.Int32),
     }), MOTIONS)
     out.write_table("target", target, TARGET)
-    out.write_table("ticks", pl.concat([
-        ticks_frame(i, r.recording, robot.joint_names) for i, r in enumerate(results)
-    ]), ticks_schema(robot.joint_names))
-    if ctx.cfg.lake.mcap:
-        for i, (_, data) in enumerate(recorded):
-            out.add_mcap_episode(f"motion_{i:04d}", data)
+    out.write_table("ticks", pl.concat([m.ticks for m in motions]),
+                    ticks_schema(robot.joint_names))
+    if metadata is not None:
+        for i, m in enumerate(motions):
+            out.add_mcap_episode(f"motion_{i:04d}", m.mcap)
+
+
+@dataclass(frozen=True)
+class GeneratedMotion:
+    """What the main process keeps of one training motion: its label, where and why its ticks
+    stop (stop_t_ms: its last tick, None if none was kept), its rows of `ticks` and its MCAP
+    episode (None without lake.mcap)."""
+
+    outcome: Outcome
+    stop: str
+    stop_t_ms: int | None
+    ticks: pl.DataFrame
+    mcap: bytes | None
+
+
+def generate_motion(joint_names: list[str], metadata: dict[str, str] | None,
+                    job: tuple[int, StandupTask]) -> GeneratedMotion:
+    """Run training motion `job` = (index, task) where it is sent (a worker) and build its
+    rows of `ticks` there too: in the main process they came after the last motion, while
+    the workers idled."""
+    index, task = job
+    if metadata is None:
+        result, mcap = run_standup(task), None
+    else:
+        result, mcap = run_standup_recorded(metadata, task)
+    t_s = result.recording.t_s
+    return GeneratedMotion(result.outcome, result.stop,
+                           round(t_s[-1] * 1000) if len(t_s) else None,
+                           ticks_frame(index, result.recording, joint_names), mcap)
 
 
 def check_middle_instant(cfg: DictConfig) -> None:
