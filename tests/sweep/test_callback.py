@@ -80,7 +80,8 @@ def test_job_ends_parse_the_sweeps_overrides_once_per_process(
         SweepCallback().on_job_end(config=config, job_return=job_return)
     assert len(parses) == 1
     assert [line.split("(")[1] for line in lines] == [
-        "job #0 env.slope_deg=0: ok)", "job #1 env.slope_deg=5: ok)", "job #2 env.slope_deg=10: ok)"]
+        "job #0 env.slope_deg=0: ok)", "job #1 env.slope_deg=5: ok)",
+        "job #2 env.slope_deg=10: ok)"]
 
 
 def _resident_mb() -> float:
