@@ -9,6 +9,8 @@ non-zero if any job failed. Single runs are left alone.
 
 from __future__ import annotations
 
+import ctypes
+import gc
 import logging
 import os
 import sys
@@ -40,6 +42,9 @@ from locomo.sweep.manifest import (
 )
 
 log = logging.getLogger("locomo.sweep")
+# What each sweep varies, by sweep id: a launcher's worker process runs many jobs of a sweep,
+# and each job's end would parse every job's overrides again (Hydra's override parser).
+_SWEPT: dict[str, Swept] = {}
 
 
 def _in_sweep(config: DictConfig) -> bool:
@@ -76,11 +81,11 @@ class SweepCallback(Callback):
                            status=OK if job_return.status == JobStatus.COMPLETED else FAILED,
                            error=job_error(job_return))
         write_job_record(Path(config.hydra.runtime.output_dir), record)
+        release_freed_memory()
         # Under Ray this runs in a worker whose log lines may not reach the terminal; the Ray
         # launcher logs the progress in the driver instead.
         if OmegaConf.select(config, "hydra.launcher._target_") != RAY_LAUNCHER:
-            log_progress(sweep_dir, manifest, Swept.of_manifest(manifest), record.num,
-                         record.status)
+            log_progress(sweep_dir, manifest, swept_of(manifest), record.num, record.status)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from locomo.sweep.summary import write_summary  # polars, matplotlib: only at the end
@@ -106,6 +111,28 @@ class SweepCallback(Callback):
             else:
                 os.environ[key] = value
         self._saved_env = {}
+
+
+def release_freed_memory() -> None:
+    """Give the memory a finished job freed back to the system (glibc's malloc_trim; elsewhere
+    nothing). A launcher that reuses its worker processes for several jobs (joblib's loky)
+    replaces a worker whose resident memory has grown by 300 MB since its first job, as a leak:
+    the freed heap a long search leaves behind looked like one, and the new worker's spawn and
+    imports stalled its slot of the sweep for seconds."""
+    gc.collect()
+    trim = getattr(ctypes.CDLL(None), "malloc_trim", None) if sys.platform.startswith("linux") \
+        else None
+    if trim is not None:
+        trim(0)
+
+
+def swept_of(manifest: dict[str, Any]) -> Swept:
+    """Swept.of_manifest, parsed once per sweep in this process (a sweep id names one job
+    list; a rerun into the same dir writes a new one)."""
+    sweep_id = manifest["sweep_id"]
+    if sweep_id not in _SWEPT:
+        _SWEPT[sweep_id] = Swept.of_manifest(manifest)
+    return _SWEPT[sweep_id]
 
 
 def log_progress(sweep_dir: Path, manifest: dict[str, Any], swept: Swept, num: int,
