@@ -138,6 +138,9 @@ CLI_CASES = [
                 "learner.slices.times_ms: 1200 is outside the motion; allowed: 1..1000 ms"),
     locomo_case("middle_posture_after_end", (*STANDUP, "motion.middle_at_ms=2500"),
                 "motion.middle_at_ms=2500 is outside the motion; allowed: 1..1999 ms"),
+    locomo_case("middle_posture_between_ticks", (*STANDUP, "motion.middle_at_ms=1002"),
+                "motion.middle_at_ms=1002 is not on the control ticks; allowed: a multiple of "
+                "robot.control_dt_s (4 ms)"),
     # The C4.5 learner's settings.
     locomo_case("c45_confidence_factor", (*STANDUP, "learner.confidence_factor=0.9"),
                 "learner.confidence_factor=0.9 is out of range; allowed: > 0 and <= 0.5"),

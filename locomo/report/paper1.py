@@ -212,11 +212,14 @@ def table1(guideposts: list[dict[str, Any]]) -> Table:
 
 
 def environment_table(environments: dict[str, dict[str, Any]]) -> Table:
-    columns = ["environment", "chair_height_mm", "slope_deg", "success", "tracked", "skipped",
-               "nodes_expanded", "unguided_nodes_expanded", "unguided_success", "search_s",
-               "final_body_pitch_deg"]
-    rows = [[name] + [e[c] for c in columns[1:]] for name, e in environments.items()]
-    return Table("Search and evaluation per environment (guideposts learned once)", columns, rows)
+    columns = ["environment", "chair_height_mm", "slope_deg", "success", "search_run",
+               "tracked", "skipped", "nodes_expanded", "guided_nodes_expanded",
+               "unguided_nodes_expanded", "unguided_success", "search_s", "final_body_pitch_deg"]
+    rows = [[name] + [e.get(c) for c in columns[1:]] for name, e in environments.items()]
+    return Table("Search and evaluation per environment (guideposts learned once). search_run: "
+                 "the search whose motion is reported ('all' guideposts, or the ablation subset "
+                 "it fell back to); nodes_expanded: that search's nodes; guided_nodes_expanded: "
+                 "every guided search tried up to and including it", columns, rows)
 
 
 def robustness_table(environments: dict[str, dict[str, Any]]) -> Table:

@@ -52,9 +52,9 @@ PREREQUISITES = Prerequisites(
 
 
 MODE_NOTES = (
-    "The forward crawl page is a 4-beat walk on hands and feet (one limb swings at a time, "
-    "but for one step of seven where a diagonal pair swaps); the backward crawl page is a "
-    "diagonal trot. The handstand page is a tripod on "
+    "The pages column names each mode's cycle page, as the dataset's config plays it "
+    "(docs/paper2.md says what each page does, e.g. whether a crawl page is a walk or a trot). "
+    "The handstand page is a tripod on "
     "the head and both hands (the model's point hands cannot balance a two-hand handstand "
     "without active control): 'held' counts ticks with the trunk head-down and the feet off "
     "the floor. Table I names each mode after its measurements (table above), not its pages. Hop "
@@ -93,6 +93,38 @@ def mode_target_met(name: str, mode: dict[str, Any]) -> bool:
     if name == "forward_hop":
         return bool(mode.get("flight_every_cycle")) and bl > HOP_DISPLACEMENT_BL and rises
     raise KeyError(f"no target for mode '{name}'")
+
+
+def missed_reasons(name: str, mode: dict[str, Any], paper_bl: str | None) -> list[str]:
+    """Why a mode misses its nominal target, in words (mode_target_met's tests, one by one)."""
+    bl = mode.get("steady_bl_per_cycle", mode["displacement_bl_per_cycle"])
+    reasons = ["it fell"] if mode["fell"] else []
+    if name in CRAWL_TARGETS_BL and bl < CRAWL_TARGETS_BL[name]:
+        reasons.append(f"steady {bl:.3f} BL/cycle against the paper's ~{paper_bl}")
+    if not mode.get("is_crawl", True):
+        reasons.append("not a crawl (airborne ticks or contact force over "
+                       f"{CRAWL_MAX_FORCE_BW:g} BW)")
+    if mode.get("flight_com_rise_m", HOP_MIN_RISE_M) < HOP_MIN_RISE_M:
+        reasons.append(f"a drop, not a jump (COM rise in flight "
+                       f"{1000 * mode['flight_com_rise_m']:.1f} mm < "
+                       f"{1000 * HOP_MIN_RISE_M:g} mm)")
+    if not mode.get("is_handstand", True):
+        reasons.append("not on the hands (a headstand)")
+    return reasons
+
+
+def missed_targets(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, str]]
+                   ) -> str:
+    """One sentence per mode that misses its target, saying why: Table I's 'no' in words."""
+    lines = []
+    for name, mode in modes.items():
+        if mode["target_met"]:
+            continue
+        paper_bl = reference.get(name, {}).get("displacement_body_lengths_per_cycle")
+        reasons = missed_reasons(name, mode, paper_bl) or ["its cycles miss the target"]
+        lines.append(f"{mode.get('label', name)} ({name}): {'; '.join(reasons)}.")
+    return ("Targets missed nominally: " + " ".join(lines)) if lines else \
+        "Every mode meets its nominal target."
 
 
 def robust_of(name: str, runs: dict[str, dict[str, Any]]) -> dict[str, Any]:
@@ -252,7 +284,7 @@ def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, s
         ref = reference.get(name)
         steady = mode.get("steady_bl_per_cycle")
         rows.append([
-            mode.get("label", name.replace("_", " ")), name,
+            mode.get("label", name.replace("_", " ")), mode.get("cycle_page", name),
             f"~{ref['displacement_body_lengths_per_cycle']}" if ref else "not achieved",
             f"{mode['displacement_bl_per_cycle']:.3f} ± {mode['std_bl']:.3f}" if steady is None
             else f"{steady:.3f} ± {mode['steady_std_bl']:.3f}",
@@ -509,6 +541,8 @@ def build(cfg: DictConfig, datasets: RunDatasets, run_dir: Path
     robot = data.config["robot"]  # what the dataset ran on, whatever the run's config says
     body_length_m = float(data.config["motion"]["body_length_m"])
     metrics = {"robot": robot["name"], **metrics_from(summaries, body_length_m)}
+    for name, mode in metrics["modes"].items():
+        mode["cycle_page"] = data.config["motion"]["modes"][name]["cycle_page"]
     ticks = data.table("ticks")
     snapshots = data.table("snapshots")
     joint_names = [j["name"] for j in robot["joints"]]
@@ -518,6 +552,7 @@ def build(cfg: DictConfig, datasets: RunDatasets, run_dir: Path
             Heading("Table I: alternative locomotion modes"))
     if metrics["modes"]:
         doc.add(table_one(metrics["modes"], reference_table(), body_length_m),
+                Text(missed_targets(metrics["modes"], reference_table())),
                 robust_table(metrics["modes"]), quality_table(metrics["modes"]), Text(MODE_NOTES))
     else:
         doc.add(Text("No modes ran (motion.modes is empty, e.g. +experiment=walk): no Table I."))

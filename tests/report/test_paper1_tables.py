@@ -9,6 +9,7 @@ from locomo.report.paper1 import (
     ablation_table,
     baseline_table,
     document,
+    environment_table,
     robot_title,
     table1,
     tree_texts,
@@ -76,3 +77,16 @@ def test_the_title_names_the_datasets_robot(tmp_path):
     assert titles == [
         "Paper 1: HOAP-1 stands up from a chair (concept learning + guided DFS)",
         "Paper 1: op3 stands up from a chair (concept learning + guided DFS)"]
+
+
+def test_the_environment_table_says_which_search_the_motion_came_from():
+    """A stand-up from an ablation fallback names the subset, and its guided cost (every search
+    tried up to it) stands beside the fallback's own nodes."""
+    env = {"chair_height_mm": 120, "slope_deg": 10, "success": True, "search_run": "GP_1+GP_2",
+           "tracked": "", "skipped": "GP_1+GP_2", "nodes_expanded": 167,
+           "guided_nodes_expanded": 967, "unguided_nodes_expanded": 400,
+           "unguided_success": False, "search_s": 40.2, "final_body_pitch_deg": 0.5}
+    table = environment_table({"slope_+10": env})
+    row = dict(zip(table.columns, table.rows[0], strict=True))
+    assert row["search_run"] == "GP_1+GP_2"
+    assert (row["nodes_expanded"], row["guided_nodes_expanded"]) == (167, 967)

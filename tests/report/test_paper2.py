@@ -233,3 +233,22 @@ def test_table_one_names_modes_by_their_measurements_and_reports_them_robustly()
     assert metrics["basics"]["sit_stand"]["robust"]["stood_fraction"] == 1.0
     labels = [row[0] for row in table_one(metrics["modes"], {}, 0.4545).rows]
     assert "handstand" not in labels and any(lab.startswith("headstand") for lab in labels)
+
+
+def test_missed_targets_say_why_in_words() -> None:
+    """Table I's 'no' in words: a slow crawl gives its speed against the paper's, a crawl with
+    a force spike says it is no crawl, a drop says its rise; met modes are not listed."""
+    from locomo.report.paper2 import metrics_from, missed_targets, reference_table
+
+    summaries = {**SUMMARIES, "mode": {
+        "forward_crawl": mode(0.228, steady_bl_per_cycle=0.228, is_crawl=True),
+        "backward_crawl": mode(0.3, steady_bl_per_cycle=0.3, is_crawl=False,
+                               airborne_tick_fraction=0.0, peak_contact_force_bw=10.5),
+        "in_place_hop": mode(0.0, flight_every_cycle=True, flight_com_rise_m=0.0038)}}
+    text = missed_targets(metrics_from(summaries, 0.4545)["modes"], reference_table())
+    assert "steady 0.228 BL/cycle against the paper's ~0.5" in text
+    assert "backward_crawl): not a crawl" in text
+    assert "COM rise in flight 3.8 mm < 8 mm" in text
+    summaries["mode"] = {"backward_crawl": mode(0.3, steady_bl_per_cycle=0.3, is_crawl=True)}
+    assert missed_targets(metrics_from(summaries, 0.4545)["modes"], reference_table()) == \
+        "Every mode meets its nominal target."

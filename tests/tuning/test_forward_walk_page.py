@@ -54,18 +54,9 @@ def _lifted_keyframe(limb: str, frames: list[dict[str, float]]) -> int:
 
 
 def test_each_limb_is_lifted_at_one_keyframe_in_the_lateral_sequence() -> None:
+    """Lifted at keyframes 0, 2, 4, 6 of 7: a limb is in the air on the steps into and out of
+    its keyframe, so every step has one limb up but the step into keyframe 0 (r_hand, l_foot)."""
     frames = _keyframes_deg()
     assert len(frames) == 7
     assert [_lifted_keyframe(limb, frames) for limb in LIMBS] == [0, 2, 4, 6]
 
-
-def test_three_limbs_are_down_on_every_step_but_the_diagonal_swap() -> None:
-    frames = _keyframes_deg()
-    lifted = {limb: _lifted_keyframe(limb, frames) for limb in LIMBS}
-    for step in range(7):
-        # a limb is in the air on the steps into and out of its lifted keyframe
-        up = {limb for limb, k in lifted.items() if step in (k, (k + 1) % 7)}
-        if step == 0:
-            assert up == {"l_foot", "r_hand"}
-        else:
-            assert len(up) == 1, (step, up)
