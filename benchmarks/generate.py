@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
@@ -33,33 +32,12 @@ IN_PROCESS_MOTIONS = 12  # as paper1.FLOOR_EPISODES
 
 
 def in_process_share(n_motions: int) -> float:
-    """Thread CPU time in stepSimulation over the episodes' thread CPU time, one process."""
-    import pybullet
+    """Thread CPU time in stepSimulation over the episodes' thread CPU time, one process (the
+    episodes as tick_ab times them)."""
+    from benchmarks.tick_ab import episode_cost
 
-    from benchmarks.training import training_tasks
-    from locomo import episodes as ep
-    from locomo.parallel import worker_pool
-
-    tasks = training_tasks(n_motions)
-    step, stepping_s = pybullet.stepSimulation, [0.0]
-
-    def timed_step(*args: Any, **kwargs: Any) -> Any:
-        started = time.thread_time()
-        out = step(*args, **kwargs)
-        stepping_s[0] += time.thread_time() - started
-        return out
-
-    with worker_pool(1):
-        ep.run_standup(tasks[0])  # the world built and settled before timing
-        pybullet.stepSimulation = timed_step
-        try:
-            started = time.thread_time()
-            for task in tasks:
-                ep.run_standup(task)
-            total_s = time.thread_time() - started
-        finally:
-            pybullet.stepSimulation = step
-    return stepping_s[0] / total_s
+    cost = episode_cost(n_motions)
+    return cost["step_s"] / cost["cpu_s"]
 
 
 def stage_share(n_motions: int) -> tuple[float, float, float]:
