@@ -152,20 +152,12 @@ def generate_motion(joint_names: list[str], metadata: dict[str, str] | None,
 
 
 def check_middle_instant(cfg: DictConfig) -> None:
-    """The middle posture is reached inside the motion, 0 < motion.middle_at_ms < duration_ms,
-    on a control tick."""
+    """The middle posture is reached inside the motion: 0 < motion.middle_at_ms < duration_ms."""
     middle = OmegaConf.select(cfg, "motion.middle_at_ms", default=None)
     duration = OmegaConf.select(cfg, "motion.duration_ms", default=None)
     if middle is not None and duration is not None and not 0 < middle < duration:
         raise ConfigError(f"motion.middle_at_ms={middle} is outside the motion; allowed: "
                           f"1..{duration - 1} ms (below motion.duration_ms)")
-    # The search looks the middle posture up in the recorded ticks (search.library_levels):
-    # an instant between two control ticks has no tick, and the search would have no library.
-    tick_s = OmegaConf.select(cfg, "robot.control_dt_s", default=None)
-    ticks = None if middle is None or not tick_s else middle / 1000 / tick_s
-    if ticks is not None and abs(ticks - round(ticks)) > 1e-6:
-        raise ConfigError(f"motion.middle_at_ms={middle} is not on the control ticks; allowed: "
-                          f"a multiple of robot.control_dt_s ({tick_s * 1000:g} ms)")
 
 
 # 6: declared tables (card features, Parquet metadata, README.md); the episode convention

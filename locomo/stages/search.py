@@ -304,7 +304,7 @@ def library_levels_ms(dfs: DfsConfig, library: StandupLibraryConfig) -> list[int
 
 
 def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
-           dfs: DfsConfig, guideposts: tuple[dict, ...]) -> LibraryMoves | None:
+           dfs: DfsConfig, guideposts: tuple[dict, ...]) -> LibraryMoves:
     """Library moves played in the searched environment (see played_in) at every level time,
     every guidepost's time and the motion's end (the times the search orders candidates by)."""
     times = sorted({*library_levels_ms(dfs, library), library.duration_ms,
@@ -312,8 +312,8 @@ def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: Standup
     generated = ctx.inputs["generate"]
     ticks = generated.lazy("ticks").filter(pl.col("t_ms").is_in(times)).collect()
     trained = training_outcomes(ticks, generated.table("motions"), times)
-    if not trained.episodes:  # level times off the control ticks: no motion has them all
-        return None
+    if not trained.episodes:  # check_levels_on_ticks keeps every level on the ticks
+        raise ValueError(f"search: no training motion has ticks at all of {times} ms")
     train_env = OmegaConf.to_object(ctx.cfg.train_env)
     return played_in(trained, robot, train_env, env, library, ctx.cfg.seed, dfs.retarget)
 
@@ -336,11 +336,29 @@ def check_ablation(cfg: DictConfig) -> None:
                               "'+'-joined guidepost names such as GP_1+GP_3")
 
 
+def check_levels_on_ticks(cfg: DictConfig) -> None:
+    """Every level time of a search with library moves is a control tick: the library's moves
+    are looked up in the recorded ticks there (_hints), and a level between two ticks would
+    leave the search without its library. Names the key the level comes from."""
+    if not OmegaConf.select(cfg, "search.library_moves", default=False):
+        return
+    tick_ms = 1000 * float(cfg.robot.control_dt_s)
+    dfs, library = OmegaConf.to_object(cfg.search), OmegaConf.to_object(cfg.motion)
+    steps = set(range(dfs.step_ms, library.duration_ms + 1, dfs.step_ms))
+    for t_ms in library_levels_ms(dfs, library):
+        if abs(t_ms / tick_ms - round(t_ms / tick_ms)) > 1e-6:
+            key, value = (("search.step_ms", dfs.step_ms) if t_ms in steps
+                          else ("motion.middle_at_ms", library.middle_at_ms))
+            raise ConfigError(f"{key}={value} is not on the control ticks; allowed: a "
+                              f"multiple of robot.control_dt_s ({tick_ms:g} ms)")
+
+
 # 7: declared tables; reads generate's episode_index.
 # 8: reads robot.joint_roles (issue 18).
 # 9: library moves retargeted relative to the seated posture on lower seats (search.retarget).
 # 10: a level at the library's own keyframe times (search.library_levels); grid steps scale
 #     with a level's duration.
 STAGE = Stage(name="search", schema_version=10, inputs=("generate", "learn"),
-              reads=search_reads, build=build, per_environment=True, checks=(check_ablation,),
+              reads=search_reads, build=build, per_environment=True,
+              checks=(check_ablation, check_levels_on_ticks),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
