@@ -8,12 +8,13 @@ library-unguided baselines.
     python benchmarks/paper1.py [--quick]
 
 Cold = a fresh lake (everything simulated); warm = the same command again (every dataset
-reused). Floor = the physics alone: the training motions' own `stepSimulation` calls timed in
-this process (the same model, collision pairs and contacts as generation), so generation per
-busy core over it is what the rest of the run (servos, measurements, workers, the lake) leaves
-of the physics. Early stop's saving is timed on the same motions, with and without it.
-Rounds (cold, warm, floor) repeat 3 times interleaved and each figure is the median, with the
-load average after every round beside it.
+reused). Floor = the physics alone: the cold run's training motions' own `stepSimulation`
+calls, timed in thread CPU time by the workers as they ran them (the same model, collision
+pairs and states as generation; benchmarks.generate.stage_floor, docs/benchmarks.md), so
+generation per busy core over it is what the rest of the run (servos, measurements, workers,
+the lake) leaves of the physics. Early stop's saving is timed on the library's first motions,
+with and without it. Rounds (cold, warm, early stop) repeat 3 times interleaved and each
+figure is the median, with the load average after every round beside it.
 Targets on 2 cores (issue 17): cold <= 150 s (goal 120 s), warm <= 10 s, generation >= 0.8 of
 the floor per core; blind >= 10x the guided nodes wherever guided succeeds. `--quick` runs a
 96-motion library with a 150-node budget, once.
@@ -31,11 +32,12 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
 from benchmarks import table  # noqa: E402
+from benchmarks.generate import stage_floor  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 QUICK = ["motion.n_motions=96", "learner.guideposts.min_support=3", "search.node_budget=150"]
 COLD_S, COLD_GOAL_S, WARM_S, FLOOR_SHARE = 150, 120, 10, 0.8
-FLOOR_EPISODES = 12  # training motions timed for the floor (the library's first ones)
+FLOOR_EPISODES = 12  # training motions timed for early stop's saving (the library's first)
 
 
 def run_once(lake: Path, run_dir: Path, extra: list[str]) -> tuple[float, dict[str, Any]]:
@@ -45,59 +47,6 @@ def run_once(lake: Path, run_dir: Path, extra: list[str]) -> tuple[float, dict[s
     subprocess.run(command, cwd=REPO, check=True, stdout=subprocess.DEVNULL)
     wall = time.perf_counter() - started
     return wall, json.loads((run_dir / "metrics.json").read_text())
-
-
-def generation_rate(lake: Path, metrics: dict[str, Any]) -> tuple[float, int, float]:
-    """Physics steps/s per busy core of the cold run's generate stage (its control ticks x
-    physics steps per tick, over its wall time x the workers), the steps and the workers."""
-    from locomo.lake import Lake
-    from locomo.sim.config import control_substeps
-
-    stage = metrics["stages"]["generate"]
-    generated = Lake(lake).open(stage["dataset_id"])
-    config = generated.config
-    substeps = control_substeps(config["robot"]["control_dt_s"],
-                                config["train_env"]["physics"]["time_step_s"])
-    steps = generated.card["rows"]["ticks"] * substeps
-    workers = metrics.get("workers") or _default_workers()
-    return steps / (stage["wall_s"] * workers), steps, workers
-
-
-def _default_workers() -> int:
-    from locomo.parallel import default_workers
-
-    return default_workers()
-
-
-def physics_floor(n_motions: int) -> float:
-    """Raw steps/s: the physics steps of the library's first training motions, timed alone
-    (every `stepSimulation` call wrapped), run as generation runs them (early stop on)."""
-    import pybullet
-
-    from benchmarks.training import training_tasks
-    from locomo import episodes as ep
-    from locomo.parallel import worker_pool
-
-    tasks = training_tasks(n_motions)
-    step, spent = pybullet.stepSimulation, [0.0, 0]
-
-    def timed_step(*args: Any, **kwargs: Any) -> Any:
-        started = time.perf_counter()
-        out = step(*args, **kwargs)
-        spent[0] += time.perf_counter() - started
-        spent[1] += 1
-        return out
-
-    with worker_pool(1):
-        ep.run_standup(tasks[0])  # the world built and settled before timing
-        spent[:] = [0.0, 0]
-        pybullet.stepSimulation = timed_step
-        try:
-            for task in tasks:
-                ep.run_standup(task)
-        finally:
-            pybullet.stepSimulation = step
-    return spent[1] / spent[0]
 
 
 def early_stop_saving(n_motions: int) -> tuple[float, float]:
@@ -132,15 +81,15 @@ def rounds(quick: bool) -> list[dict[str, Any]]:
             lake = Path(tmp) / "lake"
             cold_s, metrics = run_once(lake, Path(tmp) / "cold", extra)
             cold_load = table.load_average()
-            per_core, steps, workers = generation_rate(lake, metrics)
+            generation = stage_floor(metrics)
             warm_s, _ = run_once(lake, Path(tmp) / "warm", extra)
             warm_load = table.load_average()
-        floor = physics_floor(FLOOR_EPISODES)
         time_saved, ticks_saved = early_stop_saving(FLOOR_EPISODES)
         out.append({"time_saved": time_saved, "ticks_saved": ticks_saved,
                     "cold_s": cold_s, "cold_load": cold_load, "warm_s": warm_s,
-                    "warm_load": warm_load, "per_core": per_core, "steps": steps,
-                    "workers": workers, "floor": floor, "floor_load": table.load_average(),
+                    "warm_load": warm_load, "per_core": generation["per_core"],
+                    "steps": generation["steps"], "workers": generation["workers"],
+                    "floor": generation["floor"], "floor_load": table.load_average(),
                     "generate_s": metrics["stages"]["generate"]["wall_s"],
                     "metrics": metrics})
     return out
@@ -172,8 +121,8 @@ def run(quick: bool) -> list[dict[str, Any]]:
          "value": round(share, 3), "target": f">= {FLOOR_SHARE}", "met": share >= FLOOR_SHARE,
          "note": f"{med('per_core'):,.0f} steps/s per busy core ({done[0]['steps']:,} steps, "
                  f"{med('generate_s'):.1f} s x {done[0]['workers']} workers) vs floor "
-                 f"{med('floor'):,.0f} steps/s ({FLOOR_EPISODES} motions' stepSimulation "
-                 f"alone); median of {n}; {loads('floor_load')}"},
+                 f"{med('floor'):,.0f} steps/s (the stage's own stepSimulation CPU time); "
+                 f"median of {n}; {loads('cold_load')}"},
         {"figure": f"generation time saved by motion.early_stop{mode}",
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "

@@ -3,17 +3,20 @@
     python benchmarks/sim_overhead.py [--quick]
 
 1. Physics steps per second through `World` (servo commands and stability values every control
-   tick) beside raw `pybullet.stepSimulation()` on the same URDF, floor, posture and time step,
-   for each robot. Target: locomo >= 0.8 of raw stepping.
+   tick) beside the floor: raw `pybullet.stepSimulation()` on the same states, i.e. a second
+   world of the same URDF, floor, posture and time step that replays the same servo commands
+   (one `setJointMotorControlArray` per tick, untimed) and times its `stepSimulation` calls
+   alone (docs/benchmarks.md, "The physics floor"). Both worlds end in the same joint angles
+   bit for bit, or the benchmark fails. Target: locomo >= 0.8 of raw stepping.
 2. The floor: raw steps/s of each robot seated on the training chair (where every stand-up
    starts) and standing, with every collision pair (what locomo simulates) and with only the
    pairs that can touch in its experiments (feet, hands, head, pelvis and thighs against the
    floor and the chair; self-collision is off in both, as in locomo). The ratio is what such a
    filter could save; locomo does not filter (see docs/benchmarks.md).
 
-Loops run in alternating short rounds in one process and each side's best round is compared
-(as `timeit` takes the best repeat): rounds slowed down by other processes on the machine drop
-out for both alike.
+Loops run in alternating short rounds in one process, timed in thread CPU time (other
+processes on the machine slow neither side's clock), and each side's median round is
+compared.
 """
 
 from __future__ import annotations
@@ -40,7 +43,8 @@ POSTURE_ENVS = {"seated": "chair", "standing": "flat"}
 
 
 def rates(robot: str, ticks_per_round: int, rounds: int) -> tuple[float, float, int]:
-    """Best-round physics steps/s through locomo and raw, and the substeps per control tick."""
+    """Median-round physics steps/s (thread CPU time) through locomo and of the raw replay of
+    its commands (stepSimulation alone), and the substeps per control tick."""
     from locomo.robots import get_robot
     from locomo.sim import World, load_env_config
 
@@ -48,14 +52,18 @@ def rates(robot: str, ticks_per_round: int, rounds: int) -> tuple[float, float, 
     env = load_env_config("flat")
     with World(spec, env) as world, World(spec, env) as raw:
         world.reset("standing")
-        raw.reset("standing")
         stand = world.joint_positions()
         arms = [i for i, n in enumerate(spec.joint_names) if "shoulder_pitch" in n]
         locomo_rates, raw_rates = [], []
         for _ in range(rounds):
-            locomo_rates.append(_locomo_round(world, stand, arms, ticks_per_round))
-            raw_rates.append(_raw_round(raw.client_id, ticks_per_round * raw.substeps))
-        return max(locomo_rates), max(raw_rates), world.substeps
+            world.reset("standing")
+            raw.reset("standing")
+            rate, commands = _locomo_round(world, stand, arms, ticks_per_round)
+            locomo_rates.append(rate)
+            raw_rates.append(_raw_replay(raw, commands))
+            if not np.array_equal(world.joint_positions(), raw.joint_positions()):
+                raise RuntimeError(f"{robot}: the raw replay left the locomo world's states")
+        return table.median(locomo_rates), table.median(raw_rates), world.substeps
 
 
 def touching_links(spec: Any) -> set[str]:
@@ -100,21 +108,42 @@ def raw_floor(robot: str, posture: str, steps_per_round: int, rounds: int
         return max(all_rates), max(touching_rates), off
 
 
-def _locomo_round(world: Any, stand: np.ndarray, arms: list[int], ticks: int) -> float:
-    start = time.perf_counter()
+def _locomo_round(world: Any, stand: np.ndarray, arms: list[int], ticks: int
+                  ) -> tuple[float, list[list[float]]]:
+    """Steps/s of `ticks` control ticks through World, and the servo targets it sent."""
+    commands = []
+    start = time.thread_time()
     for _ in range(ticks):
         q = stand.copy()
         q[arms] += math.radians(SWAY_DEG) * math.sin(2 * math.pi * world.t_s / SWAY_PERIOD_S)
         world.set_joint_targets(q)
         world.step()
-    return ticks * world.substeps / (time.perf_counter() - start)
+        commands.append(world.servos.targets)
+    rate = ticks * world.substeps / (time.thread_time() - start)
+    return rate, [c.tolist() for c in commands]
+
+
+def _raw_replay(world: Any, commands: list[list[float]]) -> float:
+    """Steps/s of stepSimulation alone while `world` replays the servo targets (as
+    ServoBank.command sends them), one control tick each."""
+    servos, client, spent_s = world.servos, world.client_id, 0.0
+    for targets in commands:
+        p.setJointMotorControlArray(
+            world.body, servos._ids, p.POSITION_CONTROL, targetPositions=targets,
+            forces=servos.max_torque, positionGains=servos._kp, velocityGains=servos._kd,
+            physicsClientId=client)
+        start = time.thread_time()
+        for _ in range(world.substeps):
+            p.stepSimulation(physicsClientId=client)
+        spent_s += time.thread_time() - start
+    return len(commands) * world.substeps / spent_s
 
 
 def _raw_round(client: int, steps: int) -> float:
-    start = time.perf_counter()
+    start = time.thread_time()
     for _ in range(steps):
         p.stepSimulation(physicsClientId=client)
-    return steps / (time.perf_counter() - start)
+    return steps / (time.thread_time() - start)
 
 
 def run(quick: bool = False) -> list[dict[str, Any]]:
@@ -127,9 +156,10 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
         figures.append({
             "figure": f"locomo / raw pybullet physics steps per second: {robot}",
             "value": ratio, "target": f">= {TARGET_RATIO}", "met": ratio >= TARGET_RATIO,
-            "note": f"{locomo:,.0f} vs {raw:,.0f} steps/s; {substeps} physics steps per control "
-                    f"tick; standing, arms swinging; best of {rounds} rounds x {ticks} ticks; "
-                    f"load average {os.getloadavg()[0]:.1f}",
+            "note": f"{locomo:,.0f} vs {raw:,.0f} steps/s (raw: the same commands replayed, "
+                    f"stepSimulation alone); {substeps} physics steps per control tick; "
+                    f"standing, arms swinging; thread CPU time, median of {rounds} rounds x "
+                    f"{ticks} ticks; load average {os.getloadavg()[0]:.1f}",
         })
     for robot in ROBOTS:
         for posture in POSTURE_ENVS:
@@ -140,7 +170,7 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
 def floor_rows(robot: str, posture: str, steps: int, rounds: int) -> list[dict[str, Any]]:
     everything, touching, off = raw_floor(robot, posture, steps, rounds)
     where = f"{robot} {posture} ({POSTURE_ENVS[posture]} env)"
-    note = (f"best of {rounds} rounds x {steps} steps; load average "
+    note = (f"best of {rounds} rounds x {steps} steps, thread CPU time; load average "
             f"{os.getloadavg()[0]:.1f}")
     return [
         {"figure": f"raw steps/s, all collision pairs: {where}", "value": round(everything),

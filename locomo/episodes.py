@@ -13,7 +13,7 @@ import math
 import pickle
 from collections import OrderedDict
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -116,6 +116,11 @@ class StandupResult:
     recording: Recording
     outcome: Outcome
     stop: str = STOP_END  # STOP_END, STOP_FALLEN (stopped early) or SIM_UNSTABLE
+    # What the episode cost in physics (its world's settling on first use included): its
+    # physics steps and their stepSimulation thread CPU time, the floor's measure
+    # (docs/benchmarks.md). A timing, not a result: equal results may differ in it.
+    physics_steps: int = field(default=0, compare=False)
+    physics_cpu_s: float = field(default=0.0, compare=False)
 
 
 def run_standup(task: StandupTask, stop_at_fall: bool = False,
@@ -131,6 +136,7 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
     are the same with and without early stop. `on_tick(world, ticks)` sees the world after
     the reset (0 ticks) and after every tick played (it may render, not step, the world)."""
     world = world_for(task.robot, task.env, task.seed)
+    steps_before, cpu_before_s = world.physics_steps, world.physics_cpu_s
     world.reset("seated")
     if on_tick is not None:
         on_tick(world, 0)
@@ -156,17 +162,18 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
             or (task.early_stop and certain_ticks is not None)
 
     recording = play(world, keyframes, task.duration_s, stop_early=certain)
+    cost = world.physics_steps - steps_before, world.physics_cpu_s - cpu_before_s
     if world.instability is not None:
         log.warning("episode ended as %s: %s", SIM_UNSTABLE, world.instability)
         # play stops right after the tick that set world.instability: it is the last one.
         kept = 0 if unstable_from_start else len(recording.t_s) - 1
         outcome = Outcome(False, SIM_UNSTABLE) if certain_ticks is None else classify(
             first_ticks(recording, certain_ticks).values, task.success, task.standing_trunk_z_m)
-        return StandupResult(first_ticks(recording, kept), outcome, SIM_UNSTABLE)
+        return StandupResult(first_ticks(recording, kept), outcome, SIM_UNSTABLE, *cost)
     stop = STOP_FALLEN if len(recording.t_s) < len(tick_times(task.duration_s,
                                                               world.control_dt_s)) else STOP_END
     return StandupResult(recording, classify(recording.values, task.success,
-                                             task.standing_trunk_z_m), stop)
+                                             task.standing_trunk_z_m), stop, *cost)
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,7 @@ class PipelineResult:
                     "reused": m.reused,
                     "verified_determinism": m.verified_determinism,
                     "wall_s": round(m.wall_s, 3),
+                    **m.stats,
                 }
         return metrics
 
@@ -101,6 +102,7 @@ def run_stage(
         catalogue_keys=stage.catalogue_keys,
     )
     log.info(stage_line(stage.name, env_name, materialized))
+    materialized.stats.update(ctx.stats)
     return materialized
 
 

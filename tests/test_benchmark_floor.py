@@ -1,7 +1,9 @@
 """Smoke tests of the floor and pool benchmarks' parts (benchmarks/sim_overhead.py, pool.py,
-paper1.py) on tiny workloads, so the benchmarks keep working."""
+paper1.py, generate.py) on tiny workloads, so the benchmarks keep working."""
 
 from __future__ import annotations
+
+import pytest
 
 
 def test_touching_pairs_filter_switches_pairs_off(load_benchmark) -> None:
@@ -11,9 +13,23 @@ def test_touching_pairs_filter_switches_pairs_off(load_benchmark) -> None:
     assert off == 2 * (21 - len(bench.touching_links(_spec("hoap1"))))  # floor and chair
 
 
-def test_physics_floor_times_the_training_motions_physics(load_benchmark) -> None:
-    rate = load_benchmark("paper1").physics_floor(1)
-    assert 100 < rate < 100_000  # steps/s of one HOAP-1 motion's stepSimulation calls
+def test_sim_overhead_compares_locomo_with_a_raw_replay_of_its_commands(load_benchmark) -> None:
+    locomo, raw, substeps = load_benchmark("sim_overhead").rates("darwin_op", 5, 1)
+    assert substeps == 4 and 0 < locomo < raw  # the replay checked it visits the same states
+
+
+def test_the_floor_is_the_stages_own_stepping(load_benchmark) -> None:
+    metrics = {"stages": {"generate": {"wall_s": 10.0, "physics": {
+        "steps": 40_000, "step_cpu_s": 12.0, "jobs_cpu_s": 15.0, "workers": 2}}}}
+    got = load_benchmark("generate").stage_floor(metrics)
+    assert got["floor"] == 40_000 / 12.0 and got["per_core"] == 2_000.0
+    assert got["share"] == pytest.approx(0.6)  # 12 s of stepping in 10 s x 2 cores
+    assert got["cpu_share"] == 0.8
+
+
+def test_a_reused_generate_stage_has_no_floor(load_benchmark) -> None:
+    with pytest.raises(ValueError, match="stages.generate has no physics timing"):
+        load_benchmark("generate").stage_floor({"stages": {"generate": {"wall_s": 0.1}}})
 
 
 def test_pool_benchmark_compares_identical_results(load_benchmark) -> None:
@@ -44,11 +60,6 @@ def _spec(name: str):
 def test_early_stop_saving_is_a_share(load_benchmark) -> None:
     time_saved, ticks_saved = load_benchmark("paper1").early_stop_saving(1)  # motion 0 falls
     assert 0 < ticks_saved < 1 and time_saved < 1
-
-
-def test_in_process_generation_share_is_a_share(load_benchmark) -> None:
-    share = load_benchmark("generate").in_process_share(1)
-    assert 0 < share < 1  # stepSimulation's part of one training motion's CPU time
 
 
 def test_tick_ab_measures_a_checkout_in_its_own_process(load_benchmark) -> None:

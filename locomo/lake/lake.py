@@ -8,7 +8,7 @@ import os
 import time
 import uuid
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -57,6 +57,8 @@ class Materialized:
     wall_s: float
     verified_determinism: bool | None
     lake_s: float = 0.0
+    # What the stage's build measured of its own work (locomo.stages.base.StageContext.stats)
+    stats: dict[str, Any] = field(default_factory=dict)
 
     def metrics(self) -> dict[str, Any]:
         """The per-stage entry a run writes into metrics.json."""

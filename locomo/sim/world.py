@@ -14,6 +14,7 @@ world did before a `reset` (postures are settled once, snapshotted, and restored
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -105,6 +106,10 @@ class World:
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
         self.instability: str | None = None
+        # The physics floor's measure (docs/benchmarks.md): every physics step this world
+        # took and the thread CPU time its stepSimulation calls spent, on the states it visited.
+        self.physics_steps = 0
+        self.physics_cpu_s = 0.0
         # The base (position, rotation, its rows) the last step measured; None once anything
         # but a step has moved the body (_clear_contacts: every restore and placement).
         self._measured_base: tuple[tuple[float, float, float], np.ndarray,
@@ -153,9 +158,14 @@ class World:
         return self.last
 
     def step_physics(self) -> None:
-        """The control tick's physics steps (a subclass may observe each one)."""
+        """The control tick's physics steps (a subclass may observe each one), counted in
+        physics_steps and physics_cpu_s (two clock reads per tick, about 1 us against the
+        ticks' 500-1000 us of physics)."""
+        started = time.thread_time()
         for _ in range(self.substeps):
             p.stepSimulation(physicsClientId=self.client_id)
+        self.physics_cpu_s += time.thread_time() - started
+        self.physics_steps += self.substeps
 
     # ------------------------------------------------------------------ state
     def save_state(self) -> int:

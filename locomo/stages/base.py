@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from omegaconf import DictConfig
@@ -23,6 +23,9 @@ class StageContext:
     inputs: dict[str, Dataset]
     workers: int
     environment: str | None = None
+    # What the build measured of its own work (e.g. generate's physics time), for the stage's
+    # entry in metrics.json; not part of the dataset, empty when the dataset is reused.
+    stats: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

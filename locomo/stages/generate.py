@@ -9,6 +9,7 @@ StandupLibraryConfig.early_stop) and
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from functools import partial
 from typing import Any
@@ -115,6 +116,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         "stop_t_ms": pl.Series([m.stop_t_ms for m in motions], dtype=pl.Int32),
     }), MOTIONS)
     out.write_table("target", target, TARGET)
+    ctx.stats["physics"] = physics_stats(motions, ctx.workers)
     out.write_table("ticks", pl.concat([m.ticks for m in motions]),
                     ticks_schema(robot.joint_names))
     if metadata is not None:
@@ -133,6 +135,22 @@ class GeneratedMotion:
     stop_t_ms: int | None
     ticks: pl.DataFrame
     mcap: bytes | None
+    # Where it ran: its physics steps, their stepSimulation thread CPU time, and the thread
+    # CPU time of the whole job (episode, its ticks rows and MCAP).
+    physics_steps: int = 0
+    physics_cpu_s: float = 0.0
+    job_cpu_s: float = 0.0
+
+
+def physics_stats(motions: list[GeneratedMotion], workers: int) -> dict[str, Any]:
+    """The training motions' physics against the physics floor (docs/benchmarks.md): their
+    physics steps, the thread CPU time of those stepSimulation calls (the floor is steps over
+    it: raw stepping on exactly the states the episodes visited, with the same collision
+    pairs), the jobs' thread CPU time and the workers."""
+    return {"steps": sum(m.physics_steps for m in motions),
+            "step_cpu_s": round(sum(m.physics_cpu_s for m in motions), 6),
+            "jobs_cpu_s": round(sum(m.job_cpu_s for m in motions), 6),
+            "workers": workers}
 
 
 def generate_motion(joint_names: list[str], metadata: dict[str, str] | None,
@@ -140,15 +158,18 @@ def generate_motion(joint_names: list[str], metadata: dict[str, str] | None,
     """Run training motion `job` = (index, task) where it is sent (a worker) and build its
     rows of `ticks` there too: in the main process they came after the last motion, while
     the workers idled."""
+    started_s = time.thread_time()
     index, task = job
     if metadata is None:
         result, mcap = run_standup(task), None
     else:
         result, mcap = run_standup_recorded(metadata, task)
     t_s = result.recording.t_s
+    ticks = ticks_frame(index, result.recording, joint_names)
     return GeneratedMotion(result.outcome, result.stop,
-                           round(t_s[-1] * 1000) if len(t_s) else None,
-                           ticks_frame(index, result.recording, joint_names), mcap)
+                           round(t_s[-1] * 1000) if len(t_s) else None, ticks, mcap,
+                           result.physics_steps, result.physics_cpu_s,
+                           time.thread_time() - started_s)
 
 
 def check_middle_instant(cfg: DictConfig) -> None:
