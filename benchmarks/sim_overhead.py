@@ -42,9 +42,12 @@ ROBOTS = ("hoap1", "darwin_op")
 POSTURE_ENVS = {"seated": "chair", "standing": "flat"}
 
 
-def rates(robot: str, ticks_per_round: int, rounds: int) -> tuple[float, float, int]:
-    """Median-round physics steps/s (thread CPU time) through locomo and of the raw replay of
-    its commands (stepSimulation alone), and the substeps per control tick."""
+def rates(robot: str, ticks_per_round: int, rounds: int) -> dict[str, float]:
+    """Median-round physics steps/s (thread CPU time): `locomo` (through World), `raw` (the
+    raw replay of its commands, stepSimulation alone), `in_loop` (locomo's own stepSimulation
+    calls, World.physics_cpu_s: the same states, stepped between locomo's Python) and `still`
+    (raw stepping standing still: this benchmark's raw side before issue 17's floor
+    definition, other states); and `substeps` per control tick."""
     from locomo.robots import get_robot
     from locomo.sim import World, load_env_config
 
@@ -54,16 +57,20 @@ def rates(robot: str, ticks_per_round: int, rounds: int) -> tuple[float, float, 
         world.reset("standing")
         stand = world.joint_positions()
         arms = [i for i, n in enumerate(spec.joint_names) if "shoulder_pitch" in n]
-        locomo_rates, raw_rates = [], []
+        out: dict[str, list[float]] = {"locomo": [], "raw": [], "in_loop": [], "still": []}
         for _ in range(rounds):
             world.reset("standing")
             raw.reset("standing")
+            steps, cpu_s = world.physics_steps, world.physics_cpu_s
             rate, commands = _locomo_round(world, stand, arms, ticks_per_round)
-            locomo_rates.append(rate)
-            raw_rates.append(_raw_replay(raw, commands))
+            out["locomo"].append(rate)
+            out["in_loop"].append((world.physics_steps - steps) / (world.physics_cpu_s - cpu_s))
+            out["raw"].append(_raw_replay(raw, commands))
             if not np.array_equal(world.joint_positions(), raw.joint_positions()):
                 raise RuntimeError(f"{robot}: the raw replay left the locomo world's states")
-        return table.median(locomo_rates), table.median(raw_rates), world.substeps
+            raw.reset("standing")
+            out["still"].append(_raw_round(raw.client_id, ticks_per_round * raw.substeps))
+        return {**{k: table.median(v) for k, v in out.items()}, "substeps": world.substeps}
 
 
 def touching_links(spec: Any) -> set[str]:
@@ -151,13 +158,16 @@ def run(quick: bool = False) -> list[dict[str, Any]]:
     ticks, rounds = (100, 5) if quick else (100, 21)
     figures = []
     for robot in ROBOTS:
-        locomo, raw, substeps = rates(robot, ticks, rounds)
+        rate = rates(robot, ticks, rounds)
+        locomo, raw, still = rate["locomo"], rate["raw"], rate["still"]
         ratio = locomo / raw
         figures.append({
             "figure": f"locomo / raw pybullet physics steps per second: {robot}",
             "value": ratio, "target": f">= {TARGET_RATIO}", "met": ratio >= TARGET_RATIO,
             "note": f"{locomo:,.0f} vs {raw:,.0f} steps/s (raw: the same commands replayed, "
-                    f"stepSimulation alone); {substeps} physics steps per control tick; "
+                    f"stepSimulation alone; standing still instead, as before: {still:,.0f}, "
+                    f"ratio {locomo / still:.3f}; locomo's own stepSimulation "
+                    f"{rate['in_loop']:,.0f}); {rate['substeps']} physics steps per control tick; "
                     f"standing, arms swinging; thread CPU time, median of {rounds} rounds x "
                     f"{ticks} ticks; load average {os.getloadavg()[0]:.1f}",
         })

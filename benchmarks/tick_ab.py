@@ -4,6 +4,7 @@
 with a digest of every recorded value, so a speed-up is seen to change no bit.
 
     python benchmarks/tick_ab.py OLD_CHECKOUT NEW_CHECKOUT [--rounds 6] [--motions 12]
+    python benchmarks/tick_ab.py --costs      # this checkout's per-call costs of one tick
 
 Each round runs OLD then NEW, each in a fresh process importing its own `locomo`; thread CPU
 time, so other processes on a loaded machine slow both sides alike (they still add noise:
@@ -65,6 +66,63 @@ def episode_cost(n_motions: int) -> dict[str, Any]:
             "digest": digest.hexdigest()[:16], "load": round(os.getloadavg()[0], 1)}
 
 
+def call_costs(repeats: int = 3000) -> dict[str, float]:
+    """Thread CPU us per call of each piece of a generation control tick, in this process:
+    HOAP-1 100 ticks into the library's first motion (seated, hands and feet on chair and
+    floor), each piece repeated on that state (the meter's finite differences restored)."""
+    import pybullet as p
+
+    from benchmarks.training import training_tasks
+    from locomo import episodes as ep
+    from locomo.motions.standup import fallen
+    from locomo.parallel import worker_pool
+    from locomo.sim.stability import instability
+
+    task = training_tasks(1)[0]
+    with worker_pool(1):
+        ep.run_standup(task)
+        world = ep.world_for(task.robot, task.env, task.seed)
+        world.reset("seated")
+        for _ in range(100):
+            world.step()
+        meter, body, cid, values = world.meter, world.body, world.client_id, world.last
+        history, targets = meter.history.copy(), world.servos.targets.copy()
+
+        def measure() -> None:
+            meter.history = history.copy()
+            meter.measure(values.t_s)
+
+        pieces = {
+            "servo command (ServoBank.command)": lambda: world.servos.command(targets),
+            "getLinkStates (all links, forward kinematics)": lambda: p.getLinkStates(
+                body, meter._link_ids, computeForwardKinematics=1, physicsClientId=cid),
+            "getBasePositionAndOrientation": lambda: p.getBasePositionAndOrientation(
+                body, physicsClientId=cid),
+            "getBaseVelocity": lambda: p.getBaseVelocity(body, physicsClientId=cid),
+            "getContactPoints": lambda: p.getContactPoints(bodyA=body, physicsClientId=cid),
+            "contact values (Meter._contacts, its query included)": meter._contacts,
+            "stability values (Meter.measure, every query above but the servos)": measure,
+            "getJointStates": world._joint_states,
+            "measured joint angles (World.joint_positions)": world.joint_positions,
+            "trunk pose record (World.trunk_pose)": world.trunk_pose,
+            "instability check": lambda: instability(values, values, world.control_dt_s),
+            "fall test (standup.fallen)": lambda: fallen(values, task.success),
+            "two thread-CPU clock reads (the floor's timing)": lambda: (time.thread_time(),
+                                                                       time.thread_time()),
+            "stepSimulation (one physics step)": lambda: p.stepSimulation(physicsClientId=cid),
+        }
+        costs = {}
+        for name, piece in pieces.items():
+            n = repeats // 10 if name.startswith("stepSimulation") else repeats
+            started = time.thread_time()
+            for _ in range(n):
+                piece()
+            costs[name] = (time.thread_time() - started) / n * 1e6
+        costs["contacts in this state"] = len(p.getContactPoints(bodyA=body,
+                                                                 physicsClientId=cid))
+    return costs
+
+
 def measure(checkout: Path, n_motions: int) -> dict[str, Any]:
     """episode_cost (of this file: an older checkout may not have it) in a fresh process that
     imports `checkout`'s locomo and benchmarks.training."""
@@ -85,11 +143,22 @@ def median(values: list[float]) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("old", type=Path)
-    parser.add_argument("new", type=Path)
+    parser.add_argument("old", type=Path, nargs="?")
+    parser.add_argument("new", type=Path, nargs="?")
     parser.add_argument("--rounds", type=int, default=6)
     parser.add_argument("--motions", type=int, default=12)
+    parser.add_argument("--costs", action="store_true", help="per-call costs of one tick")
     args = parser.parse_args(argv)
+    if args.costs:
+        # This checkout's code (not at module level: measure() execs this file in a process
+        # that must import another checkout's locomo)
+        sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+        for name, cost in call_costs().items():
+            print(f"{cost:8.2f}  {name}" if "contacts in" not in name else f"{cost:8.0f}  {name}")
+        print(f"load average {os.getloadavg()[0]:.1f}")
+        return 0
+    if args.old is None or args.new is None:
+        parser.error("OLD_CHECKOUT and NEW_CHECKOUT are needed (or --costs)")
     runs: dict[Path, list[dict[str, Any]]] = {args.old: [], args.new: []}
     for _ in range(args.rounds):
         for checkout in (args.old, args.new):

@@ -14,8 +14,9 @@ def test_touching_pairs_filter_switches_pairs_off(load_benchmark) -> None:
 
 
 def test_sim_overhead_compares_locomo_with_a_raw_replay_of_its_commands(load_benchmark) -> None:
-    locomo, raw, substeps = load_benchmark("sim_overhead").rates("darwin_op", 5, 1)
-    assert substeps == 4 and 0 < locomo < raw  # the replay checked it visits the same states
+    rate = load_benchmark("sim_overhead").rates("darwin_op", 5, 1)
+    assert rate["substeps"] == 4 and rate["still"] > 0  # the replay checked it: same states
+    assert 0 < rate["locomo"] < min(rate["raw"], rate["in_loop"])
 
 
 def test_the_floor_is_the_stages_own_stepping(load_benchmark) -> None:
@@ -69,3 +70,9 @@ def test_tick_ab_measures_a_checkout_in_its_own_process(load_benchmark) -> None:
     row = bench.measure(Path(__file__).resolve().parents[1], 1)
     assert 0 < row["step_s"] < row["cpu_s"] and row["ticks"] > 100
     assert row["digest"] == bench.measure(Path(__file__).resolve().parents[1], 1)["digest"]
+
+
+def test_tick_costs_time_every_piece_of_a_control_tick(load_benchmark) -> None:
+    costs = load_benchmark("tick_ab").call_costs(repeats=20)
+    assert costs["contacts in this state"] > 0
+    assert all(v > 0 for v in costs.values())

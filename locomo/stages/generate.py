@@ -91,6 +91,7 @@ TARGET = TableSchema("target", "GP_F: the settled posture every motion ends in (
 
 
 def build(ctx: StageContext, out: DatasetWriter) -> None:
+    main_started_s = time.process_time()
     start_workers_early()  # their start-up overlaps building the tasks (a world, settled here)
     robot, env, library = plain(ctx.cfg)
     middles, tasks = library_tasks(robot, env, library, ctx.cfg.seed)
@@ -116,12 +117,13 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
         "stop_t_ms": pl.Series([m.stop_t_ms for m in motions], dtype=pl.Int32),
     }), MOTIONS)
     out.write_table("target", target, TARGET)
-    ctx.stats["physics"] = physics_stats(motions, ctx.workers)
     out.write_table("ticks", pl.concat([m.ticks for m in motions]),
                     ticks_schema(robot.joint_names))
     if metadata is not None:
         for i, m in enumerate(motions):
             out.add_mcap_episode(f"motion_{i:04d}", m.mcap)
+    ctx.stats["physics"] = {**physics_stats(motions, ctx.workers),
+                            "main_cpu_s": round(time.process_time() - main_started_s, 6)}
 
 
 @dataclass(frozen=True)
@@ -146,7 +148,8 @@ def physics_stats(motions: list[GeneratedMotion], workers: int) -> dict[str, Any
     """The training motions' physics against the physics floor (docs/benchmarks.md): their
     physics steps, the thread CPU time of those stepSimulation calls (the floor is steps over
     it: raw stepping on exactly the states the episodes visited, with the same collision
-    pairs), the jobs' thread CPU time and the workers."""
+    pairs), the jobs' thread CPU time and the workers. (build adds main_cpu_s: the main
+    process's CPU time in the build, its threads included.)"""
     return {"steps": sum(m.physics_steps for m in motions),
             "step_cpu_s": round(sum(m.physics_cpu_s for m in motions), 6),
             "jobs_cpu_s": round(sum(m.job_cpu_s for m in motions), 6),
