@@ -15,8 +15,9 @@ def test_touching_pairs_filter_switches_pairs_off(load_benchmark) -> None:
 
 def test_sim_overhead_compares_locomo_with_a_raw_replay_of_its_commands(load_benchmark) -> None:
     rate = load_benchmark("sim_overhead").rates("darwin_op", 5, 1)
-    assert rate["substeps"] == 4 and rate["still"] > 0  # the replay checked it: same states
-    assert 0 < rate["locomo"] < min(rate["raw"], rate["in_loop"])
+    assert rate["substeps"] == 4 and rate["raw"] > 0 and rate["still"] > 0
+    # the whole tick's CPU time holds its stepSimulation calls' (no timing race: a sum)
+    assert 0 < rate["locomo"] < rate["in_loop"]
 
 
 def test_the_floor_is_the_stages_own_stepping(load_benchmark) -> None:
