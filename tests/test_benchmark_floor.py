@@ -20,6 +20,15 @@ def test_sim_overhead_compares_locomo_with_a_raw_replay_of_its_commands(load_ben
     assert 0 < rate["locomo"] < rate["in_loop"]
 
 
+def test_sim_overhead_refuses_a_replay_of_other_states(load_benchmark, monkeypatch) -> None:
+    bench = load_benchmark("sim_overhead")
+    replay = bench._raw_replay
+    monkeypatch.setattr(bench, "_raw_replay", lambda world, commands: replay(
+        world, [[0.0] * len(c) for c in commands]))
+    with pytest.raises(RuntimeError, match="left the locomo world's states"):
+        bench.rates("hoap1", 5, 1)
+
+
 def test_the_floor_is_the_stages_own_stepping(load_benchmark) -> None:
     metrics = {"stages": {"generate": {"wall_s": 10.0, "physics": {
         "steps": 40_000, "step_cpu_s": 12.0, "jobs_cpu_s": 15.0, "workers": 2}}}}
