@@ -41,6 +41,7 @@ from locomo.sim.perturb import PerturbationSuite, perturbed
 from locomo.sim.world import World
 from locomo.tuning.cem import CemConfig, cem_maximise
 from locomo.tuning.params import PageTuningConfig, apply, current_values, page_yaml
+from locomo.tuning.substeps import StepPeakWorld, with_step_peaks
 
 
 @dataclass
@@ -79,6 +80,9 @@ class ObjectiveConfig:
     # force of a tick's last physics step), so it jumps with where an impact falls; the count
     # of impacts over the limit is the smoother signal the search needs beside it
     impacts: float = 0.0
+    # True: force and impacts judge each tick's peak over all its physics steps (a foot plant
+    # can spike between the stored ticks; locomo.tuning.substeps), not the stored tick's force
+    force_every_step: bool = False
     airborne: float = 0.0  # times the share of cycle ticks with nothing on the floor
     chatter: float = 0.0  # per hand touchdown per hand and cycle above max_hand_touchdowns
     max_hand_touchdowns: float = 2.0  # one clean placement per cycle is 1
@@ -181,7 +185,8 @@ def bench(tuning: TuningConfig, ref: str | None = None, world_name: str = NOMINA
         if world_name != NOMINAL:
             suite: PerturbationSuite = OmegaConf.to_object(cfg.perturbations)
             robot, env, seed = perturbed(robot, env, seed, suite.acceptance[world_name])
-        world = World(robot, env, seed)
+        world_type = StepPeakWorld if tuning.objective.force_every_step else World
+        world = world_type(robot, env, seed)
         standing_com_z_m = world.reset("standing").com_z_m
         library = page_library(motion, robot.joint_names)
         world.reset(run.start_posture)
@@ -238,10 +243,14 @@ def evaluate(tuning: TuningConfig, values: np.ndarray, ref: str | None = None,
     b.world.restore_state(b.state)
     manager = MotionManager(library, b.world.control_dt_s, zmp_inside=inside_flag)
     trace = Trace(b.world.robot.joint_names)
+    if isinstance(b.world, StepPeakWorld):
+        b.world.step_peak_n.clear()
     play_pages(b.world, manager, [tuning.tune.page], trace, run.cycle_page, tuning.hold_s,
                b.q_cmd)
+    columns = (with_step_peaks(trace.columns, b.world.step_peak_n)
+               if isinstance(b.world, StepPeakWorld) else trace.columns)
     # the objective's force limit, so a crawl's figures count the impacts over it
-    return mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
+    return mode_summary(columns, run, b.motion.fall, b.world.control_dt_s,
                         b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
                         b.weight_n, knees=hop_knees(b.world.robot),
                         max_force_bw=tuning.objective.max_force_bw)

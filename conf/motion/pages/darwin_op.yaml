@@ -475,13 +475,16 @@ pages:
   # The forward cycle reversed: the lifted limbs swing back while the planted ones push the
   # body backwards. Keyframes tuned by conf/tuning/backward_crawl.yaml, then
   # conf/tuning/backward_crawl_refine.yaml (robust, with physical penalties; issue 15, judged
-  # held out in docs/paper2.md).
+  # held out in docs/paper2.md). Session 9: the push (steps 0, 2) takes 0.25 s and the plant
+  # (steps 1, 3) 0.7 s, was 0.171 and 0.237: in 0.237 s the knee extended at the servo's speed
+  # limit and slammed the foot down (7.5 BW between the stored ticks); picked on the tuning
+  # config's objective over every physics step, nominal + acceptance worlds.
   backward_crawl:
     repeat: 6
     next: from_crawl
     exit: from_crawl
     steps:
-    - move_s: 0.171
+    - move_s: 0.25
       joints_deg:
         l_shoulder_pitch: -100.0
         l_elbow: -56.8
@@ -493,12 +496,12 @@ pages:
         l_hip_pitch: -86.5
         l_knee: 42.0
         l_ankle_pitch: -63.2
-    - move_s: 0.237
+    - move_s: 0.7
       joints_deg:
         l_elbow: -8.3
         r_knee: 26.5
         r_ankle_pitch: -13.2
-    - move_s: 0.171
+    - move_s: 0.25
       joints_deg:
         r_shoulder_pitch: -100.0
         r_elbow: -56.8
@@ -510,7 +513,7 @@ pages:
         r_hip_pitch: -86.5
         r_knee: 42.0
         r_ankle_pitch: -63.2
-    - move_s: 0.237
+    - move_s: 0.7
       joints_deg:
         r_elbow: -8.3
         l_knee: 26.5
