@@ -43,6 +43,12 @@ class NominalMargins:
             flight = 0
         return not self._within(slip_mm, flight)
 
+    def slip_breaks(self, slip_m: float) -> bool:
+        """Whether one tick's foot slip (m) already breaks the slip limit: broken_by's test on
+        that tick alone (x1000 keeps the order of floats, so a tick beyond it makes the
+        stretch's maximum beyond it too)."""
+        return self.max_foot_slip_mm is not None and 1000 * slip_m > self.max_foot_slip_mm
+
     def _within(self, slip_mm: float, airborne_ticks: int) -> bool:
         if self.max_foot_slip_mm is not None and slip_mm > self.max_foot_slip_mm:
             return False

@@ -11,12 +11,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from locomo.motions.playback import play
-from locomo.motions.standup import StandupSuccessConfig, fall_reason, slipped
+from locomo.motions.standup import StandupSuccessConfig, fall_reason, fallen, slipped
 from locomo.parallel import resources
 from locomo.robots.kinematics import Kinematics
 from locomo.robots.spec import RobotSpec
-from locomo.search.acceptance import RobustAcceptance
+from locomo.search.acceptance import NominalMargins, RobustAcceptance
 from locomo.sim.clearance import SoleClearance
+from locomo.sim.stability import StabilityValues
 from locomo.sim.world import World
 
 
@@ -111,6 +112,31 @@ def search_memos() -> SearchMemos:
     return resources().get("search_memos", SearchMemos)
 
 
+class LossWatch:
+    """play's stop_early for a segment: true from the first tick that makes the segment lost
+    for certain (WorldSegments.segment), by the same tests on that tick alone: a fall, feet
+    slipped beyond the success test's limit or the acceptance's nominal one, or a blow-up.
+    The search prunes a lost child and never uses where it ended, so simulating the rest of
+    its segment would change nothing but the cost. Flights are left to the whole segment's
+    test: a sole's height takes kinematics, dearer per tick than what it would save."""
+
+    def __init__(self, world: World, test: StandupSuccessConfig, nominal: NominalMargins,
+                 start_xy_m: tuple[float, float]):
+        self.world = world
+        self.test = test
+        self.nominal = nominal
+        self.start_xy_m = start_xy_m
+        self.slip_limit_m = test.max_foot_slip_mm / 1000  # as slipped() compares
+        self.lost = False
+
+    def __call__(self, values: StabilityValues) -> bool:
+        slip_m = np.hypot(values.feet_x_m - self.start_xy_m[0],
+                          values.feet_y_m - self.start_xy_m[1])
+        self.lost = fallen(values, self.test) or slip_m > self.slip_limit_m \
+            or self.nominal.slip_breaks(slip_m) or self.world.instability is not None
+        return self.lost
+
+
 class WorldSegments:
     """SegmentSimulator over one World (see locomo.search.dfs).
 
@@ -144,28 +170,32 @@ class WorldSegments:
         return state, dict(values), q.copy()
 
     def segment(self, state: int, q_from: np.ndarray, q_to: np.ndarray,
-                duration_s: float) -> tuple[int, dict[str, float], bool, np.ndarray]:
+                duration_s: float) -> tuple[int | None, dict[str, float], bool, np.ndarray]:
         """Play q_from -> q_to from a saved state; `lost` if the robot fell, its feet slipped
         beyond the success test's limit (the whole motion would fail it), the stretch breaks
         the acceptance's nominal margins (no motion through it can be accepted), or the
-        simulation blew up (world.instability)."""
+        simulation blew up (world.instability). A lost segment is pruned, so where it ends is
+        never used: it stops at its first lost tick (LossWatch) and saves no state (None)."""
         key = (state, q_from.tobytes(), q_to.tobytes(), duration_s)
         if key in self.memo.segments:
             self.memo.hits += 1
             end_state, end, lost, q = self.memo.segments[key]
             return end_state, dict(end), lost, q.copy()
         self.world.restore_state(state)
-        recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
-        lost = fall_reason(recording.values, self.test) is not None \
+        watch = LossWatch(self.world, self.test, self.acceptance.nominal, self.feet_start_xy_m)
+        recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
+                         stop_early=watch)
+        lost = watch.lost or fall_reason(recording.values, self.test) is not None \
             or slipped(recording.values, self.test, self.feet_start_xy_m) \
             or self.acceptance.nominal.broken_by(recording.values, self.feet_start_xy_m,
                                                  self.clearance(recording.q, recording.values)) \
             or self.world.instability is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
-        result = (self.world.save_state(), end, lost, recording.q[-1])
+        result = (None if lost else self.world.save_state(), end, lost, recording.q[-1])
         if len(self.memo.segments) < MEMO_SEGMENTS:
             self.memo.segments[key] = result
-            self.memo.states.add(result[0])
+            if result[0] is not None:
+                self.memo.states.add(result[0])
         return result[0], dict(end), lost, result[3].copy()
 
     def accept(self, keyframes: list[tuple[float, np.ndarray]],
@@ -189,9 +219,9 @@ class WorldSegments:
         self.memo.accepted[key] = (replays, True)
         return True
 
-    def release(self, state: int) -> None:
-        """Free a state unless it is remembered."""
-        if state not in self.memo.states:
+    def release(self, state: int | None) -> None:
+        """Free a state unless it is remembered (a lost segment saved none)."""
+        if state is not None and state not in self.memo.states:
             self.world.discard_state(state)
 
 

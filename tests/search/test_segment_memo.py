@@ -64,10 +64,11 @@ def test_searching_another_environment_frees_the_first_ones_memo():
         run_search(task)
         memos = simulator.search_memos()
         first_world = memos.world
-        kept = set(first_world._saved)
+        held = set().union(*(memo.states for memo in memos._memos.values()))
+        assert len(held) >= 2  # the start and the end of a child kept
         higher = type(task.env).from_dict({**task.env.to_dict(), "chair_height_mm": 140.0})
         run_search(dataclasses.replace(task, env=higher))
         assert memos.world not in (None, first_world)
-        assert len(set(first_world._saved) & kept) < len(kept) - 15  # its states were discarded
+        assert not set(first_world._saved) & held  # its states were discarded
         second_world = memos.world
     assert memos.world is None and second_world.client_id == -1  # the pool closed both
