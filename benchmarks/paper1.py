@@ -2,7 +2,8 @@
 `make run` does: generation, learning, every search with robust acceptance, the ablation, the
 blind and library-unguided baselines, evaluation in the held-out worlds, report, replays),
 generation against the raw-physics floor, the share of the search and evaluation compute spent
-on robustness, and per environment the guided search's nodes beside the blind and
+on robustness, the search compute by part (segments, acceptance replays, the rest; what the
+segment memo answered), and per environment the guided search's nodes beside the blind and
 library-unguided baselines.
 
     python benchmarks/paper1.py [--quick]
@@ -133,6 +134,7 @@ def rounds(quick: bool) -> list[dict[str, Any]]:
             cold_s, metrics = run_once(lake, Path(tmp) / "cold", extra)
             cold_load = table.load_average()
             per_core, steps, workers = generation_rate(lake, metrics)
+            costs = search_costs(lake, metrics)
             warm_s, _ = run_once(lake, Path(tmp) / "warm", extra)
             warm_load = table.load_average()
         floor = physics_floor(FLOOR_EPISODES)
@@ -142,7 +144,7 @@ def rounds(quick: bool) -> list[dict[str, Any]]:
                     "warm_load": warm_load, "per_core": per_core, "steps": steps,
                     "workers": workers, "floor": floor, "floor_load": table.load_average(),
                     "generate_s": metrics["stages"]["generate"]["wall_s"],
-                    "metrics": metrics})
+                    "metrics": metrics, "costs": costs})
     return out
 
 
@@ -180,6 +182,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
                  f"{FLOOR_EPISODES} motions with and without, alternately; median of {n}; "
                  f"{loads('floor_load')}"},
         robustness_share(done[-1]["metrics"], mode),
+        search_split(done[-1]["costs"], mode),
     ]
     envs = done[-1]["metrics"]["environments"]
     return rows + [node_row(name, env, mode) for name, env in envs.items()]
@@ -194,6 +197,42 @@ def robustness_share(metrics: dict[str, Any], mode: str) -> dict[str, Any]:
     return {"figure": f"paper1 share of search + evaluate compute on robustness{mode}",
             "value": round(robust / total, 3) if total else None, "target": "reported",
             "met": True, "note": f"{robust:.0f} s of {total:.0f} s; last round"}
+
+
+COST_KEYS = ("cpu_s", "segment_cpu_s", "replay_cpu_s", "segments_simulated",
+             "segments_remembered", "segment_ticks", "replays", "verdicts_remembered")
+
+
+def search_costs(lake: Path, metrics: dict[str, Any]) -> dict[str, float]:
+    """The cold run's search and evaluate compute, summed over environments and search runs:
+    each search dataset's timing.json `cost` (CPU seconds where each run ran, its segments and
+    replays, what the memo answered) and each evaluate dataset's held-out replay CPU seconds."""
+    from locomo.lake import Lake
+
+    opened, totals = Lake(lake), dict.fromkeys((*COST_KEYS, "evaluate_cpu_s"), 0.0)
+    for key, stage in metrics["stages"].items():
+        timing = opened.open(stage["dataset_id"]).json("timing") \
+            if key.startswith(("search[", "evaluate[")) else {}
+        for cost in timing.get("cost", {}).values():
+            for name in COST_KEYS:
+                totals[name] += cost.get(name, 0)
+        totals["evaluate_cpu_s"] += timing.get("robust_cpu_s", 0.0)
+    return totals
+
+
+def search_split(costs: dict[str, float], mode: str) -> dict[str, Any]:
+    """Where the search stages' compute went: segments, acceptance replays and the rest
+    (candidate ordering, refinement, bookkeeping), and how much the memo answered."""
+    total, segments, replays = costs["cpu_s"], costs["segment_cpu_s"], costs["replay_cpu_s"]
+    simulated, remembered = costs["segments_simulated"], costs["segments_remembered"]
+    return {"figure": f"paper1 search compute (CPU s, summed over runs){mode}",
+            "value": round(total, 1), "target": "reported", "met": True,
+            "note": f"segments {segments:.0f} s ({simulated:.0f} simulated, "
+                    f"{costs['segment_ticks']:.0f} ticks; {remembered:.0f} answered by the "
+                    f"memo), acceptance replays {replays:.0f} s ({costs['replays']:.0f}; "
+                    f"{costs['verdicts_remembered']:.0f} verdicts remembered), other "
+                    f"{total - segments - replays:.0f} s; evaluate's held-out replays "
+                    f"{costs['evaluate_cpu_s']:.0f} s; last round"}
 
 
 def node_row(name: str, env: dict[str, Any], mode: str) -> dict[str, Any]:

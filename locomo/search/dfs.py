@@ -115,6 +115,7 @@ class SearchResult:
     skipped: list[str] = field(default_factory=list)
     budget_exhausted: bool = False
     acceptance_s: float = 0.0  # of search_s: whole-motion replays (robust acceptance)
+    cost: dict[str, float] = field(default_factory=dict)  # what it simulated (SearchCost)
 
 
 LIFT_OFF_M = 0.005  # trunk this much above its seated height: the pelvis has left the seat

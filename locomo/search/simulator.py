@@ -4,9 +4,10 @@ COM predictor (feet planted flat on the floor), and the stand-up success test fo
 from __future__ import annotations
 
 import math
+import time
 import weakref
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -112,6 +113,24 @@ def search_memos() -> SearchMemos:
     return resources().get("search_memos", SearchMemos)
 
 
+@dataclass
+class SearchCost:
+    """What one search run simulated and what the memo answered instead (the stage's
+    timing.json `cost`): CPU seconds of this process, so another process's load does not
+    count. A remembered segment or verdict still costs the search its nodes."""
+
+    segments_simulated: int = 0
+    segments_remembered: int = 0
+    segment_ticks: int = 0
+    segment_cpu_s: float = 0.0
+    replays: int = 0  # whole-motion replays simulated (nominal and perturbed)
+    verdicts_remembered: int = 0
+    replay_cpu_s: float = 0.0
+
+    def as_dict(self) -> dict[str, float]:
+        return {k: round(v, 3) if isinstance(v, float) else v for k, v in asdict(self).items()}
+
+
 class LossWatch:
     """play's stop_early for a segment: true from the first tick that makes the segment lost
     for certain (WorldSegments.segment), by the same tests on that tick alone: a fall, feet
@@ -154,6 +173,7 @@ class WorldSegments:
         self.predict_com = FootPlantedCom(robot, slope_deg)
         self.clearance = SoleClearance(robot, slope_deg)
         self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
+        self.cost = SearchCost()
         self.memo = search_memos().memo(world, repr((test, acceptance.settle_s,
                                                      acceptance.task.standing_trunk_z_m,
                                                      acceptance.nominal,
@@ -179,8 +199,10 @@ class WorldSegments:
         key = (state, q_from.tobytes(), q_to.tobytes(), duration_s)
         if key in self.memo.segments:
             self.memo.hits += 1
+            self.cost.segments_remembered += 1
             end_state, end, lost, q = self.memo.segments[key]
             return end_state, dict(end), lost, q.copy()
+        started = time.process_time()
         self.world.restore_state(state)
         watch = LossWatch(self.world, self.test, self.acceptance.nominal, self.feet_start_xy_m)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
@@ -196,6 +218,9 @@ class WorldSegments:
             self.memo.segments[key] = result
             if result[0] is not None:
                 self.memo.states.add(result[0])
+        self.cost.segments_simulated += 1
+        self.cost.segment_ticks += len(recording.t_s)
+        self.cost.segment_cpu_s += time.process_time() - started
         return result[0], dict(end), lost, result[3].copy()
 
     def accept(self, keyframes: list[tuple[float, np.ndarray]],
@@ -205,6 +230,7 @@ class WorldSegments:
         key = np.array([np.r_[t, q] for t, q in keyframes]).tobytes()
         if key in self.memo.accepted:
             self.memo.hits += 1
+            self.cost.verdicts_remembered += 1
             replays, verdict = self.memo.accepted[key]
             for _ in range(replays):
                 charge()
@@ -213,7 +239,11 @@ class WorldSegments:
         for check in self.acceptance.replays(keyframes):
             charge()
             replays += 1
-            if not check():
+            self.cost.replays += 1
+            started = time.process_time()
+            passed = check()
+            self.cost.replay_cpu_s += time.process_time() - started
+            if not passed:
                 self.memo.accepted[key] = (replays, False)
                 return False
         self.memo.accepted[key] = (replays, True)

@@ -96,7 +96,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     result = run_standup(task, on_tick=views.take)
     views.play_on(keyframes)
     rec = result.recording
-    robust, robust_s = robust_outcomes(task, suite, ctx.workers)
+    robust, robust_s, robust_cpu_s = robust_outcomes(task, suite, ctx.workers)
     out.write_table("ticks", ticks_frame(0, rec, robot.joint_names),
                     ticks_schema(robot.joint_names))
     out.write_json("outcome", {
@@ -110,7 +110,8 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     })
     # The replays' own seconds, summed over the workers (a wall time would count the wait
     # behind other environments' tasks in the run's pool); not in the determinism check.
-    out.write_json("timing", {"robust_s": round(robust_s, 3)})
+    out.write_json("timing", {"robust_s": round(robust_s, 3),
+                              "robust_cpu_s": round(robust_cpu_s, 3)})
     out.write_table("robust", pl.DataFrame([
         {"perturbation": k, "success": r.success, "reason": r.reason, **r.margins}
         for k, r in robust.items()], schema={c.name: c.dtype for c in ROBUST.columns}), ROBUST)
@@ -121,20 +122,20 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 
 
 def robust_outcomes(task: StandupTask, suite: dict[str, Any],
-                    workers: int) -> tuple[dict[str, ReplayOutcome], float]:
+                    workers: int) -> tuple[dict[str, ReplayOutcome], float, float]:
     """The motion replayed, from the seated start, in each perturbed world of `suite`, and
-    the seconds the replays took (summed)."""
+    the seconds the replays took and their CPU seconds (each summed)."""
     jobs = [(task, p) for p in suite.values()]
     timed = parallel_map(timed_replay, jobs, workers, desc="robust replays")
-    return dict(zip(suite, (outcome for outcome, _ in timed), strict=True)), \
-        sum(seconds for _, seconds in timed)
+    return dict(zip(suite, (outcome for outcome, _, _ in timed), strict=True)), \
+        sum(seconds for _, seconds, _ in timed), sum(cpu_s for _, _, cpu_s in timed)
 
 
-def timed_replay(job: tuple[StandupTask, Any]) -> tuple[ReplayOutcome, float]:
-    """replay_perturbed and its duration (s), measured where it runs."""
-    started = time.perf_counter()
+def timed_replay(job: tuple[StandupTask, Any]) -> tuple[ReplayOutcome, float, float]:
+    """replay_perturbed, its duration (s) and its CPU seconds, measured where it runs."""
+    started, started_cpu = time.perf_counter(), time.process_time()
     outcome = replay_perturbed(job)
-    return outcome, time.perf_counter() - started
+    return outcome, time.perf_counter() - started, time.process_time() - started_cpu
 
 
 class Snapshots:

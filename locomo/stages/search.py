@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import re
+import time
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -89,6 +90,9 @@ def unlearned(guideposts: list[Guidepost], label: str) -> list[str]:
 
 
 def run_search(task: SearchTask) -> SearchResult:
+    """One search run of the task, with what it cost in this process (SearchResult.cost: CPU
+    seconds of the run, its segments and replays)."""
+    started = time.process_time()
     # A guidepost learning marked unusable (narrower than the servos can track) is no subgoal.
     learned = [g for g in guideposts_from_records(list(task.guideposts)) if g.usable]
     missing = unlearned(learned, task.label)
@@ -97,9 +101,10 @@ def run_search(task: SearchTask) -> SearchResult:
     robot, env, library, dfs = task.robot, task.env, task.library, task.settings
     names = robot.joint_names
     world = world_for(robot, env, task.seed)
-    sim = WorldSegments(world, robot, env.slope_deg, library.success, _acceptance(task))
+    physics = sim = WorldSegments(world, robot, env.slope_deg, library.success,
+                                  _acceptance(task))
     if dfs.check == "kinematic":
-        sim = KinematicSegments(sim, LIFT_OFF_M)
+        sim = KinematicSegments(physics, LIFT_OFF_M)
     joints = leg_pitch_indices(robot)
     limits = [robot.joint(names[j[0]]) for j in joints]
     lower = np.radians([j.lower_deg for j in limits])
@@ -113,7 +118,8 @@ def run_search(task: SearchTask) -> SearchResult:
         target_com = sim.predict_com(target[None, :])[0, :2]
     result = search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
                     guideposts, attrs, target_com, task.hints)
-    return replace(result, acceptance_s=sim.acceptance.spent_s)
+    cost = {"cpu_s": round(time.process_time() - started, 3), **physics.cost.as_dict()}
+    return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
 
 
 def _acceptance(task: SearchTask) -> RobustAcceptance:
@@ -276,9 +282,10 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
             ctx.workers, desc=f"blind search {ctx.environment}")[0]
     out.write_table("searches", pl.DataFrame([_row(k, r) | {"node_budget": budgets[k]}
                                               for k, r in results.items()]), SEARCHES)
-    out.write_json("timing", {  # wall times (left out of the determinism check)
+    out.write_json("timing", {  # measured: wall times, costs (left out of the determinism check)
         "search_s": {k: round(r.search_s, 3) for k, r in results.items()},
-        "acceptance_s": {k: round(r.acceptance_s, 3) for k, r in results.items()}})
+        "acceptance_s": {k: round(r.acceptance_s, 3) for k, r in results.items()},
+        "cost": {k: r.cost for k, r in results.items()}})
     out.write_table("keyframes", pl.concat([keyframes_frame(robot.joint_names, r.keyframes, k)
                                             for k, r in results.items()]),
                     keyframes_schema(robot.joint_names))
