@@ -181,22 +181,22 @@ def run(quick: bool) -> list[dict[str, Any]]:
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "
                  f"{FLOOR_EPISODES} motions with and without, alternately; median of {n}; "
                  f"{loads('floor_load')}"},
-        robustness_share(done[-1]["metrics"], mode),
+        robustness_share(done[-1]["costs"], mode),
         search_split(done[-1]["costs"], mode),
     ]
     envs = done[-1]["metrics"]["environments"]
     return rows + [node_row(name, env, mode) for name, env in envs.items()]
 
 
-def robustness_share(metrics: dict[str, Any], mode: str) -> dict[str, Any]:
+def robustness_share(costs: dict[str, float], mode: str) -> dict[str, Any]:
     """Replays for robust acceptance and held-out evaluation against all search compute
-    (summed over the search runs, whichever worker ran them) plus the evaluation replays."""
-    envs = metrics["environments"].values()
-    robust = sum(e["acceptance_s"] + (e["robust_replay_s"] or 0.0) for e in envs)
-    total = sum(e["search_total_s"] + (e["robust_replay_s"] or 0.0) for e in envs)
+    (summed over the search runs, whichever worker ran them) plus the evaluation replays, in
+    CPU seconds (search_costs): wall times would count the waits of a loaded machine."""
+    robust = costs["replay_cpu_s"] + costs["evaluate_cpu_s"]
+    total = costs["cpu_s"] + costs["evaluate_cpu_s"]
     return {"figure": f"paper1 share of search + evaluate compute on robustness{mode}",
             "value": round(robust / total, 3) if total else None, "target": "reported",
-            "met": True, "note": f"{robust:.0f} s of {total:.0f} s; last round"}
+            "met": True, "note": f"{robust:.0f} CPU s of {total:.0f} CPU s; last round"}
 
 
 COST_KEYS = ("cpu_s", "segment_cpu_s", "replay_cpu_s", "segments_simulated",

@@ -43,3 +43,9 @@ def test_the_benchmark_splits_the_search_compute(load_benchmark):
     assert row["value"] == 10.0
     assert "segments 6 s (40 simulated" in row["note"] and "other 1 s" in row["note"]
     assert "60 answered by the memo" in row["note"]
+
+
+def test_the_robustness_share_is_of_cpu_seconds(load_benchmark):
+    costs = {"cpu_s": 10.0, "replay_cpu_s": 3.0, "evaluate_cpu_s": 5.0}
+    row = load_benchmark("paper1").robustness_share(costs, "")
+    assert row["value"] == round(8 / 15, 3)
