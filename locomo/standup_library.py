@@ -36,13 +36,15 @@ def final_posture(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfi
 
 def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,
                       seed: int, relative_to: EnvConfig | None = None,
+                      slope_rule: str = "trained",
                       ) -> tuple[np.ndarray, list[list[tuple[float, np.ndarray]]]]:
     """The middle postures (deg) and each training motion's keyframes in this environment:
     from its seated posture through the middle posture to its standing posture.
 
     With `relative_to` (the environment the library was trained in) each middle posture is
     taken as a change of the legs from the seated posture (see seated_relative_middles), not
-    as absolute angles; the middle postures returned are then this environment's."""
+    as absolute angles; a `slope_rule` other than trained turns a leg joint by this floor's
+    slope (see slope_upright_middles). The middle postures returned are then this environment's."""
     names = robot.joint_names
     seated_q = with_held(seated_posture(robot, env, seed), names, library.hold_deg)
     standing_q = final_posture(robot, env, library)
@@ -50,6 +52,8 @@ def library_keyframes(robot: RobotSpec, env: EnvConfig, library: StandupLibraryC
     if relative_to is not None:
         trained_q = seated_posture(robot, relative_to, seed)
         middles = seated_relative_middles(robot, middles, seated_q, trained_q)
+    if slope_rule != "trained":
+        middles = slope_upright_middles(robot, middles, env.slope_deg, slope_rule)
     return middles, [training_keyframes(seated_q, with_legs(seated_q, robot, legs), standing_q,
                                         library) for legs in middles]
 
@@ -77,6 +81,29 @@ def seated_relative_middles(robot: RobotSpec, middles_deg: np.ndarray, seated_q:
     lower = np.array([j.lower_deg for j in limits])
     upper = np.array([j.upper_deg for j in limits])
     return np.clip(middles_deg + offset_deg, lower, upper)
+
+
+# The leg joint (index in hip, knee, ankle pitch) each search.retarget_slope rule turns by the
+# slope: the ankles turn the whole body above them, the hips only the trunk.
+SLOPE_TURNED_JOINT = {"upright_ankles": 2, "upright_trunk": 0}
+
+
+def slope_upright_middles(robot: RobotSpec, middles_deg: np.ndarray, slope_deg: float,
+                          rule: str) -> np.ndarray:
+    """(n, 3) middle postures (deg) with one leg joint turned against the floor's slope, within
+    the joint limits (search.retarget_slope). On a slope the trained angles tilt the whole body
+    by the slope (back, on a rising floor). upright_ankles turns the ankles, as the standing
+    posture's are (episodes.standing_posture), so shanks, thighs and trunk keep their training
+    orientation to gravity; upright_trunk turns the hips, the one leg joint free while the seat
+    carries the pelvis and the feet are planted, so the trunk keeps it (docs/paper1.md, "A
+    middle posture upright on the slope")."""
+    joint_index = SLOPE_TURNED_JOINT[rule]
+    leg = leg_pitch_indices(robot)[joint_index, 0]
+    joint = robot.joint(robot.joint_names[leg])
+    out = middles_deg.copy()
+    out[:, joint_index] = np.clip(out[:, joint_index] - slope_deg, joint.lower_deg,
+                                  joint.upper_deg)
+    return out
 
 
 def library_tasks(robot: RobotSpec, env: EnvConfig, library: StandupLibraryConfig,

@@ -3,11 +3,12 @@ many of its motions stand up there nominally within the search's margins, and ho
 also pass every world of the acceptance set (what the search's robust acceptance asks). Quoted
 in docs/paper1.md ("Library moves relative to the seated posture").
 
-    python docs/scripts/library_here.py ENVIRONMENT RETARGET [--levels] [--stride N] [--successes]
-                                        [--episodes I,J,...] [--set KEY=VALUE ...]
+    python docs/scripts/library_here.py ENVIRONMENT RETARGET [--slope RULE] [--levels] [--stride N]
+                                        [--successes] [--episodes I,J,...] [--set KEY=VALUE ...]
 
 RETARGET is a `search.retarget` rule (lower_seat_relative, seated_relative, absolute: see
-locomo.standup_library.seated_relative_middles). `--levels` samples each motion at the search's
+locomo.standup_library.seated_relative_middles), `--slope` a `search.retarget_slope` rule
+(trained, the default here, upright_trunk, upright_ankles: slope_upright_middles). `--levels` samples each motion at the search's
 level times (every search.step_ms, and the library's own keyframe times with
 search.library_levels; `--set search.library_levels=false` for the step_ms levels alone) and
 plays those keyframes, as the search would follow the motion; without it the motion keeps its
@@ -31,7 +32,7 @@ from locomo.episodes import StandupTask, freeze, perturbed_task, replay_standup,
 from locomo.lake import Lake
 from locomo.motions.interpolation import keyframe_trajectory
 from locomo.pipeline import config_for_environment, environments, run_pipeline
-from locomo.search.config import RETARGETS
+from locomo.search.config import RETARGETS, SLOPE_RETARGETS
 from locomo.stages.search import acceptance_set, library_levels_ms, seated_relative
 from locomo.standup_library import library_keyframes
 
@@ -43,6 +44,7 @@ def main() -> None:
     parser.add_argument("--levels", action="store_true")
     parser.add_argument("--stride", type=int, default=1)
     parser.add_argument("--successes", action="store_true")
+    parser.add_argument("--slope", default="trained", choices=SLOPE_RETARGETS)
     parser.add_argument("--episodes", type=lambda text: [int(i) for i in text.split(",")])
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a config override, e.g. search.library_levels=false")
@@ -53,7 +55,8 @@ def main() -> None:
     library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
     train_env = OmegaConf.to_object(scoped.train_env)
     relative = train_env if seated_relative(args.retarget, env, train_env) else None
-    motions = library_keyframes(robot, env, library, scoped.seed, relative)[1]
+    motions = library_keyframes(robot, env, library, scoped.seed, relative,
+                                args.slope)[1]
     episodes = list(range(len(motions)))
     if args.successes:
         episodes = [i for i in episodes if _labels(scoped)[i]]
@@ -88,7 +91,7 @@ def main() -> None:
                  else "success, fails an acceptance world"] += 1
         if not failed:
             robust.append(i)
-    print(f"{args.environment}, retarget {args.retarget}, "
+    print(f"{args.environment}, retarget {args.retarget}, slope {args.slope}, "
           f"{'sampled at the search levels' if args.levels else 'own keyframes'}: "
           f"{len(episodes)} motions: {dict(outcomes)}")
     print(f"robust: {robust}")

@@ -10,6 +10,8 @@ from locomo.ranges import OneOf, Range, Rule
 CHECKS = ("simulate", "kinematic")  # search.check: how nodes are checked
 # search.retarget: how library moves are read on another seat (DfsConfig.retarget)
 RETARGETS = ("lower_seat_relative", "seated_relative", "absolute")
+# search.retarget_slope: how library moves are read on a sloped floor (DfsConfig.retarget_slope)
+SLOPE_RETARGETS = ("upright_trunk", "upright_ankles", "trained")
 
 
 @dataclass
@@ -34,6 +36,12 @@ class DfsConfig:
     # (the training seat's seated angles -> this seat's); absolute = the trained joint angles;
     # lower_seat_relative = seated_relative on seats lower than the training one, else absolute.
     retarget: str = "lower_seat_relative"
+    # ... and to the searched floor, where the trained angles tilt the whole body by the slope:
+    # upright_trunk = the middle posture's hips turned by the slope, so the trunk keeps its
+    # trained orientation to gravity; upright_ankles = its ankles turned (as the standing
+    # posture's are), the whole body upright; trained = the trained angles
+    # (locomo.standup_library.slope_upright_middles).
+    retarget_slope: str = "upright_trunk"
     # At most this many distinct children that meet the subgoal are kept per node.
     max_children: int = 6
     # Local descent steps that move a missing candidate's COM towards the guidepost box (for
@@ -90,6 +98,7 @@ class DfsConfig:
         "node_budget": Range(1, None),
         "check": OneOf(CHECKS),
         "retarget": OneOf(RETARGETS),
+        "retarget_slope": OneOf(SLOPE_RETARGETS),
         "skip_after": Range(1, None),
         "out_of_reach_m": Range(0, None, unit="m"),
         "envelope_margin_m": Range(0, None, unit="m"),

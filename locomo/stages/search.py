@@ -156,26 +156,30 @@ def training_outcomes(ticks: pl.DataFrame, motions: pl.DataFrame,
 
 def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
               env: EnvConfig, library: StandupLibraryConfig, seed: int,
-              retarget: str = DfsConfig.retarget) -> LibraryMoves:
+              retarget: str = DfsConfig.retarget,
+              retarget_slope: str = DfsConfig.retarget_slope) -> LibraryMoves:
     """The training motions as the search's moves in `env`, retargeted: each motion's middle
     posture, reached from this environment's seated posture and left for its standing posture
     (a lower seat starts more flexed, a slope ends with the ankles turned). Where `retarget`
     reads it relative to the seated posture (seated_relative, below), the middle posture is the
     motion's change of the legs from the training seat's seated posture applied to this seat's
-    (standup_library.seated_relative_middles); otherwise it keeps the trained angles. The COM
-    each is
-    expected to reach is the training COM moved by the planted-feet kinematic difference
+    (standup_library.seated_relative_middles); otherwise it keeps the trained angles. On a
+    slope `retarget_slope` may turn its hips or ankles by the slope, so that the trunk or the
+    whole body keeps its trained orientation to gravity (standup_library.slope_upright_middles).
+    The COM each is expected to reach is the training COM moved by the planted-feet kinematic difference
     between the posture here and in training at that time: exact where both motions sit, a
     guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
     times_s = np.array(trained.times_ms) / 1000
 
-    def postures(where: EnvConfig, relative_to: EnvConfig | None = None) -> np.ndarray:
-        motions = library_keyframes(robot, where, library, seed, relative_to)[1]
+    def postures(where: EnvConfig, relative_to: EnvConfig | None = None,
+                 slope_rule: str = "trained") -> np.ndarray:
+        motions = library_keyframes(robot, where, library, seed, relative_to, slope_rule)[1]
         # (n_motions, n_times, n_joints)
         return np.stack([keyframe_trajectory(motions[i], times_s) for i in trained.episodes])
 
     relative = train_env if seated_relative(retarget, env, train_env) else None
-    here, as_trained = postures(env, relative), postures(train_env)
+    here = postures(env, relative, retarget_slope)
+    as_trained = postures(train_env)
     shift = _planted_com(robot, env, here) - _planted_com(robot, train_env, as_trained)
     left = leg_pitch_indices(robot)[:, 0].tolist()
     return LibraryMoves(trained.times_ms, here[..., left], trained.com + shift,
@@ -315,7 +319,8 @@ def _hints(ctx: StageContext, robot: RobotSpec, env: EnvConfig, library: Standup
     if not trained.episodes:  # check_levels_on_ticks keeps every level on the ticks
         raise ValueError(f"search: no training motion has ticks at all of {times} ms")
     train_env = OmegaConf.to_object(ctx.cfg.train_env)
-    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed, dfs.retarget)
+    return played_in(trained, robot, train_env, env, library, ctx.cfg.seed, dfs.retarget,
+                     dfs.retarget_slope)
 
 
 def _row(label: str, r: SearchResult) -> dict[str, Any]:
@@ -358,7 +363,9 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 # 9: library moves retargeted relative to the seated posture on lower seats (search.retarget).
 # 10: a level at the library's own keyframe times (search.library_levels); grid steps scale
 #     with a level's duration.
-STAGE = Stage(name="search", schema_version=10, inputs=("generate", "learn"),
+# 11: on a sloped floor the library's middle postures have their ankles turned by the slope
+#     (search.retarget_slope: upright).
+STAGE = Stage(name="search", schema_version=11, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
               checks=(check_ablation, check_levels_on_ticks),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))

@@ -135,8 +135,67 @@ def test_a_library_child_at_the_middle_level_is_the_retargeted_middle_keyframe(p
     played = played_in(moves, robot, train_env, env, library, 0)
     assert played.keyframe_times_ms == (library.middle_at_ms, library.duration_ms)
     relative = train_env if seated_relative(DfsConfig.retarget, env, train_env) else None
-    keyframes = library_keyframes(robot, env, library, 0, relative)[1]
+    keyframes = library_keyframes(robot, env, library, 0, relative, DfsConfig.retarget_slope)[1]
     legs = leg_pitch_indices(robot)[:, 0]
     middle = np.stack([dict((round(t * 1000), q) for t, q in k)[library.middle_at_ms][legs]
                        for k in keyframes])
     np.testing.assert_array_equal(played.legs_at(library.middle_at_ms), middle)
+
+
+@pytest.mark.parametrize("slope_deg", [-10.0, 10.0])
+@pytest.mark.parametrize(("rule", "joint"), [("upright_trunk", 0), ("upright_ankles", 2)])
+def test_on_a_slope_the_middle_posture_turns_a_leg_joint_by_the_slope(parts, slope_deg, rule,
+                                                                       joint):
+    """search.retarget_slope: upright_trunk (the default) turns the middle posture's hips by the
+    slope, upright_ankles its ankles (as the standing posture's), within the joint limits; the
+    other joints keep their trained angles. `trained` keeps them all (the rule before search
+    schema 11)."""
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
+    sloped = env_like(train_env, slope_deg=slope_deg)
+    trained = np.radians(middle_postures_deg(library))
+    turned = played_in(moves, robot, train_env, sloped, library, 0, retarget_slope=rule)
+    others = [k for k in range(3) if k != joint]
+    np.testing.assert_allclose(turned.legs[:, 1, others], trained[:, others], atol=1e-9)
+    limits = robot.joint(robot.joint_names[leg_pitch_indices(robot)[joint, 0]])
+    expected = np.clip(trained[:, joint] - math.radians(slope_deg),
+                       math.radians(limits.lower_deg), math.radians(limits.upper_deg))
+    np.testing.assert_allclose(turned.legs[:, 1, joint], expected, atol=1e-9)
+    assert np.abs(turned.legs[:, 1, joint] - trained[:, joint]).max() > math.radians(5)
+    old = played_in(moves, robot, train_env, sloped, library, 0, retarget_slope="trained")
+    np.testing.assert_allclose(old.legs[:, 1], trained, atol=1e-9)
+    assert DfsConfig.retarget_slope == "upright_trunk"
+
+
+def test_upright_ankles_keep_the_trained_com_over_a_rising_floor(parts):
+    """With the feet planted on +10 deg the trained angles tilt the body back by the slope: the
+    expected COM at the middle posture (training COM + the planted-feet kinematic shift) lies
+    over 20 mm behind the trained one. With the ankles turned it is back within the sole's tilt
+    about the ankle (40 mm x sin 10 deg, ~7 mm); with the hips turned it moves forward."""
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
+    rising = env_like(train_env, slope_deg=10.0)
+    ankles = played_in(moves, robot, train_env, rising, library, 0,
+                       retarget_slope="upright_ankles")
+    trunk = played_in(moves, robot, train_env, rising, library, 0)
+    old = played_in(moves, robot, train_env, rising, library, 0, retarget_slope="trained")
+    assert np.all(old.com[:, 1, 0] < -0.020)
+    assert np.all(np.abs(ankles.com[:, 1, 0]) < 0.008)
+    assert np.all(trunk.com[:, 1, 0] > old.com[:, 1, 0])
+
+
+@pytest.mark.parametrize("rule", ["upright_trunk", "upright_ankles"])
+def test_on_a_flat_floor_the_slope_rule_changes_nothing(parts, rule):
+    robot, train_env, library = parts
+    times_ms = (400, library.middle_at_ms, library.duration_ms)
+    moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
+                             np.array([True, False, True]))
+    lower = env_like(train_env, chair_height_mm=100.0)
+    turned = played_in(moves, robot, train_env, lower, library, 0, retarget_slope=rule)
+    old = played_in(moves, robot, train_env, lower, library, 0, retarget_slope="trained")
+    np.testing.assert_array_equal(turned.legs, old.legs)
+    np.testing.assert_array_equal(turned.com, old.com)
