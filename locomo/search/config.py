@@ -40,8 +40,11 @@ class DfsConfig:
     # upright_trunk = the middle posture's hips turned by the slope, so the trunk keeps its
     # trained orientation to gravity; upright_ankles = its ankles turned (as the standing
     # posture's are), the whole body upright; trained = the trained angles
-    # (locomo.standup_library.slope_upright_middles).
-    retarget_slope: str = "upright_trunk"
+    # (locomo.standup_library.slope_upright_middles). The default stays trained: upright_trunk
+    # cost the +10 deg slope its robust stand-up (7 of 8 held-out worlds, run paper1_rising),
+    # upright_ankles slides the feet while seated (docs/paper1.md, "A middle posture upright
+    # on the slope").
+    retarget_slope: str = "trained"
     # At most this many distinct children that meet the subgoal are kept per node.
     max_children: int = 6
     # Local descent steps that move a missing candidate's COM towards the guidepost box (for

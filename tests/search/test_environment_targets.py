@@ -146,10 +146,9 @@ def test_a_library_child_at_the_middle_level_is_the_retargeted_middle_keyframe(p
 @pytest.mark.parametrize(("rule", "joint"), [("upright_trunk", 0), ("upright_ankles", 2)])
 def test_on_a_slope_the_middle_posture_turns_a_leg_joint_by_the_slope(parts, slope_deg, rule,
                                                                        joint):
-    """search.retarget_slope: upright_trunk (the default) turns the middle posture's hips by the
-    slope, upright_ankles its ankles (as the standing posture's), within the joint limits; the
-    other joints keep their trained angles. `trained` keeps them all (the rule before search
-    schema 11)."""
+    """search.retarget_slope: upright_trunk turns the middle posture's hips by the slope,
+    upright_ankles its ankles (as the standing posture's), within the joint limits; the other
+    joints keep their trained angles. `trained` (the default) keeps them all."""
     robot, train_env, library = parts
     times_ms = (400, library.middle_at_ms, library.duration_ms)
     moves = TrainingOutcomes(times_ms, (0, 1, 2), np.zeros((3, 3, 2)),
@@ -164,9 +163,8 @@ def test_on_a_slope_the_middle_posture_turns_a_leg_joint_by_the_slope(parts, slo
                        math.radians(limits.lower_deg), math.radians(limits.upper_deg))
     np.testing.assert_allclose(turned.legs[:, 1, joint], expected, atol=1e-9)
     assert np.abs(turned.legs[:, 1, joint] - trained[:, joint]).max() > math.radians(5)
-    old = played_in(moves, robot, train_env, sloped, library, 0, retarget_slope="trained")
+    old = played_in(moves, robot, train_env, sloped, library, 0)
     np.testing.assert_allclose(old.legs[:, 1], trained, atol=1e-9)
-    assert DfsConfig.retarget_slope == "upright_trunk"
 
 
 def test_upright_ankles_keep_the_trained_com_over_a_rising_floor(parts):
@@ -181,8 +179,9 @@ def test_upright_ankles_keep_the_trained_com_over_a_rising_floor(parts):
     rising = env_like(train_env, slope_deg=10.0)
     ankles = played_in(moves, robot, train_env, rising, library, 0,
                        retarget_slope="upright_ankles")
-    trunk = played_in(moves, robot, train_env, rising, library, 0)
-    old = played_in(moves, robot, train_env, rising, library, 0, retarget_slope="trained")
+    trunk = played_in(moves, robot, train_env, rising, library, 0,
+                      retarget_slope="upright_trunk")
+    old = played_in(moves, robot, train_env, rising, library, 0)
     assert np.all(old.com[:, 1, 0] < -0.020)
     assert np.all(np.abs(ankles.com[:, 1, 0]) < 0.008)
     assert np.all(trunk.com[:, 1, 0] > old.com[:, 1, 0])
