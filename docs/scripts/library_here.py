@@ -8,11 +8,11 @@ in docs/paper1.md ("Library moves relative to the seated posture").
 
 RETARGET is a `search.retarget` rule (lower_seat_relative, seated_relative, absolute: see
 locomo.standup_library.seated_relative_middles), `--slope` a `search.retarget_slope` rule
-(trained, the default here, upright_trunk, upright_ankles: slope_upright_middles). `--levels` samples each motion at the search's
-level times (every search.step_ms, and the library's own keyframe times with
-search.library_levels; `--set search.library_levels=false` for the step_ms levels alone) and
-plays those keyframes, as the search would follow the motion; without it the motion keeps its
-own keyframes (the middle posture at middle_at_ms).
+(trained, the default, upright_trunk, upright_ankles: slope_upright_middles). `--levels`
+samples each motion at the search's level times (every search.step_ms, and the library's own
+keyframe times with search.library_levels; `--set search.library_levels=false` for the step_ms
+levels alone) and plays those keyframes, as the search would follow the motion; without it the
+motion keeps its own keyframes (the middle posture at middle_at_ms).
 `--stride N` plays every Nth motion, `--successes` only the training library's successes (the
 generate dataset's labels, built in the lake if missing), `--episodes` only the motions listed
 (e.g. the robust ones a run without `--levels` printed).

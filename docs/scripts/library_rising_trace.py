@@ -7,8 +7,9 @@ on the slope").
     python docs/scripts/library_rising_trace.py ENVIRONMENT EPISODE [--slope RULE]
                                                 [--world NAME] [--levels]
 
-EPISODE is a library motion's index, `--slope` a search.retarget_slope rule (default trained), `--world` names an acceptance world (default
-friction_85pct), `--levels` samples the motion at the search's level times.
+EPISODE is a library motion's index, `--slope` a search.retarget_slope rule (default trained),
+`--world` names an acceptance world (default friction_85pct), `--levels` samples the motion at
+the search's level times.
 """
 
 from __future__ import annotations
