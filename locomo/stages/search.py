@@ -166,9 +166,9 @@ def played_in(trained: TrainingOutcomes, robot: RobotSpec, train_env: EnvConfig,
     (standup_library.seated_relative_middles); otherwise it keeps the trained angles. On a
     slope `retarget_slope` may turn its hips or ankles by the slope, so that the trunk or the
     whole body keeps its trained orientation to gravity (standup_library.slope_upright_middles).
-    The COM each is expected to reach is the training COM moved by the planted-feet kinematic difference
-    between the posture here and in training at that time: exact where both motions sit, a
-    guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
+    The COM each is expected to reach is the training COM moved by the planted-feet kinematic
+    difference between the posture here and in training at that time: exact where both motions
+    sit, a guess once they rise (a lower seat holds the pelvis longer than the guess says)."""
     times_s = np.array(trained.times_ms) / 1000
 
     def postures(where: EnvConfig, relative_to: EnvConfig | None = None,
