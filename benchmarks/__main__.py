@@ -1,6 +1,8 @@
 """`python -m benchmarks [--full] [NAME ...]`: the benchmarks (all, or those named) in quick mode
 (`--full`: full mode), one table with each figure's target and whether it is met, and
-benchmarks/results.json (with the machine and its load average at the start and the end)."""
+benchmarks/results.json (with the machine and its load average at the start and the end).
+Running only some benchmarks replaces their figures in results.json and keeps the others',
+each with the run that measured it (`runs`: when, which mode, the load average)."""
 
 from __future__ import annotations
 
@@ -12,6 +14,7 @@ import platform
 import sys
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import Any
 
 from benchmarks import table
 
@@ -29,8 +32,10 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         parser.error(f"unknown benchmark {', '.join(unknown)}; known: {', '.join(SCRIPTS)}")
     load_before = table.load_average()
+    names = args.names or list(SCRIPTS)
+    previous = read_results(RESULTS) if args.names else None
     figures = []
-    for name in args.names or SCRIPTS:
+    for name in names:
         module = importlib.import_module(f"benchmarks.{name}")
         for figure in module.run(not args.full):
             figures.append({"benchmark": name, **{k: figure.get(k, "") for k in
@@ -39,11 +44,46 @@ def main(argv: list[str] | None = None) -> int:
     machine = {"cores": len(os.sched_getaffinity(0)), "python": platform.python_version(),
                "platform": platform.platform(), "load_average_start": load_before,
                "load_average": table.load_average()}
-    RESULTS.write_text(json.dumps({"created": datetime.now(UTC).isoformat(timespec="seconds"),
-                                   "mode": "full" if args.full else "quick",
-                                   "machine": machine, "figures": figures}, indent=2,
+    run = {"created": datetime.now(UTC).isoformat(timespec="seconds"),
+           "mode": "full" if args.full else "quick", "machine": machine}
+    RESULTS.write_text(json.dumps(merged(previous, names, run, figures), indent=2,
                                   default=str) + "\n")
     return 0
+
+
+def read_results(path: Path) -> dict[str, Any] | None:
+    """The results.json a partial run merges into (None if there is none yet)."""
+    if not path.exists():
+        return None
+    try:
+        results = json.loads(path.read_text())
+        results["figures"]  # noqa: B018 - a file without figures is not a results file
+    except (json.JSONDecodeError, KeyError, TypeError) as e:
+        raise SystemExit(f"{path}: not a benchmarks results file ({e!r}); "
+                         "run every benchmark to write it anew") from e
+    return results
+
+
+def runs_of(results: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Per benchmark, the run that measured its figures (a file from before `runs` existed
+    was one run of every benchmark in it)."""
+    if "runs" in results:
+        return dict(results["runs"])
+    run = {k: results[k] for k in ("created", "mode", "machine") if k in results}
+    return {f["benchmark"]: run for f in results["figures"]}
+
+
+def merged(previous: dict[str, Any] | None, names: list[str], run: dict[str, Any],
+           figures: list[dict[str, Any]]) -> dict[str, Any]:
+    """results.json after running `names`: their figures replace the previous ones of the same
+    benchmarks, the others stay with the run that measured them, in SCRIPTS order."""
+    runs = runs_of(previous) if previous else {}
+    kept = [f for f in previous["figures"] if f["benchmark"] not in names] if previous else []
+    runs = {name: r for name, r in runs.items() if name not in names} | {n: run for n in names}
+    order = {name: i for i, name in enumerate(SCRIPTS)}
+    every = sorted(kept + figures, key=lambda f: order.get(f["benchmark"], len(order)))
+    return {**run, "figures": every,
+            "runs": {n: runs[n] for n in sorted(runs, key=lambda n: order.get(n, len(order)))}}
 
 
 if __name__ == "__main__":

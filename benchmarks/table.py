@@ -53,13 +53,26 @@ def markdown_table(results: dict[str, Any]) -> str:
              f"Python {machine['python']}, load average "
              f"{machine.get('load_average_start', '?')} at the start, "
              f"{machine['load_average']} at the end.", "",
-             "| benchmark | figure | value | target | met | note |", "|---|---|---|---|---|---|"]
+             *runs_lines(results), "| benchmark | figure | value | target | met | note |",
+             "|---|---|---|---|---|---|"]
     for f in results["figures"]:
         value = format_value(f["value"]) if f["value"] != "" else ""
         met = "yes" if f["met"] else "**no**"
         lines.append(f"| {f['benchmark']} | {f['figure']} | {value} | {f['target']} | {met} | "
                      f"{f['note']} |")
     return "\n".join(lines)
+
+
+def runs_lines(results: dict[str, Any]) -> list[str]:
+    """Where the figures come from more than one run (a partial rerun), which run measured
+    each benchmark's figures."""
+    runs = results.get("runs", {})
+    if len({r["created"] for r in runs.values()}) <= 1:
+        return []
+    lines = [f"- `{name}`: {r['created']}, {r.get('mode', '?')} mode, load average "
+             f"{r['machine'].get('load_average_start', '?')} at the start, "
+             f"{r['machine']['load_average']} at the end" for name, r in runs.items()]
+    return ["Figures of more than one run, per benchmark:", "", *lines, ""]
 
 
 if __name__ == "__main__":  # python -m benchmarks.table: results.json as Markdown
