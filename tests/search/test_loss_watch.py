@@ -1,0 +1,156 @@
+"""LossWatch (a segment's early stop) on made-up ticks just under and just over each limit of
+the whole-segment test it mirrors: the fall rule (trunk pitch past fall_pitch_deg, anything but
+the feet on the floor), the success test's 30 mm slip, the acceptance's nominal slip limit and
+a blow-up (world.instability). No physics: a stand-in world sets `instability` per tick as
+World.step does."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import fields, replace
+
+import numpy as np
+import pytest
+
+from locomo.motions.standup import StandupSuccessConfig, fall_reason, slipped
+from locomo.search.acceptance import NominalMargins
+from locomo.search.simulator import LossWatch
+from locomo.sim.stability import (
+    FIELDS,
+    MAX_ANGULAR_SPEED_RAD_S,
+    MAX_COM_SPEED_MPS,
+    StabilityValues,
+    instability,
+)
+
+TEST = StandupSuccessConfig()  # fall_pitch_deg 60, max_foot_slip_mm 30
+START_XY_M = (0.1, -0.05)  # where the feet were at the segment's start (not the origin)
+DT_S = 0.008
+EPS = 1e-6  # relative step either side of a limit: far above float rounding, far below 0.7x
+
+
+def at_rest(**changes: float | bool) -> StabilityValues:
+    """One tick of a robot resting on its feet at START_XY_M, with `changes`."""
+    values = {f.name: False if f.type == "bool" else 0.0 for f in fields(StabilityValues)}
+    values |= {"feet_x_m": START_XY_M[0], "feet_y_m": START_XY_M[1], "floor_l_foot": True,
+               "floor_r_foot": True, "contact_l_foot": True, "contact_r_foot": True,
+               "com_z_m": 0.2, "com_world_z_m": 0.2}
+    return StabilityValues(**(values | changes))
+
+
+class TickWorld:
+    """The part of a World LossWatch reads: `instability`, set per tick as World.step sets it
+    (the first reason seen, from the tick and the one before)."""
+
+    def __init__(self) -> None:
+        self.instability: str | None = None
+        self.last: StabilityValues | None = None
+
+    def step(self, values: StabilityValues) -> None:
+        if self.instability is None:
+            self.instability = instability(values, self.last, DT_S)
+        self.last = values
+
+
+def watched(ticks: list[StabilityValues], nominal: NominalMargins) -> list[bool]:
+    """LossWatch's answer on each tick, fed as play feeds it (after the world's step)."""
+    world = TickWorld()
+    watch = LossWatch(world, TEST, nominal, START_XY_M)  # type: ignore[arg-type]
+    answers = []
+    for values in ticks:
+        world.step(values)
+        answers.append(watch(values))
+        assert watch.lost == answers[-1]
+    return answers
+
+
+def whole_segment_lost(ticks: list[StabilityValues], nominal: NominalMargins) -> bool:
+    """The test of a whole segment before early stop (WorldSegments.segment), feet on the
+    floor (no flight)."""
+    columns = {name: np.array([getattr(v, name) for v in ticks]) for name in FIELDS}
+    world = TickWorld()
+    for values in ticks:
+        world.step(values)
+    return fall_reason(columns, TEST) is not None or slipped(columns, TEST, START_XY_M) \
+        or nominal.broken_by(columns, START_XY_M, np.zeros(len(ticks))) \
+        or world.instability is not None
+
+
+def check(ticks: list[StabilityValues], lost_at: int | None,
+          nominal: NominalMargins = NominalMargins()) -> None:
+    """LossWatch says lost first at tick `lost_at` (None: never), and every prefix's whole
+    test agrees: the segment is lost from that tick on, and only from it."""
+    answers = watched(ticks, nominal)
+    first = answers.index(True) if True in answers else None
+    assert first == lost_at
+    for n in range(1, len(ticks) + 1):
+        assert whole_segment_lost(ticks[:n], nominal) == (lost_at is not None and n > lost_at)
+
+
+PITCH_LIMIT_RAD = math.radians(TEST.fall_pitch_deg)
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])  # forward and backward
+def test_a_trunk_pitch_just_past_the_fall_limit_is_lost_just_under_it_is_not(sign) -> None:
+    check([at_rest(body_pitch_rad=sign * PITCH_LIMIT_RAD * (1 - EPS))], None)
+    check([at_rest(), at_rest(body_pitch_rad=sign * PITCH_LIMIT_RAD * (1 + EPS))], 1)
+
+
+def test_a_tilt_that_nears_the_fall_limit_and_recovers_is_kept() -> None:
+    up = np.linspace(0.0, PITCH_LIMIT_RAD * (1 - EPS), 12)
+    ticks = [at_rest(body_pitch_rad=float(r)) for r in np.r_[up, up[::-1]]]
+    check(ticks, None)
+    # the same tilt a little further is lost at its first tick past the limit, not later
+    over = [at_rest(body_pitch_rad=float(r) * (1 + 2 * EPS)) for r in np.r_[up, up[::-1]]]
+    check(over, 11)
+
+
+@pytest.mark.parametrize("part", ["pelvis", "other", "l_hand", "r_hand"])
+def test_anything_but_the_feet_on_the_floor_is_lost(part) -> None:
+    check([at_rest(), at_rest(**{f"floor_{part}": True, f"contact_{part}": True})], 1)
+
+
+def test_the_feet_on_the_floor_or_a_part_on_the_chair_is_not_lost() -> None:
+    chair = {f"contact_{p}": True for p in ("l_hand", "r_hand", "pelvis", "other")}
+    check([at_rest(**chair, pelvis_on_chair=True, force_pelvis_chair_n=20.0)], None)
+    check([at_rest(floor_l_foot=False), at_rest(floor_r_foot=False)], None)
+
+
+def slid(slip_m: float) -> StabilityValues:
+    """The feet moved slip_m from the start, diagonally (3-4-5): the limit is on the distance."""
+    return at_rest(feet_x_m=START_XY_M[0] + 0.6 * slip_m, feet_y_m=START_XY_M[1] - 0.8 * slip_m)
+
+
+def test_a_slip_past_the_success_tests_30_mm_is_lost_without_a_nominal_limit() -> None:
+    limit_m = TEST.max_foot_slip_mm / 1000
+    assert limit_m == 0.030
+    none = NominalMargins(max_foot_slip_mm=None)
+    check([slid(limit_m * (1 - EPS))], None, none)
+    check([slid(limit_m / 2), slid(limit_m * (1 - EPS)), slid(limit_m * (1 + EPS))], 2, none)
+
+
+def test_a_slip_past_the_acceptances_nominal_15_mm_is_lost() -> None:
+    nominal = NominalMargins(max_foot_slip_mm=15.0)
+    check([slid(0.015 * (1 - EPS))], None, nominal)
+    check([slid(0.005), slid(0.015 * (1 + EPS))], 1, nominal)
+
+
+@pytest.mark.parametrize("name", ["body_pitch_rad", "feet_x_m", "com_world_z_m"])
+def test_a_nan_tick_is_lost(name) -> None:
+    check([at_rest(), at_rest(**{name: math.nan})], 1)
+
+
+def test_an_angular_speed_past_the_blow_up_limit_is_lost() -> None:
+    check([at_rest(gyro_y_rad_s=MAX_ANGULAR_SPEED_RAD_S * (1 - EPS))], None)
+    check([at_rest(), at_rest(gyro_x_rad_s=-MAX_ANGULAR_SPEED_RAD_S * (1 + EPS))], 1)
+
+
+def test_a_com_speed_past_the_blow_up_limit_is_lost_and_stays_lost() -> None:
+    def moved(speed_mps: float) -> StabilityValues:
+        start = at_rest()
+        return replace(start, com_world_x_m=start.com_world_x_m + speed_mps * DT_S)
+
+    check([at_rest(), moved(MAX_COM_SPEED_MPS * (1 - EPS))], None)
+    # once blown up, later calm ticks do not bring the segment back
+    assert watched([at_rest(), moved(MAX_COM_SPEED_MPS * (1 + EPS)), at_rest()],
+                   NominalMargins()) == [False, True, True]
