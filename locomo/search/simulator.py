@@ -116,8 +116,10 @@ def search_memos() -> SearchMemos:
 @dataclass
 class SearchCost:
     """What one search run simulated and what the memo answered instead (the stage's
-    timing.json `cost`): CPU seconds of this process, so another process's load does not
-    count. A remembered segment or verdict still costs the search its nodes."""
+    timing.json `cost`): CPU seconds of the thread running the search (time.thread_time), so
+    neither another process's load nor another thread's of this process counts (with one
+    worker the searches run in the main process, beside the pipeline's other threads). A
+    remembered segment or verdict still costs the search its nodes."""
 
     segments_simulated: int = 0
     segments_remembered: int = 0
@@ -202,7 +204,7 @@ class WorldSegments:
             self.cost.segments_remembered += 1
             end_state, end, lost, q = self.memo.segments[key]
             return end_state, dict(end), lost, q.copy()
-        started = time.process_time()
+        started = time.thread_time()
         self.world.restore_state(state)
         watch = LossWatch(self.world, self.test, self.acceptance.nominal, self.feet_start_xy_m)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
@@ -220,7 +222,7 @@ class WorldSegments:
                 self.memo.states.add(result[0])
         self.cost.segments_simulated += 1
         self.cost.segment_ticks += len(recording.t_s)
-        self.cost.segment_cpu_s += time.process_time() - started
+        self.cost.segment_cpu_s += time.thread_time() - started
         return result[0], dict(end), lost, result[3].copy()
 
     def accept(self, keyframes: list[tuple[float, np.ndarray]],
@@ -240,9 +242,9 @@ class WorldSegments:
             charge()
             replays += 1
             self.cost.replays += 1
-            started = time.process_time()
+            started = time.thread_time()
             passed = check()
-            self.cost.replay_cpu_s += time.process_time() - started
+            self.cost.replay_cpu_s += time.thread_time() - started
             if not passed:
                 self.memo.accepted[key] = (replays, False)
                 return False

@@ -132,10 +132,12 @@ def robust_outcomes(task: StandupTask, suite: dict[str, Any],
 
 
 def timed_replay(job: tuple[StandupTask, Any]) -> tuple[ReplayOutcome, float, float]:
-    """replay_perturbed, its duration (s) and its CPU seconds, measured where it runs."""
-    started, started_cpu = time.perf_counter(), time.process_time()
+    """replay_perturbed, its duration (s) and its CPU seconds, measured where it runs: its
+    thread's (time.thread_time), so the other threads of the process (the pipeline's, with one
+    worker) do not count."""
+    started, started_cpu = time.perf_counter(), time.thread_time()
     outcome = replay_perturbed(job)
-    return outcome, time.perf_counter() - started, time.process_time() - started_cpu
+    return outcome, time.perf_counter() - started, time.thread_time() - started_cpu
 
 
 class Snapshots:

@@ -90,9 +90,9 @@ def unlearned(guideposts: list[Guidepost], label: str) -> list[str]:
 
 
 def run_search(task: SearchTask) -> SearchResult:
-    """One search run of the task, with what it cost in this process (SearchResult.cost: CPU
-    seconds of the run, its segments and replays)."""
-    started = time.process_time()
+    """One search run of the task, with what it cost in this thread (SearchResult.cost: CPU
+    seconds of the run, its segments and replays; see SearchCost)."""
+    started = time.thread_time()
     # A guidepost learning marked unusable (narrower than the servos can track) is no subgoal.
     learned = [g for g in guideposts_from_records(list(task.guideposts)) if g.usable]
     missing = unlearned(learned, task.label)
@@ -118,7 +118,7 @@ def run_search(task: SearchTask) -> SearchResult:
         target_com = sim.predict_com(target[None, :])[0, :2]
     result = search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
                     guideposts, attrs, target_com, task.hints)
-    cost = {"cpu_s": round(time.process_time() - started, 3), **physics.cost.as_dict()}
+    cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
 
 

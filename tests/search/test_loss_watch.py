@@ -27,6 +27,7 @@ TEST = StandupSuccessConfig()  # fall_pitch_deg 60, max_foot_slip_mm 30
 START_XY_M = (0.1, -0.05)  # where the feet were at the segment's start (not the origin)
 DT_S = 0.008
 EPS = 1e-6  # relative step either side of a limit: far above float rounding, far below 0.7x
+NO_LIMITS = NominalMargins()  # the acceptance's nominal margins unset
 
 
 def at_rest(**changes: float | bool) -> StabilityValues:
@@ -77,7 +78,7 @@ def whole_segment_lost(ticks: list[StabilityValues], nominal: NominalMargins) ->
 
 
 def check(ticks: list[StabilityValues], lost_at: int | None,
-          nominal: NominalMargins = NominalMargins()) -> None:
+          nominal: NominalMargins = NO_LIMITS) -> None:
     """LossWatch says lost first at tick `lost_at` (None: never), and every prefix's whole
     test agrees: the segment is lost from that tick on, and only from it."""
     answers = watched(ticks, nominal)
@@ -153,4 +154,4 @@ def test_a_com_speed_past_the_blow_up_limit_is_lost_and_stays_lost() -> None:
     check([at_rest(), moved(MAX_COM_SPEED_MPS * (1 - EPS))], None)
     # once blown up, later calm ticks do not bring the segment back
     assert watched([at_rest(), moved(MAX_COM_SPEED_MPS * (1 + EPS)), at_rest()],
-                   NominalMargins()) == [False, True, True]
+                   NO_LIMITS) == [False, True, True]
