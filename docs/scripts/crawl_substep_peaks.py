@@ -2,7 +2,8 @@
 normal force at the last physics step of its control tick (8 steps at the 1 ms step); an
 impact that lasts one physics step is seen on a tick only when it falls on that step. This
 probe plays the crawl's whole run (locomo.motions.runs.simulate_run, as the stage) nominally
-and in the worlds named, and also takes the floor force after every physics step. Prints,
+and in the worlds named, and also takes the floor force after every physics step
+(locomo.tuning.substeps.StepPeakWorld, the tuning objective's force_every_step). Prints,
 per world, the stored ticks' peak (what issue 15's contract judges), the peak over every
 physics step of the cycles, and how many cycle ticks exceed 6 BW either way. Quoted in
 docs/paper2.md.
@@ -18,38 +19,20 @@ import argparse
 from typing import Any
 
 import numpy as np
-import pybullet as p
 
 from locomo.motions.mode_metrics import CRAWL_MAX_FORCE_BW
 from locomo.motions.runner import Trace
 from locomo.motions.runs import RunTask, simulate_run, weight_n
-from locomo.sim.world import World
 from locomo.tuning.heldout import heldout_tasks
-
-
-class SubstepWorld(World):
-    """A world that also records the floor's normal force after every physics step."""
-
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        super().__init__(*args, **kwargs)
-        self.substep_peak_n: list[float] = []  # per control tick, its largest physics step
-
-    def step_physics(self) -> None:
-        peak = 0.0
-        for _ in range(self.substeps):
-            p.stepSimulation(physicsClientId=self.client_id)
-            contacts = p.getContactPoints(bodyA=self.body, bodyB=self.meter.floor_id,
-                                          physicsClientId=self.client_id)
-            peak = max(peak, sum(c[9] for c in contacts if c[9] > 0.0))
-        self.substep_peak_n.append(peak)
+from locomo.tuning.substeps import StepPeakWorld
 
 
 def peaks(task: RunTask) -> dict[str, Any]:
     """The stored and the every-step floor-force peaks of one run's cycles (BW)."""
-    with SubstepWorld(task.robot, task.env, seed=task.seed) as world:
+    with StepPeakWorld(task.robot, task.env, seed=task.seed) as world:
         trace = Trace(task.robot.joint_names)
         summary = simulate_run(task, world, trace)
-        every_step = np.asarray(world.substep_peak_n)
+        every_step = np.asarray(world.step_peak_n)
     w = weight_n(task.robot, task.env)
     cycle = np.asarray(trace.columns["cycle"])
     ticks = cycle >= 0

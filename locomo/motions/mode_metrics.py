@@ -167,6 +167,16 @@ HANDSTAND_MIN_HELD_S = 1.0
 
 # crawl_quality's count of the cycle ticks over a force limit, per cycle (tuning's `impacts`)
 IMPACTS_KEY = "ticks_over_force_limit_per_cycle"
+# A trace's per-tick peak floor force over every physics step (N; locomo.tuning.substeps,
+# the objective's force_every_step): where present, the peak and the impacts judge it instead
+# of force_floor_n, the last physics step's, which stays with the parts' forces of that step.
+FLOOR_STEP_PEAK_KEY = "force_floor_step_peak_n"
+
+
+def floor_force_judged_n(columns: Columns) -> np.ndarray:
+    """Per tick, the floor force the crawl's peak and impacts judge (FLOOR_STEP_PEAK_KEY)."""
+    return _col(columns, FLOOR_STEP_PEAK_KEY if FLOOR_STEP_PEAK_KEY in columns
+                else "force_floor_n")
 
 
 def crawl_quality(columns: Columns, weight_n: float,
@@ -186,7 +196,7 @@ def crawl_quality(columns: Columns, weight_n: float,
     impacts = ({} if max_force_bw is None
                else {IMPACTS_KEY: ticks_over_force_per_cycle(columns, weight_n, max_force_bw)})
     airborne = float(np.mean(~on_floor(columns)[ticks])) if ticks.any() else 0.0
-    peak_bw = float(_col(columns, "force_floor_n")[ticks].max()) / weight_n if ticks.any() \
+    peak_bw = float(floor_force_judged_n(columns)[ticks].max()) / weight_n if ticks.any() \
         else 0.0
     hands = [touchdowns(_col(columns, f"floor_{h}").astype(bool)[ticks]) for h in ("l_hand",
                                                                                "r_hand")]
@@ -206,7 +216,7 @@ def crawl_quality(columns: Columns, weight_n: float,
 def ticks_over_force_per_cycle(columns: Columns, weight_n: float, max_force_bw: float) -> float:
     """Cycle ticks whose floor normal force exceeds max_force_bw body weights, per cycle."""
     cycle = _col(columns, "cycle")
-    over = _col(columns, "force_floor_n")[cycle >= 0] > max_force_bw * weight_n
+    over = floor_force_judged_n(columns)[cycle >= 0] > max_force_bw * weight_n
     return float(over.sum()) / max(1, len(cycle_numbers(cycle)))
 
 

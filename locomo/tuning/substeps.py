@@ -4,8 +4,9 @@ A tick stores the robot-floor normal force of its last physics step (1 of 8 at t
 so an impact that lasts one physics step is seen on a tick only when it falls there. A search
 that scores only the stored ticks can keep a page whose plants spike between them (the
 backward crawl: 2.0 BW stored, 7.5 BW over every step, docs/paper2.md). `StepPeakWorld` keeps,
-per control tick, the largest floor force of its physics steps; `with_step_peaks` puts those
-into a trace's `force_floor_n` so the crawl figures (peak, impacts over a limit) judge them.
+per control tick, the largest floor force of its physics steps; `with_step_peaks` adds those
+to a trace as their own column, which the crawl figures' peak and impacts over a limit judge
+(locomo.motions.mode_metrics.FLOOR_STEP_PEAK_KEY).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from typing import Any
 
 import pybullet as p
 
+from locomo.motions.mode_metrics import FLOOR_STEP_PEAK_KEY
 from locomo.sim.world import World
 
 
@@ -27,21 +29,34 @@ class StepPeakWorld(World):
         self.step_peak_n: list[float] = []
 
     def step_physics(self) -> None:
+        """World's stepping one physics step at a time, so the floor counters (physics_steps,
+        physics_cpu_s: the stepSimulation calls only) count them as for any World, and the
+        floor force is read after each."""
+        substeps, self.substeps = self.substeps, 1
         peak_n = 0.0
-        for _ in range(self.substeps):
-            p.stepSimulation(physicsClientId=self.client_id)
-            contacts = p.getContactPoints(bodyA=self.body, bodyB=self.meter.floor_id,
-                                          physicsClientId=self.client_id)
-            peak_n = max(peak_n, math.fsum(c[9] for c in contacts if c[9] > 0.0))
+        try:
+            for _ in range(substeps):
+                super().step_physics()
+                peak_n = max(peak_n, self.floor_force_n())
+        finally:
+            self.substeps = substeps
         self.step_peak_n.append(peak_n)
+
+    def floor_force_n(self) -> float:
+        """The robot-floor normal force (N) now, summed over contact points."""
+        contacts = p.getContactPoints(bodyA=self.body, bodyB=self.meter.floor_id,
+                                      physicsClientId=self.client_id)
+        return math.fsum(c[9] for c in contacts if c[9] > 0.0)
 
 
 def with_step_peaks(columns: dict[str, list[Any]], step_peak_n: list[float]
                     ) -> dict[str, list[Any]]:
-    """The trace's columns with `force_floor_n` replaced by the per-tick peaks over every
-    physics step; `step_peak_n` holds one value per tick of the trace, in order."""
+    """The trace's columns with the per-tick peaks over every physics step added as
+    FLOOR_STEP_PEAK_KEY (the crawl's peak and impacts judge it; force_floor_n, the last
+    step's, stays for what compares it with that step's foot loads); `step_peak_n` holds one
+    value per tick of the trace, in order."""
     ticks = len(columns["force_floor_n"])
     if len(step_peak_n) != ticks:
         raise ValueError(f"with_step_peaks: {len(step_peak_n)} physics-step peaks for {ticks} "
                          "ticks (record from the trace's first tick)")
-    return {**columns, "force_floor_n": list(step_peak_n)}
+    return {**columns, FLOOR_STEP_PEAK_KEY: list(step_peak_n)}
