@@ -766,3 +766,37 @@ pages:
     - move_s: 0.215
       pause_s: 0.09
       joints_deg: *walk_ready_pose
+
+  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, the forward crawl).
+  # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15 hip_height_mm=156 stride_mm=102 foot_centre_mm=-98 hand_centre_mm=0 foot_lift_mm=25 hand_lift_mm=25 swing_s=0.25 plant_s=0.2 overlap_s=0.12 arm_spread_deg=5 settle_s=0.8 roll_back_deg=10 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2
+  # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).
+  to_pitched_trot:
+    next: pitched_trot
+    steps:
+    - move_s: 0.8
+      joints_deg: *leaning_squat
+    - move_s: 0.6
+      joints_deg: *hands_and_feet
+    - move_s: 0.6
+      joints_deg: *crawl_pose
+    - move_s: 0.800
+      pause_s: 0.2
+      joints_deg: {l_ankle_pitch: -66.1, l_elbow: -36.8, l_hip_pitch: -99.1, l_knee: 90.3, l_shoulder_pitch: -36.3, l_shoulder_roll: 5.0, r_ankle_pitch: -52.7, r_elbow: -36.8, r_hip_pitch: -35.1, r_knee: 22.8, r_shoulder_pitch: -69.3, r_shoulder_roll: -5.0}
+
+  # A diagonal trot with the trunk pitched nose up (a longer foot sweep under the hip):
+  # the left hand and right foot swing while the others push, all four down, the mirror.
+  pitched_trot:
+    repeat: 6
+    next: from_crawl
+    exit: from_crawl
+    steps:
+    - move_s: 0.250
+      joints_deg: {l_ankle_pitch: -71.2, l_elbow: -79.4, l_hip_pitch: -68.8, l_knee: 65.0, l_shoulder_pitch: -25.9, l_shoulder_roll: 5.0, r_ankle_pitch: -72.0, r_elbow: -49.5, r_hip_pitch: -71.8, r_knee: 84.0, r_shoulder_pitch: -45.0, r_shoulder_roll: -5.0}
+    - move_s: 0.200
+      pause_s: 0.120
+      joints_deg: {l_ankle_pitch: -52.7, l_elbow: -36.8, l_hip_pitch: -35.1, l_knee: 22.8, l_shoulder_pitch: -69.3, l_shoulder_roll: 5.0, r_ankle_pitch: -66.1, r_elbow: -36.8, r_hip_pitch: -99.1, r_knee: 90.3, r_shoulder_pitch: -36.3, r_shoulder_roll: -5.0}
+    - move_s: 0.250
+      joints_deg: {l_ankle_pitch: -72.0, l_elbow: -49.5, l_hip_pitch: -71.8, l_knee: 84.0, l_shoulder_pitch: -45.0, l_shoulder_roll: 5.0, r_ankle_pitch: -71.2, r_elbow: -79.4, r_hip_pitch: -68.8, r_knee: 65.0, r_shoulder_pitch: -25.9, r_shoulder_roll: -5.0}
+    - move_s: 0.200
+      pause_s: 0.120
+      joints_deg: {l_ankle_pitch: -66.1, l_elbow: -36.8, l_hip_pitch: -99.1, l_knee: 90.3, l_shoulder_pitch: -36.3, l_shoulder_roll: 5.0, r_ankle_pitch: -52.7, r_elbow: -36.8, r_hip_pitch: -35.1, r_knee: 22.8, r_shoulder_pitch: -69.3, r_shoulder_roll: -5.0}
