@@ -37,7 +37,8 @@ import numpy as np
 THIGH_MM = CALF_MM = 93.0
 ANKLE_TO_SOLE_MM, HALF_SOLE_MM = 33.5, 52.5
 HIP_DEG, KNEE_DEG, ANKLE_DEG = (-100.0, 34.0), (0.0, 130.0), (-72.0, 72.0)
-TRUNK_MM, HAND_REACH_MM = 122.2, 205.0  # hip->shoulder along the trunk; shoulder->hand bottom
+TRUNK_MM, ARM_MM, HAND_RADIUS_MM = 122.2, 190.0, 15.0  # hip->shoulder; shoulder->hand centre
+HAND_REACH_MM = ARM_MM + HAND_RADIUS_MM  # shoulder -> hand bottom, the arm straight
 BODY_LENGTH_MM = 454.5  # motion.body_length_m, the standing height
 PITCHES_DEG = np.arange(-30.0, 40.1, 2.5)
 HEIGHTS_MM = np.arange(80.0, 210.1, 2.0)
@@ -87,36 +88,45 @@ def longest_run(refs_mm: np.ndarray, ok: np.ndarray) -> float:
     return best
 
 
-def sweeps(roll_max_deg: float) -> tuple[tuple[float, float, float], float]:
+def sweeps(roll_max_deg: float) -> tuple[tuple[float, float, float], float,
+                                         tuple[float, float, float]]:
     """((widest stance sweep at a constant trunk, its pitch, its hip height), widest sweep when
-    each position may have its own trunk pitch and height, a looser bound), mm. Only trunks
-    whose straight arms reach the floor count."""
+    each position may have its own trunk pitch and height, a looser bound, (the widest sweep at
+    a constant trunk whose hands can sweep as far, its pitch, its hip height)), mm. Only trunks
+    whose straight arms reach the floor count. In a trot the hands sweep as far as the feet
+    (the body moves as one); a hand sweeps at most 2 sqrt(190^2 - (shoulder height - 15)^2)."""
     refs = np.arange(-200.0, 120.0, 0.5)
-    best = (0.0, 0.0, 0.0)
+    best = best_arms = (0.0, 0.0, 0.0)
     any_ok = np.zeros(refs.shape, dtype=bool)
     for pitch in PITCHES_DEG:
         for height in HEIGHTS_MM:
-            if height + TRUNK_MM * np.sin(np.radians(pitch)) > HAND_REACH_MM:
+            shoulder = height + TRUNK_MM * np.sin(np.radians(pitch))
+            if shoulder > HAND_REACH_MM:
                 continue
             ok = feasible(float(pitch), float(height), refs, roll_max_deg)
             any_ok |= ok
             width = longest_run(refs, ok)
             if width > best[0]:
                 best = (width, float(pitch), float(height))
-    return best, longest_run(refs, any_ok)
+            hand = 2.0 * np.sqrt(max(0.0, ARM_MM ** 2 - (shoulder - HAND_RADIUS_MM) ** 2))
+            if min(width, hand) > best_arms[0]:
+                best_arms = (float(min(width, hand)), float(pitch), float(height))
+    return best, longest_run(refs, any_ok), best_arms
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--roll-max", type=float, nargs="*", default=[0.0, 20.0, 40.0])
+    parser.add_argument("--roll-max", type=float, nargs="*", default=[0.0, 10.0, 20.0, 40.0])
     args = parser.parse_args()
-    print("| foot roll allowed (deg) | widest sweep, constant trunk (mm) | at pitch, hip height "
-          "| bound 2W (BL/cycle) | widest sweep, free trunk (mm) | bound 2W (BL/cycle) |")
-    print("|---|---|---|---|---|---|")
+    print("| foot roll allowed (deg) | widest sweep W, constant trunk (mm) | at pitch, hip height "
+          "| 2W (BL/cycle) | W with the hands sweeping as far (mm) | at pitch, hip height "
+          "| 2W (BL/cycle) | W, free trunk (mm) | 2W (BL/cycle) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for roll in args.roll_max:
-        (w, pitch, height), w_free = sweeps(roll)
+        (w, pitch, height), w_free, (w_arms, p_arms, h_arms) = sweeps(roll)
         print(f"| {roll:.0f} | {w:.0f} | {pitch:+.1f} deg, {height:.0f} mm "
-              f"| {2 * w / BODY_LENGTH_MM:.3f} | {w_free:.0f} | {2 * w_free / BODY_LENGTH_MM:.3f} |")
-
+              f"| {2 * w / BODY_LENGTH_MM:.3f} | {w_arms:.0f} | {p_arms:+.1f} deg, {h_arms:.0f} mm "
+              f"| {2 * w_arms / BODY_LENGTH_MM:.3f} "
+              f"| {w_free:.0f} | {2 * w_free / BODY_LENGTH_MM:.3f} |")
 
 if __name__ == "__main__":
     main()

@@ -81,5 +81,5 @@ def test_a_level_trunk_and_a_flat_foot_give_the_old_reach_and_pitching_widens_it
     level = max(bound.longest_run(refs, bound.feasible(0.0, h, refs, 0.0))
                 for h in bound.HEIGHTS_MM)
     assert level == pytest.approx(67.5, abs=1.0)
-    (pitched, pitch, _), _ = bound.sweeps(20.0)
+    (pitched, pitch, _), _, _ = bound.sweeps(20.0)
     assert pitched > 114.0 and pitch > 0.0
