@@ -23,9 +23,11 @@ walk_runs:
 # page runs to the end of its next-chain, which includes the way back to standing (judged by
 # ended_standing / time_to_stand_s). `cycle_page` passes are the measured cycles.
 modes:
-  forward_crawl:  # the 4-beat walk (pages forward_walk; the trot forward_crawl kept, unused)
-    pages: [walk_ready, to_crawl_walk]
-    cycle_page: forward_walk
+  # the pitched walking trot since session 9 (docs/paper2.md); the 4-beat walk (forward_walk)
+  # and the trot (forward_crawl) are kept in the library, played by overrides only
+  forward_crawl:
+    pages: [walk_ready, to_pitched_trot]
+    cycle_page: pitched_trot
     cycles: 6
     posture: crawl
     direction: 1

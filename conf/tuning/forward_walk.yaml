@@ -26,7 +26,10 @@
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
-overrides: ["+experiment=paper2"]
+# The forward_crawl mode plays the pitched trot since session 9 (conf/tuning/forward_pitched_trot.yaml);
+# these overrides play the 4-beat walk again.
+overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_crawl_walk]",
+            "motion.modes.forward_crawl.cycle_page=forward_walk"]
 aggregate: quantile
 quantile: 0.25
 search: {population: 12, elite: 3, iterations: 3, seed: 0, init_sigma_fraction: 0.2}

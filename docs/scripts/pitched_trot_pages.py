@@ -32,7 +32,7 @@ DEFAULTS = {"pitch_deg": 30.0, "hip_height_mm": 130.0, "stride_mm": 110.0,
             "arm_spread_deg": 10.0, "settle_s": 0.8, "roll_back_deg": 0.0,
             "hand_press_mm": 0.0, "foot_press_mm": 0.0,
             "leg_extra_mm": 0.0, "arm_extra_mm": 0.0,
-            "keyframes_per_half": 2.0}
+            "keyframes_per_half": 2.0, "back_press_mm": 0.0}
 
 
 def _two_link(x: float, z: float, l1: float, l2: float) -> tuple[float, float]:
@@ -111,10 +111,14 @@ def keyframe(g: dict, swing: str, u: float) -> dict[str, float]:
             hx, hl, fx, fl, roll = half, -g["hand_press_mm"], half, -g["foot_press_mm"], 0.0
         else:  # in stance, u of the way back
             x = half - 2.0 * half * u
-            hx, hl, fx, fl, roll = x, 0.0, x, 0.0, g["roll_back_deg"] if u == 1.0 else 0.0
+            # at the back, the foot aimed back_press_mm into the floor: it lost the floor there
+            # while the front foot was still landing (airborne ticks)
+            back = u == 1.0
+            hx, hl, fx, fl = x, 0.0, x, -g["back_press_mm"] if back else 0.0
+            roll = g["roll_back_deg"] if back else 0.0
         shoulder, elbow = arm_deg(g, g["hand_centre_mm"] + hx, hl)
         hip, knee, ankle = leg_deg(g, g["foot_centre_mm"] + fx, fl, roll)
-        if fl != 0:  # a lifted (or pressed) foot need not be flat: its toes hang inside the limit
+        if fl > 0:  # a lifted foot need not be flat: its toes hang inside the limit
             ankle = max(ankle, ANKLE_DEG[0])
         _check_limits(f"{swing} {u:.2f}", pair, hip, knee, ankle)
         joints.update({f"{hand}_shoulder_pitch": shoulder, f"{hand}_elbow": elbow,

@@ -12,8 +12,10 @@ import pytest
 from locomo.tuning.heldout import heldout_tasks, judge
 
 # tuning config -> the least steady displacement kept (BL/cycle; the paper: ~0.5 and ~0.25; the
-# forward walk's legs reach for ~0.2 without slip, docs/scripts/crawl_leg_reach.py)
-CRAWLS = {"conf/tuning/backward_crawl.yaml": 0.25, "conf/tuning/forward_walk.yaml": 0.2}
+# forward walk's legs reach for ~0.2 without slip, docs/scripts/crawl_leg_reach.py; the pitched
+# trot's for ~0.45-0.52, docs/scripts/crawl_reach_bound.py)
+CRAWLS = {"conf/tuning/backward_crawl.yaml": 0.25, "conf/tuning/forward_walk.yaml": 0.2,
+          "conf/tuning/forward_pitched_trot.yaml": 0.4}
 
 
 @pytest.mark.slow

@@ -15,6 +15,7 @@ from locomo.tuning.pages import (
     TuningConfig,
     aggregate_worlds,
     candidate_scores,
+    load_tuning,
     penalties,
     pinned_params,
     score,
@@ -132,6 +133,7 @@ def test_a_candidate_is_measured_in_a_perturbed_world_with_that_worlds_weight() 
     """Physics: the crawl from its saved state, nominal and in the heavier acceptance world;
     the tuning's summary carries the crawl's quality figures, forces in that world's BW."""
     tuning = TuningConfig(mode="forward_crawl", cycles=1, hold_s=0.0,
+                          overrides=load_tuning("conf/tuning/forward_walk.yaml").overrides,
                           tune=PageTuningConfig(page="forward_walk", params=[
                               ParamConfig("swap_s", 0.05, 0.3, [SlotConfig(
                                   step=0, time="move_s")])]))

@@ -14,7 +14,7 @@
 # handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
 
 modes:
-  forward_crawl: to_crawl_walk  # the 4-beat walk; the trot (to_crawl) is kept, unused
+  forward_crawl: to_pitched_trot  # since session 9; the walk and the trot are kept, unused
   backward_crawl: to_back_crawl
   handstand: to_handstand
   in_place_hop: in_place_hop
@@ -768,7 +768,7 @@ pages:
       joints_deg: *walk_ready_pose
 
   # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, the forward crawl).
-  # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=100.4 foot_centre_mm=-98.34 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=30.98 swing_s=0.2798 plant_s=0.1598 overlap_s=0.1058 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=13.47 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2
+  # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=100.4 foot_centre_mm=-98.34 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=30.98 swing_s=0.2798 plant_s=0.1598 overlap_s=0.18 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=13.47 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2 back_press_mm=0
   # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).
   to_pitched_trot:
     next: pitched_trot
@@ -793,10 +793,10 @@ pages:
     - move_s: 0.280
       joints_deg: {l_ankle_pitch: -71.9, l_elbow: -85.0, l_hip_pitch: -68.6, l_knee: 65.7, l_shoulder_pitch: -21.9, l_shoulder_roll: 8.1, r_ankle_pitch: -72.0, r_elbow: -48.9, r_hip_pitch: -70.8, r_knee: 77.3, r_shoulder_pitch: -45.2, r_shoulder_roll: -8.1}
     - move_s: 0.160
-      pause_s: 0.106
+      pause_s: 0.180
       joints_deg: {l_ankle_pitch: -55.5, l_elbow: -36.3, l_hip_pitch: -40.4, l_knee: 34.7, l_shoulder_pitch: -69.2, l_shoulder_roll: 8.1, r_ankle_pitch: -67.0, r_elbow: -36.3, r_hip_pitch: -98.6, r_knee: 90.8, r_shoulder_pitch: -36.6, r_shoulder_roll: -8.1}
     - move_s: 0.280
       joints_deg: {l_ankle_pitch: -72.0, l_elbow: -48.9, l_hip_pitch: -70.8, l_knee: 77.3, l_shoulder_pitch: -45.2, l_shoulder_roll: 8.1, r_ankle_pitch: -71.9, r_elbow: -85.0, r_hip_pitch: -68.6, r_knee: 65.7, r_shoulder_pitch: -21.9, r_shoulder_roll: -8.1}
     - move_s: 0.160
-      pause_s: 0.106
+      pause_s: 0.180
       joints_deg: {l_ankle_pitch: -67.0, l_elbow: -36.3, l_hip_pitch: -98.6, l_knee: 90.8, l_shoulder_pitch: -36.6, l_shoulder_roll: 8.1, r_ankle_pitch: -55.5, r_elbow: -36.3, r_hip_pitch: -40.4, r_knee: 34.7, r_shoulder_pitch: -69.2, r_shoulder_roll: -8.1}
