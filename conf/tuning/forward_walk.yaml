@@ -2,8 +2,9 @@
 #   python -m locomo.tuning.pages conf/tuning/forward_walk.yaml --workers 2 --out best.yaml
 # A lateral-sequence walk on hands and feet (left foot, left hand, right foot, right hand; one
 # limb in the air at a time, the three others on the floor), played from the crawl pose by
-# to_crawl_walk: Table I's forward crawl since session 8 (the forward_crawl mode's pages,
-# conf/motion/locomotion.yaml; the trot is conf/tuning/forward_crawl.yaml). 7 keyframes (a page holds at most
+# to_crawl_walk: Table I's forward crawl in session 8, played by the overrides below since the
+# pitched trot took over (session 9, conf/tuning/forward_pitched_trot.yaml; the trot is
+# conf/tuning/forward_crawl.yaml). 7 keyframes (a page holds at most
 # 7 steps): limb j lifts at keyframe 2j and plants at 2j+1; the right hand plants at keyframe 0
 # of the next pass, so step 0 is the one step with two limbs in the air (right hand down, left
 # foot up: a diagonal pair). In stance a limb's phase p falls from +1 (planted, front) to -1

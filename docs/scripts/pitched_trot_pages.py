@@ -3,15 +3,18 @@ numbers by planar inverse kinematics (docs/paper2.md, the forward crawl;
 docs/scripts/crawl_reach_bound.py says why the trunk is pitched nose up).
 
 The trunk is held at `pitch_deg` nose up with the hips `hip_height_mm` above the floor. Each foot
-(sole flat) moves under the hip between `foot_centre_mm` +- stride/2 (+ = ahead of the hip),
-each hand (centre 15 mm above the floor) between `hand_centre_mm` +- stride/2 ahead of the
-shoulder. A cycle is one stride of each limb, two diagonal halves: keyframe 0 the pair A (left
-hand, right foot) lifted half way through its swing while B (right hand, left foot) is half way
-through its stance, keyframe 1 A planted in front and B at the back of its stance (all four
-down; `overlap_s` pause, so every limb's duty factor is above 0.5), keyframes 2-3 the mirror.
-The entry is to_crawl's, then a slow settle into keyframe 3.
+(sole flat, heel rolled up by `roll_back_deg` on its toe edge at the back) moves under the hip
+between `foot_centre_mm` +- stride/2 (+ = ahead of the hip), each hand (centre 15 mm above the
+floor) between `hand_centre_mm` +- stride/2 ahead of the shoulder. A cycle is one stride of each
+limb, two diagonal halves: the pair A (left hand, right foot) lifted on its way forward while B
+(right hand, left foot) pushes back (`keyframes_per_half` - 1 keyframes), then A planted in
+front and B at the back of its stance (all four down; `overlap_s` pause, so every limb's duty
+factor is above 0.5); then the mirror. The entry is to_crawl's, then a slow settle into the
+last keyframe.
 
-    python docs/scripts/pitched_trot_pages.py [KEY=VALUE ...] [--into conf/motion/pages/darwin_op.yaml]
+    python docs/scripts/pitched_trot_pages.py [KEY=VALUE ...] [--into PAGES_YAML]
+
+PAGES_YAML: conf/motion/pages/darwin_op.yaml (the block at its end is replaced).
 """
 
 from __future__ import annotations
@@ -150,7 +153,7 @@ def pages_text(g: dict) -> str:
     settle = json.dumps(frames[-1]).replace('"', "")
     made = " ".join(f"{k}={v:g}" for k, v in g.items())
     return (
-        "  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, the forward crawl).\n"
+        "  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, forward crawl).\n"
         f"  # Written by python docs/scripts/pitched_trot_pages.py {made}\n"
         "  # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).\n"
         "  to_pitched_trot:\n    next: pitched_trot\n    steps:\n"

@@ -767,7 +767,7 @@ pages:
       pause_s: 0.09
       joints_deg: *walk_ready_pose
 
-  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, the forward crawl).
+  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, forward crawl).
   # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=100.4 foot_centre_mm=-98.34 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=30.98 swing_s=0.2798 plant_s=0.1598 overlap_s=0.18 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=13.47 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2 back_press_mm=0
   # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).
   to_pitched_trot:
