@@ -768,7 +768,7 @@ pages:
       joints_deg: *walk_ready_pose
 
   # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, forward crawl).
-  # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=100.4 foot_centre_mm=-98.34 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=30.98 swing_s=0.2798 plant_s=0.1598 overlap_s=0.18 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=13.47 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2 back_press_mm=0
+  # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=114 foot_centre_mm=-103 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=20 swing_s=0.2798 plant_s=0.2 overlap_s=0.18 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=19 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2 back_press_mm=0
   # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).
   to_pitched_trot:
     next: pitched_trot
@@ -781,7 +781,7 @@ pages:
       joints_deg: *crawl_pose
     - move_s: 0.800
       pause_s: 0.2
-      joints_deg: {l_ankle_pitch: -67.0, l_elbow: -36.3, l_hip_pitch: -98.6, l_knee: 90.8, l_shoulder_pitch: -36.6, l_shoulder_roll: 8.1, r_ankle_pitch: -55.5, r_elbow: -36.3, r_hip_pitch: -40.4, r_knee: 34.7, r_shoulder_pitch: -69.2, r_shoulder_roll: -8.1}
+      joints_deg: {l_ankle_pitch: -66.5, l_elbow: -31.9, l_hip_pitch: -99.8, l_knee: 91.5, l_shoulder_pitch: -37.2, l_shoulder_roll: 8.1, r_ankle_pitch: -48.8, r_elbow: -31.9, r_hip_pitch: -34.5, r_knee: 27.5, r_shoulder_pitch: -73.9, r_shoulder_roll: -8.1}
 
   # A diagonal trot with the trunk pitched nose up (a longer foot sweep under the hip):
   # the left hand and right foot swing while the others push, all four down, the mirror.
@@ -791,12 +791,12 @@ pages:
     exit: from_crawl
     steps:
     - move_s: 0.280
-      joints_deg: {l_ankle_pitch: -71.9, l_elbow: -85.0, l_hip_pitch: -68.6, l_knee: 65.7, l_shoulder_pitch: -21.9, l_shoulder_roll: 8.1, r_ankle_pitch: -72.0, r_elbow: -48.9, r_hip_pitch: -70.8, r_knee: 77.3, r_shoulder_pitch: -45.2, r_shoulder_roll: -8.1}
-    - move_s: 0.160
+      joints_deg: {l_ankle_pitch: -71.4, l_elbow: -73.9, l_hip_pitch: -65.6, l_knee: 62.3, l_shoulder_pitch: -29.2, l_shoulder_roll: 8.1, r_ankle_pitch: -72.0, r_elbow: -48.9, r_hip_pitch: -67.9, r_knee: 74.1, r_shoulder_pitch: -45.2, r_shoulder_roll: -8.1}
+    - move_s: 0.200
       pause_s: 0.180
-      joints_deg: {l_ankle_pitch: -55.5, l_elbow: -36.3, l_hip_pitch: -40.4, l_knee: 34.7, l_shoulder_pitch: -69.2, l_shoulder_roll: 8.1, r_ankle_pitch: -67.0, r_elbow: -36.3, r_hip_pitch: -98.6, r_knee: 90.8, r_shoulder_pitch: -36.6, r_shoulder_roll: -8.1}
+      joints_deg: {l_ankle_pitch: -48.8, l_elbow: -31.9, l_hip_pitch: -34.5, l_knee: 27.5, l_shoulder_pitch: -73.9, l_shoulder_roll: 8.1, r_ankle_pitch: -66.5, r_elbow: -31.9, r_hip_pitch: -99.8, r_knee: 91.5, r_shoulder_pitch: -37.2, r_shoulder_roll: -8.1}
     - move_s: 0.280
-      joints_deg: {l_ankle_pitch: -72.0, l_elbow: -48.9, l_hip_pitch: -70.8, l_knee: 77.3, l_shoulder_pitch: -45.2, l_shoulder_roll: 8.1, r_ankle_pitch: -71.9, r_elbow: -85.0, r_hip_pitch: -68.6, r_knee: 65.7, r_shoulder_pitch: -21.9, r_shoulder_roll: -8.1}
-    - move_s: 0.160
+      joints_deg: {l_ankle_pitch: -72.0, l_elbow: -48.9, l_hip_pitch: -67.9, l_knee: 74.1, l_shoulder_pitch: -45.2, l_shoulder_roll: 8.1, r_ankle_pitch: -71.4, r_elbow: -73.9, r_hip_pitch: -65.6, r_knee: 62.3, r_shoulder_pitch: -29.2, r_shoulder_roll: -8.1}
+    - move_s: 0.200
       pause_s: 0.180
-      joints_deg: {l_ankle_pitch: -67.0, l_elbow: -36.3, l_hip_pitch: -98.6, l_knee: 90.8, l_shoulder_pitch: -36.6, l_shoulder_roll: 8.1, r_ankle_pitch: -55.5, r_elbow: -36.3, r_hip_pitch: -40.4, r_knee: 34.7, r_shoulder_pitch: -69.2, r_shoulder_roll: -8.1}
+      joints_deg: {l_ankle_pitch: -66.5, l_elbow: -31.9, l_hip_pitch: -99.8, l_knee: 91.5, l_shoulder_pitch: -37.2, l_shoulder_roll: 8.1, r_ankle_pitch: -48.8, r_elbow: -31.9, r_hip_pitch: -34.5, r_knee: 27.5, r_shoulder_pitch: -73.9, r_shoulder_roll: -8.1}
