@@ -11,6 +11,14 @@
 # worlds of the acceptance set, the 25 % quantile of the 7; objective as
 # conf/tuning/forward_crawl.yaml but 30 x the airborne share (a crawl has none: 1 % costs as
 # much as 0.075 m/cycle).
+# Compute (session 9): population 12, elite 3, 3 iterations, sigma 0.2 of each range: 37
+# candidates x 7 worlds = 259 rollouts from the start of to_pitched_trot, 23.5 min of wall time
+# on --workers 2 at load 8-9; score 0.324 (draft) -> 0.676 (commit e078b3b). The committed page
+# (b5c46da) then has six numbers set by hand on the acceptance set (overlap 0.18 s, stride
+# 114 mm, foot centre -103 mm, heel roll 19 deg, hand lift 20 mm, plant 0.2 s): the generator
+# call in the pages file's comment; held out 0.503-0.507 BL/cycle, a crawl in 9 of 9 worlds.
+# Bounds (pitched_trot_search.BOUNDS): the generator refuses a keyframe outside the Robotis
+# limits (hip pitch -100, ankle pitch -72 hold: joint limits) or out of the arms' reach.
 # The tune block names the cycle page for locomo.tuning.pages' bench; its one parameter (the
 # swing time) lets `python -m locomo.tuning.pages` probe the page as it is.
 mode: forward_crawl
