@@ -1,21 +1,29 @@
 """Generation against the raw-physics floor, without a whole paper-1 run: the generate stage
-alone, cold, against the floor its own episodes measured.
+alone, cold, against raw stepping of its own motions.
 
     python benchmarks/generate.py [--quick]
 
-The floor (docs/benchmarks.md, "The physics floor"): raw `stepSimulation` on exactly the states
-the stage's episodes visit, with the same model and collision pairs: every physics step of the
-stage's training motions, over the thread CPU time of those `stepSimulation` calls, as the
-workers measured them while they ran (`World.physics_cpu_s`; metrics.json's
-`stages.generate.physics`). paper1.py's generation figure is the same, for its cold run's stage.
+The floor (docs/benchmarks.md, "The physics floor: one definition"): raw `stepSimulation` on
+the same model with the same collision pairs (all of them, as locomo simulates), measured on its
+own: after the stage, in this (otherwise idle) process, a fresh world replays a sample of the
+stage's training motions (SAMPLE_MOTIONS of them spread over the library: every 40th of paper
+1's 477) from their stored servo commands, and times its `stepSimulation` calls alone in thread
+CPU time (benchmarks.sim_overhead.raw_replay: between two ticks only the motor command runs).
+Each replayed motion must end in its stored joint angles bit for bit, or the benchmark fails:
+the replay steps the stage's own states. replay_floor / stage_floor.
 
 - The stage / floor per core: its physics steps per busy core (steps over wall time x the
-  workers) over the floor, i.e. the share of the cores' wall time spent in `stepSimulation`.
-  Wall time: on a loaded machine this figure is low for want of free cores, not of the code.
+  workers) over the higher of the replay's rate and the in-loop rate below (the target is
+  judged against the higher floor). Wall time: on a loaded machine this figure is low for want
+  of free cores, not of the code.
+- The in-loop share, beside it: the same steps per busy core over the stage's own in-loop
+  stepping rate (the workers' `World.physics_cpu_s`, metrics.json's
+  `stages.generate.physics`), i.e. the share of the cores' wall time spent inside
+  `stepSimulation`. It counts as physics what locomo's Python costs `stepSimulation` (caches
+  evicted between two steps) and what the two workers cost each other's stepping.
 - The workers' CPU share: `stepSimulation`'s share of the thread CPU time of the stage's jobs
   (episode, ticks rows, MCAP) in the workers. CPU time: other processes slow both alike, so it
-  holds on a loaded machine; it bounds the stage's figure from above (what the pool, the main
-  process and the lake add comes on top).
+  holds on a loaded machine.
 Rounds repeat 3 times (once with --quick) and each figure is the median, with the load
 average beside it. Quick: 48 motions; full: the library's 477. The >= 0.8 target of issue 17 is
 judged on paper1.py's figure (one figure per target); this one is the same measure, reported.
@@ -23,6 +31,7 @@ judged on paper1.py's figure (one figure per target); this one is the same measu
 
 from __future__ import annotations
 
+import math
 import sys
 import tempfile
 from pathlib import Path
@@ -31,59 +40,164 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
 from benchmarks import table  # noqa: E402
 
+# Motions of the stage the floor replays, spread over the library (every ceil(n / 12)-th: 40th
+# of paper 1's 477); the library's order walks its grid of middle postures, so the sample has
+# the stage's mix of stand-ups and falls.
+SAMPLE_MOTIONS = 12
+# Rounds of the replay (the whole sample each), in quick mode too: its median round is the
+# floor (thread CPU time still moves by 10 % between rounds on a machine shared with others).
+REPLAY_ROUNDS = 3
 
-def stage_floor(metrics: dict[str, Any]) -> dict[str, float]:
-    """A run's generate stage against the floor its episodes measured (its metrics.json):
-    share (steps per busy core over the floor), per_core and floor (steps/s), cpu_share
-    (stepSimulation over the jobs' CPU time), steps, workers and wall_s."""
+
+def sample_indices(n_motions: int, n_sample: int = SAMPLE_MOTIONS) -> list[int]:
+    """The replayed motions' indices: every ceil(n_motions / n_sample)-th from 0."""
+    return list(range(0, n_motions, math.ceil(n_motions / n_sample)))
+
+
+def replay_episode(world: Any, ticks: Any) -> tuple[int, float]:
+    """One stored training motion (its `ticks` rows) replayed in `world` from the settled seated
+    posture: its physics steps and their stepSimulation thread CPU seconds (raw_replay).
+    RuntimeError unless it ends in the stored joint angles bit for bit."""
+    import numpy as np
+
+    from benchmarks.sim_overhead import raw_replay
+
+    names = world.robot.joint_names
+    world.reset("seated")
+    # As ServoBank.command sends a target: clipped to the joint limits, row by row.
+    commands = ticks.select([f"q_cmd_{n}_rad" for n in names]).to_numpy().clip(
+        world.servos.lower, world.servos.upper).tolist()
+    cpu_s = raw_replay(world, commands)
+    stored = np.array(ticks.select([f"q_{n}_rad" for n in names]).row(-1))
+    if not np.array_equal(world.joint_positions(), stored):
+        episode = ticks["episode_index"][0]
+        raise RuntimeError(f"floor replay of training motion {episode} left the stage's "
+                           "states (its last joint angles differ from the stored ticks')")
+    return len(commands) * world.substeps, cpu_s
+
+
+def replay_floor(robot: Any, env: Any, seed: int, episodes: list[Any],
+                 rounds: int = REPLAY_ROUNDS) -> dict[str, float]:
+    """Raw steps/s of the episodes (their `ticks` rows) replayed in a fresh world of (robot,
+    env, seed), stepSimulation alone: `floor` (the median round's), `steps` and `cpu_s` (per
+    round) and `motions`. Episodes without ticks (unstable from their start) are skipped."""
+    from locomo.sim import World
+
+    episodes = [ticks for ticks in episodes if len(ticks)]
+    if not episodes:
+        raise ValueError("floor replay: none of the sampled motions has ticks")
+    with World(robot, env, seed=seed) as world:
+        done = [[replay_episode(world, ticks) for ticks in episodes] for _ in range(rounds)]
+    steps = sum(s for s, _ in done[0])
+    cpu_s = table.median([sum(c for _, c in one) for one in done])
+    return {"floor": steps / cpu_s, "steps": steps, "cpu_s": cpu_s, "motions": len(episodes)}
+
+
+def replay_stage(lake: Path, metrics: dict[str, Any], rounds: int = REPLAY_ROUNDS
+                 ) -> dict[str, float]:
+    """replay_floor of a run's generate dataset (in `lake`): sample_indices of its motions,
+    in the world its config (robot, train_env, seed) builds."""
+    import polars as pl
+
+    from locomo.lake import Lake
+    from locomo.robots.spec import RobotSpec
+    from locomo.sim.config import EnvConfig
+
+    dataset = Lake(lake).open(metrics["stages"]["generate"]["dataset_id"])
+    config, ticks = dataset.config, dataset.table("ticks")
+    indices = sample_indices(dataset.table("motions").height)
+    episodes = [ticks.filter(pl.col("episode_index") == i) for i in indices]
+    return replay_floor(RobotSpec.from_dict(config["robot"]),
+                        EnvConfig.from_dict(config["train_env"]), int(config["seed"]),
+                        episodes, rounds)
+
+
+def stage_floor(metrics: dict[str, Any], replay: dict[str, float]) -> dict[str, float]:
+    """A run's generate stage (its metrics.json) against the floor: share (steps per busy core
+    over the higher of the replay's and the in-loop floor, which judges the target),
+    in_loop_share (over the in-loop floor: stepSimulation's share of the cores' wall time),
+    per_core, floor, replay_floor and in_loop_floor (steps/s), cpu_share (stepSimulation over
+    the jobs' CPU time), steps, workers, wall_s and the replay's steps and motions."""
     stage = metrics["stages"]["generate"]
     physics = stage.get("physics")
     if not physics or not physics["step_cpu_s"]:
         raise ValueError("metrics.json: stages.generate has no physics timing (was the "
                          "generate dataset reused? the floor needs a cold stage)")
     steps, workers, wall_s = physics["steps"], physics["workers"], stage["wall_s"]
-    floor = steps / physics["step_cpu_s"]
+    in_loop = steps / physics["step_cpu_s"]
+    floor = max(replay["floor"], in_loop)
     per_core = steps / (wall_s * workers)
-    return {"share": per_core / floor, "per_core": per_core, "floor": floor,
-            "cpu_share": physics["step_cpu_s"] / physics["jobs_cpu_s"], "steps": steps,
-            "workers": workers, "wall_s": wall_s}
+    return {"share": per_core / floor, "in_loop_share": per_core / in_loop,
+            "per_core": per_core, "floor": floor, "replay_floor": replay["floor"],
+            "in_loop_floor": in_loop, "cpu_share": physics["step_cpu_s"] / physics["jobs_cpu_s"],
+            "steps": steps, "workers": workers, "wall_s": wall_s,
+            "replay_steps": replay["steps"], "replay_motions": replay["motions"]}
 
 
 def stage_run(n_motions: int) -> dict[str, float]:
-    """The generate stage alone, cold, in a fresh lake: stage_floor of its run."""
+    """The generate stage alone, cold, in a fresh lake, then its floor replay in this process:
+    stage_floor of the two, with the load average after the stage and after the replay."""
     from benchmarks.paper1 import run_once
 
     with tempfile.TemporaryDirectory() as tmp:
-        _, metrics = run_once(Path(tmp) / "lake", Path(tmp) / "run", [
+        lake = Path(tmp) / "lake"
+        _, metrics = run_once(lake, Path(tmp) / "run", [
             "pipeline=[generate]", "report=none", "viz.rerun=false",
             f"motion.n_motions={n_motions}"])
-    return stage_floor(metrics)
+        stage_load = table.load_average()
+        replay = replay_stage(lake, metrics)
+    return {**stage_floor(metrics, replay), "stage_load": stage_load,
+            "replay_load": table.load_average()}
+
+
+def floor_rows(done: list[dict[str, Any]], figure: str, target: float | None,
+               load_key: str) -> list[dict[str, Any]]:
+    """Two rows from rounds of stage_floor (each with `load_key` and `replay_load`): the stage
+    against the floor per core (judged against `target`, or reported if None) and its in-loop
+    share, reported; median rounds."""
+    def med(key: str) -> float:
+        return table.median([r[key] for r in done])
+
+    def loads(key: str) -> str:
+        return ", ".join(str(r[key]) for r in done)
+
+    first, share = done[0], med("share")
+    stage = (f"{med('per_core'):,.0f} steps/s per busy core ({first['steps']:,} steps, stage "
+             f"wall {med('wall_s'):.1f} s x {first['workers']} workers)")
+    median = f"median of {len(done)}; load average {loads(load_key)}"
+    return [
+        {"figure": f"{figure} / raw-physics floor per core",
+         "value": round(share, 3),
+         "target": "reported" if target is None else f">= {target}",
+         "met": target is None or share >= target,
+         "note": f"{stage} vs floor {med('floor'):,.0f} steps/s, the higher of: raw replay "
+                 f"{med('replay_floor'):,.0f} ({first['replay_motions']} of the stage's "
+                 f"motions, {first['replay_steps']:,} steps, stepSimulation alone after the "
+                 f"stage, states checked bit for bit) and in-loop "
+                 f"{med('in_loop_floor'):,.0f}; {median}, after the replay "
+                 f"{loads('replay_load')}"},
+        {"figure": f"{figure} / its in-loop stepSimulation rate per core",
+         "value": round(med("in_loop_share"), 3), "target": "reported", "met": True,
+         "note": f"{stage} vs the workers' own stepSimulation calls "
+                 f"{med('in_loop_floor'):,.0f} steps/s: the share of the cores' wall time "
+                 f"inside stepSimulation (it counts as physics what the loop and the other "
+                 f"worker cost the stepping); {median}"},
+    ]
 
 
 def run(quick: bool) -> list[dict[str, Any]]:
     n_motions, rounds = (48, 1) if quick else (477, 3)
-    done, loads = [], []
-    for _ in range(rounds):
-        done.append(stage_run(n_motions))
-        loads.append(table.load_average())
-
-    def med(key: str) -> float:
-        return table.median([r[key] for r in done])
-
+    done = [stage_run(n_motions) for _ in range(rounds)]
     mode = " (quick)" if quick else ""
-    load = f"load average {', '.join(map(str, loads))}"
+    loads = ", ".join(str(r["stage_load"]) for r in done)
     return [
-        {"figure": f"generate stage ({n_motions} motions) / raw-physics floor per core{mode}",
-         "value": round(med("share"), 3), "target": "reported (>= 0.8 judged in paper1)",
-         "met": True,
-         "note": f"{med('per_core'):,.0f} steps/s per busy core ({done[0]['steps']:,} steps, "
-                 f"stage wall {med('wall_s'):.1f} s x {done[0]['workers']} workers) vs floor "
-                 f"{med('floor'):,.0f} steps/s (the stage's own stepSimulation CPU time); cold; "
-                 f"median of {rounds}; {load}"},
+        *floor_rows(done, f"generate stage ({n_motions} motions){mode}", None, "stage_load"),
         {"figure": f"generate stage: stepSimulation share of the workers' CPU time{mode}",
-         "value": round(med("cpu_share"), 3), "target": "reported", "met": True,
-         "note": f"thread CPU time of the {n_motions} motions' jobs in the workers (upper "
-                 f"bound of the figure above; holds under load); median of {rounds}; {load}"},
+         "value": round(table.median([r["cpu_share"] for r in done]), 3),
+         "target": "reported", "met": True,
+         "note": f"thread CPU time of the {n_motions} motions' jobs in the workers (an upper "
+                 f"bound of the figures above; holds under load); median of {rounds}; "
+                 f"load average {loads}; the >= 0.8 target is judged in paper1"},
     ]
 
 

@@ -9,13 +9,17 @@ library-unguided baselines.
     python benchmarks/paper1.py [--quick]
 
 Cold = a fresh lake (everything simulated); warm = the same command again (every dataset
-reused). Floor = the physics alone: the cold run's training motions' own `stepSimulation`
-calls, timed in thread CPU time by the workers as they ran them (the same model, collision
-pairs and states as generation; benchmarks.generate.stage_floor, docs/benchmarks.md), so
-generation per busy core over it is what the rest of the run (servos, measurements, workers,
-the lake) leaves of the physics. Early stop's saving is timed on the library's first motions,
-with and without it. Rounds (cold, warm, early stop) repeat 3 times interleaved and each
-figure is the median, with the load average after every round beside it.
+reused). Floor = the physics alone, measured on its own: after the cold run, in this
+process, a fresh world replays a sample of the cold run's training motions (12, spread over
+the library) from their stored servo commands, `stepSimulation` timed alone in thread CPU time,
+each motion checked to end in its stored joint angles bit for bit (the same model, collision
+pairs and states as generation; benchmarks.generate.replay_stage and stage_floor,
+docs/benchmarks.md). Generation per busy core over the higher of that floor and the workers'
+in-loop stepping rate is what the rest of the run (servos, measurements, workers, the lake)
+leaves of the physics; the in-loop share is reported beside it. Early stop's saving is timed
+on the library's first motions, with and without it. Rounds (cold, floor replay, warm, early
+stop) repeat 3 times interleaved and each figure is the median, with the load average after
+every part beside it.
 Targets on 2 cores (issue 17): cold <= 150 s (goal 120 s), warm <= 10 s, generation >= 0.8 of
 the floor per core; blind >= 10x the guided nodes wherever guided succeeds. `--quick` runs a
 96-motion library with a 150-node budget, once.
@@ -33,7 +37,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
 from benchmarks import table  # noqa: E402
-from benchmarks.generate import stage_floor  # noqa: E402
+from benchmarks.generate import floor_rows, replay_stage, stage_floor  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 QUICK = ["motion.n_motions=96", "learner.guideposts.min_support=3", "search.node_budget=150"]
@@ -74,7 +78,8 @@ def early_stop_saving(n_motions: int) -> tuple[float, float]:
 
 
 def rounds(quick: bool) -> list[dict[str, Any]]:
-    """Cold, warm and floor, repeated (3 times, 1 if quick), each with the load average."""
+    """Cold, floor replay, warm and early stop, repeated (3 times, 1 if quick), each with the
+    load average after it."""
     extra = QUICK if quick else []
     out = []
     for _ in range(1 if quick else 3):
@@ -82,17 +87,16 @@ def rounds(quick: bool) -> list[dict[str, Any]]:
             lake = Path(tmp) / "lake"
             cold_s, metrics = run_once(lake, Path(tmp) / "cold", extra)
             cold_load = table.load_average()
-            generation = stage_floor(metrics)
+            generation = stage_floor(metrics, replay_stage(lake, metrics))
+            replay_load = table.load_average()
             costs = search_costs(lake, metrics)
             warm_s, _ = run_once(lake, Path(tmp) / "warm", extra)
             warm_load = table.load_average()
         time_saved, ticks_saved = early_stop_saving(FLOOR_EPISODES)
         out.append({"time_saved": time_saved, "ticks_saved": ticks_saved,
                     "cold_s": cold_s, "cold_load": cold_load, "warm_s": warm_s,
-                    "warm_load": warm_load, "per_core": generation["per_core"],
-                    "steps": generation["steps"], "workers": generation["workers"],
-                    "floor": generation["floor"], "floor_load": table.load_average(),
-                    "generate_s": metrics["stages"]["generate"]["wall_s"],
+                    "warm_load": warm_load, **generation, "replay_load": replay_load,
+                    "early_stop_load": table.load_average(),
                     "metrics": metrics, "costs": costs})
     return out
 
@@ -108,7 +112,6 @@ def run(quick: bool) -> list[dict[str, Any]]:
     def loads(key: str) -> str:
         return f"load average {', '.join(str(r[key]) for r in done)}"
 
-    share = table.median([r["per_core"] / r["floor"] for r in done])
     cold, warm = med("cold_s"), med("warm_s")
     colds = ", ".join(f"{r['cold_s']:.1f}" for r in done)
     rows = [
@@ -119,17 +122,12 @@ def run(quick: bool) -> list[dict[str, Any]]:
         {"figure": f"paper1 warm wall time{mode}", "value": round(warm, 1),
          "target": f"<= {WARM_S} s", "met": warm <= WARM_S,
          "note": f"every dataset reused; median of {n}; {loads('warm_load')}"},
-        {"figure": f"paper1 generation / raw-physics floor per core{mode}",
-         "value": round(share, 3), "target": f">= {FLOOR_SHARE}", "met": share >= FLOOR_SHARE,
-         "note": f"{med('per_core'):,.0f} steps/s per busy core ({done[0]['steps']:,} steps, "
-                 f"{med('generate_s'):.1f} s x {done[0]['workers']} workers) vs floor "
-                 f"{med('floor'):,.0f} steps/s (the stage's own stepSimulation CPU time); "
-                 f"median of {n}; {loads('cold_load')}"},
+        *floor_rows(done, f"paper1 generation{mode}", FLOOR_SHARE, "cold_load"),
         {"figure": f"generation time saved by motion.early_stop{mode}",
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "
                  f"{FLOOR_EPISODES} motions with and without, alternately; median of {n}; "
-                 f"{loads('floor_load')}"},
+                 f"{loads('early_stop_load')}"},
         robustness_share(done[-1]["costs"], mode),
         search_split(done[-1]["costs"], mode),
     ]

@@ -65,7 +65,7 @@ def rates(robot: str, ticks_per_round: int, rounds: int) -> dict[str, float]:
             rate, commands = _locomo_round(world, stand, arms, ticks_per_round)
             out["locomo"].append(rate)
             out["in_loop"].append((world.physics_steps - steps) / (world.physics_cpu_s - cpu_s))
-            out["raw"].append(_raw_replay(raw, commands))
+            out["raw"].append(len(commands) * raw.substeps / raw_replay(raw, commands))
             if not np.array_equal(world.joint_positions(), raw.joint_positions()):
                 raise RuntimeError(f"{robot}: the raw replay left the locomo world's states")
             raw.reset("standing")
@@ -130,9 +130,11 @@ def _locomo_round(world: Any, stand: np.ndarray, arms: list[int], ticks: int
     return rate, [c.tolist() for c in commands]
 
 
-def _raw_replay(world: Any, commands: list[list[float]]) -> float:
-    """Steps/s of stepSimulation alone while `world` replays the servo targets (as
-    ServoBank.command sends them), one control tick each."""
+def raw_replay(world: Any, commands: list[list[float]]) -> float:
+    """Thread CPU seconds of stepSimulation alone while `world` replays the servo targets (as
+    ServoBank.command sends them: clipped, the spec's gains), one control tick each: between
+    two ticks only the one untimed motor command runs, none of locomo's Python. The raw side
+    of this benchmark and of the generation floor (benchmarks.generate.replay_floor)."""
     servos, client, spent_s = world.servos, world.client_id, 0.0
     for targets in commands:
         p.setJointMotorControlArray(
@@ -143,7 +145,7 @@ def _raw_replay(world: Any, commands: list[list[float]]) -> float:
         for _ in range(world.substeps):
             p.stepSimulation(physicsClientId=client)
         spent_s += time.thread_time() - start
-    return len(commands) * world.substeps / spent_s
+    return spent_s
 
 
 def _raw_round(client: int, steps: int) -> float:

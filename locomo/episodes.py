@@ -117,7 +117,7 @@ class StandupResult:
     outcome: Outcome
     stop: str = STOP_END  # STOP_END, STOP_FALLEN (stopped early) or SIM_UNSTABLE
     # What the episode cost in physics (its world's settling on first use included): its
-    # physics steps and their stepSimulation thread CPU time, the floor's measure
+    # physics steps and their stepSimulation thread CPU time, the in-loop stepping rate
     # (docs/benchmarks.md). A timing, not a result: equal results may differ in it.
     physics_steps: int = field(default=0, compare=False)
     physics_cpu_s: float = field(default=0.0, compare=False)

@@ -22,25 +22,127 @@ def test_sim_overhead_compares_locomo_with_a_raw_replay_of_its_commands(load_ben
 
 def test_sim_overhead_refuses_a_replay_of_other_states(load_benchmark, monkeypatch) -> None:
     bench = load_benchmark("sim_overhead")
-    replay = bench._raw_replay
-    monkeypatch.setattr(bench, "_raw_replay", lambda world, commands: replay(
+    replay = bench.raw_replay
+    monkeypatch.setattr(bench, "raw_replay", lambda world, commands: replay(
         world, [[0.0] * len(c) for c in commands]))
     with pytest.raises(RuntimeError, match="left the locomo world's states"):
         bench.rates("hoap1", 5, 1)
 
 
-def test_the_floor_is_the_stages_own_stepping(load_benchmark) -> None:
-    metrics = {"stages": {"generate": {"wall_s": 10.0, "physics": {
-        "steps": 40_000, "step_cpu_s": 12.0, "jobs_cpu_s": 15.0, "workers": 2}}}}
-    got = load_benchmark("generate").stage_floor(metrics)
-    assert got["floor"] == 40_000 / 12.0 and got["per_core"] == 2_000.0
-    assert got["share"] == pytest.approx(0.6)  # 12 s of stepping in 10 s x 2 cores
-    assert got["cpu_share"] == 0.8
+STAGE = {"stages": {"generate": {"wall_s": 10.0, "physics": {
+    "steps": 40_000, "step_cpu_s": 12.0, "jobs_cpu_s": 15.0, "workers": 2}}}}
+
+
+def test_the_target_is_judged_against_the_higher_floor(load_benchmark) -> None:
+    stage_floor = load_benchmark("generate").stage_floor
+    replay = {"floor": 4_000.0, "steps": 14_000, "motions": 12}
+    got = stage_floor(STAGE, replay)
+    assert got["per_core"] == 2_000.0 and got["in_loop_floor"] == 40_000 / 12.0
+    assert got["floor"] == got["replay_floor"] == 4_000.0 and got["share"] == 0.5
+    # the in-loop share (12 s of stepping in 10 s x 2 cores) is reported, not judged
+    assert got["in_loop_share"] == pytest.approx(0.6) and got["cpu_share"] == 0.8
+    slower = stage_floor(STAGE, {**replay, "floor": 3_000.0})
+    assert slower["floor"] == 40_000 / 12.0 and slower["share"] == pytest.approx(0.6)
+
+
+def test_a_loop_share_over_the_target_does_not_meet_it(load_benchmark) -> None:
+    """paper1's row: 0.85 of the cores' wall time inside stepSimulation, but 0.78 of the raw
+    replay's rate per core: the target is missed, and the in-loop share reported beside it."""
+    stage = {"stages": {"generate": {"wall_s": 10.0, "physics": {
+        "steps": 40_000, "step_cpu_s": 17.0, "jobs_cpu_s": 19.0, "workers": 2}}}}
+    generate = load_benchmark("generate")
+    got = generate.stage_floor(stage, {"floor": 2_000 / 0.78, "steps": 14_000, "motions": 12})
+    judged, in_loop = generate.floor_rows([{**got, "cold_load": 1.9, "replay_load": 1.2}],
+                                          "paper1 generation", 0.8, "cold_load")
+    assert (judged["value"], judged["met"], judged["target"]) == (0.78, False, ">= 0.8")
+    assert (in_loop["value"], in_loop["target"]) == (0.85, "reported")
+    assert "load average 1.9, after the replay 1.2" in judged["note"]
 
 
 def test_a_reused_generate_stage_has_no_floor(load_benchmark) -> None:
     with pytest.raises(ValueError, match="stages.generate has no physics timing"):
-        load_benchmark("generate").stage_floor({"stages": {"generate": {"wall_s": 0.1}}})
+        load_benchmark("generate").stage_floor({"stages": {"generate": {"wall_s": 0.1}}},
+                                               {"floor": 1.0, "steps": 1, "motions": 1})
+
+
+def test_the_sample_is_spread_over_the_library(load_benchmark) -> None:
+    sample = load_benchmark("generate").sample_indices
+    assert sample(477) == list(range(0, 477, 40)) and len(sample(477)) == 12
+    assert sample(48) == list(range(0, 48, 4)) and sample(5) == [0, 1, 2, 3, 4]
+
+
+@pytest.fixture(scope="module")
+def motion_0():
+    """Training motion 0 (it falls: early stop at 2 s), played as generate plays it: the task
+    and its ticks rows."""
+    from benchmarks.training import episode_ticks, training_tasks
+
+    task = training_tasks(1)[0]
+    return task, episode_ticks(task)
+
+
+def test_the_floor_replays_the_stored_states_bit_for_bit(load_benchmark, motion_0) -> None:
+    task, ticks = motion_0
+    got = load_benchmark("generate").replay_floor(task.robot, task.env, task.seed, [ticks], 2)
+    assert got["steps"] == 2 * len(ticks) and got["motions"] == 1  # HOAP-1: 2 steps a tick
+    assert got["floor"] == got["steps"] / got["cpu_s"] > 0
+
+
+def test_the_floor_refuses_a_replay_of_other_states(load_benchmark, motion_0) -> None:
+    import polars as pl
+
+    task, ticks = motion_0
+    joint = f"q_cmd_{task.robot.joint_names[0]}_rad"
+    other = ticks.with_columns(pl.col(joint) + 1e-9)
+    with pytest.raises(RuntimeError, match="motion 0 left the stage's states"):
+        load_benchmark("generate").replay_floor(task.robot, task.env, task.seed, [other], 1)
+
+
+def test_the_floor_times_stepsimulation_alone(load_benchmark, motion_0, monkeypatch) -> None:
+    import time
+
+    import pybullet
+
+    task, ticks = motion_0
+    command = pybullet.setJointMotorControlArray
+
+    def slow_command(*args, **kwargs):  # 2 ms of CPU between two ticks, as a slow loop would
+        started = time.thread_time()
+        while time.thread_time() - started < 0.002:
+            pass
+        return command(*args, **kwargs)
+
+    monkeypatch.setattr(pybullet, "setJointMotorControlArray", slow_command)
+    got = load_benchmark("generate").replay_floor(task.robot, task.env, task.seed, [ticks], 1)
+    # Counted, the 2 ms per tick alone would hold it under 2 steps / 2 ms = 1,000 steps/s.
+    assert got["floor"] > 1_500
+
+
+def test_the_floor_is_not_the_loops_stepping(load_benchmark, motion_0) -> None:
+    """A loop that evicts the caches between two ticks slows its own stepSimulation calls (the
+    in-loop rate) but not the replay of the same states, which is the floor."""
+    import numpy as np
+
+    from locomo import episodes as ep
+    from locomo.episodes import ticks_frame
+    from locomo.parallel import worker_pool
+
+    task, _ = motion_0
+    junk = np.zeros(2 * 4 * 2**20 // 8)  # twice the L2 cache of the development machine
+
+    def evict(world, ticks: int) -> None:
+        junk[:] += 1.0
+
+    generate, in_loop, replayed = load_benchmark("generate"), [], []
+    with worker_pool(1):
+        ep.run_standup(task)  # the world built and settled before timing
+        for _ in range(3):
+            result = ep.run_standup(task, on_tick=evict)
+            in_loop.append(result.physics_steps / result.physics_cpu_s)
+            ticks = ticks_frame(0, result.recording, task.robot.joint_names)
+            replayed.append(generate.replay_floor(task.robot, task.env, task.seed, [ticks],
+                                                  1)["floor"])
+    assert np.median(replayed) > 1.05 * np.median(in_loop)
 
 
 def test_pool_benchmark_compares_identical_results(load_benchmark) -> None:

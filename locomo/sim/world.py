@@ -106,8 +106,8 @@ class World:
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
         self.instability: str | None = None
-        # The physics floor's measure (docs/benchmarks.md): every physics step this world
-        # took and the thread CPU time its stepSimulation calls spent, on the states it visited.
+        # The in-loop stepping rate (docs/benchmarks.md, "The physics floor"): every physics
+        # step this world took and the thread CPU time its stepSimulation calls spent.
         self.physics_steps = 0
         self.physics_cpu_s = 0.0
         # The base (position, rotation, its rows) the last step measured; None once anything
@@ -159,8 +159,9 @@ class World:
 
     def step_physics(self) -> None:
         """The control tick's physics steps (a subclass may observe each one), counted in
-        physics_steps and physics_cpu_s (two clock reads per tick, about 1 us against the
-        ticks' 500-1000 us of physics)."""
+        physics_steps and physics_cpu_s: the in-loop stepping rate, which benchmarks report
+        beside the raw-replay floor (docs/benchmarks.md). Two clock reads per tick, 0.54 us
+        for the pair (tick_ab --costs), against the tick's 450-1000 us of physics."""
         started = time.thread_time()
         for _ in range(self.substeps):
             p.stepSimulation(physicsClientId=self.client_id)

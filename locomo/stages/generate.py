@@ -145,11 +145,11 @@ class GeneratedMotion:
 
 
 def physics_stats(motions: list[GeneratedMotion], workers: int) -> dict[str, Any]:
-    """The training motions' physics against the physics floor (docs/benchmarks.md): their
-    physics steps, the thread CPU time of those stepSimulation calls (the floor is steps over
-    it: raw stepping on exactly the states the episodes visited, with the same collision
-    pairs), the jobs' thread CPU time and the workers. (build adds main_cpu_s: the main
-    process's CPU time in the build, its threads included.)"""
+    """The training motions' physics (docs/benchmarks.md, "The physics floor"): their physics
+    steps, the thread CPU time of those stepSimulation calls (steps over it: the in-loop
+    stepping rate, reported beside the raw-replay floor), the jobs' thread CPU time and the
+    workers. (build adds main_cpu_s: the main process's CPU time in the build, its threads
+    included.)"""
     return {"steps": sum(m.physics_steps for m in motions),
             "step_cpu_s": round(sum(m.physics_cpu_s for m in motions), 6),
             "jobs_cpu_s": round(sum(m.job_cpu_s for m in motions), 6),

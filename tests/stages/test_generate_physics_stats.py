@@ -1,6 +1,7 @@
-"""The generate stage measures its own physics floor: every physics step of its training motions
-and the thread CPU time of their stepSimulation calls, in metrics.json's stage entry (never in
-the dataset), which the benchmarks' generation figure reads (benchmarks.generate.stage_floor)."""
+"""The generate stage measures its own in-loop stepping: every physics step of its training
+motions and the thread CPU time of their stepSimulation calls, in metrics.json's stage entry
+(never in the dataset), which the benchmarks' generation figures read
+(benchmarks.generate.stage_floor, beside the raw-replay floor)."""
 
 from __future__ import annotations
 
