@@ -8,7 +8,8 @@ the same model with the same collision pairs (all of them, as locomo simulates),
 own: after the stage, in this (otherwise idle) process, a fresh world replays a sample of the
 stage's training motions (SAMPLE_MOTIONS of them spread over the library: every 40th of paper
 1's 477) from their stored servo commands, and times its `stepSimulation` calls alone in thread
-CPU time (benchmarks.sim_overhead.raw_replay: between two ticks only the motor command runs).
+CPU time (benchmarks.sim_overhead.raw_replay: between two ticks only the motor command runs),
+the fastest of REPLAY_ROUNDS rounds.
 Each replayed motion must end in its stored joint angles bit for bit, or the benchmark fails:
 the replay steps the stage's own states. replay_floor / stage_floor.
 
@@ -44,8 +45,10 @@ from benchmarks import table  # noqa: E402
 # of paper 1's 477); the library's order walks its grid of middle postures, so the sample has
 # the stage's mix of stand-ups and falls.
 SAMPLE_MOTIONS = 12
-# Rounds of the replay (the whole sample each), in quick mode too: its median round is the
-# floor (thread CPU time still moves by 10 % between rounds on a machine shared with others).
+# Rounds of the replay (the whole sample each), in quick mode too: its fastest round is the
+# floor. Other processes on the cores only slow it (thread CPU time still counts their cache
+# evictions: 3,083-4,220 steps/s between rounds at load average 2.3-3.0), never speed it up, and
+# the first round in a fresh world was the slowest or next to it in 3 of 3 processes.
 REPLAY_ROUNDS = 3
 
 
@@ -79,7 +82,7 @@ def replay_episode(world: Any, ticks: Any) -> tuple[int, float]:
 def replay_floor(robot: Any, env: Any, seed: int, episodes: list[Any],
                  rounds: int = REPLAY_ROUNDS) -> dict[str, float]:
     """Raw steps/s of the episodes (their `ticks` rows) replayed in a fresh world of (robot,
-    env, seed), stepSimulation alone: `floor` (the median round's), `steps` and `cpu_s` (per
+    env, seed), stepSimulation alone: `floor` (the fastest round's), `steps` and `cpu_s` (per
     round) and `motions`. Episodes without ticks (unstable from their start) are skipped."""
     from locomo.sim import World
 
@@ -89,7 +92,7 @@ def replay_floor(robot: Any, env: Any, seed: int, episodes: list[Any],
     with World(robot, env, seed=seed) as world:
         done = [[replay_episode(world, ticks) for ticks in episodes] for _ in range(rounds)]
     steps = sum(s for s, _ in done[0])
-    cpu_s = table.median([sum(c for _, c in one) for one in done])
+    cpu_s = min(sum(c for _, c in one) for one in done)
     return {"floor": steps / cpu_s, "steps": steps, "cpu_s": cpu_s, "motions": len(episodes)}
 
 
@@ -173,7 +176,8 @@ def floor_rows(done: list[dict[str, Any]], figure: str, target: float | None,
          "note": f"{stage} vs floor {med('floor'):,.0f} steps/s, the higher of: raw replay "
                  f"{med('replay_floor'):,.0f} ({first['replay_motions']} of the stage's "
                  f"motions, {first['replay_steps']:,} steps, stepSimulation alone after the "
-                 f"stage, states checked bit for bit) and in-loop "
+                 f"stage, fastest of {REPLAY_ROUNDS} rounds, states checked bit for bit) and "
+                 f"in-loop "
                  f"{med('in_loop_floor'):,.0f}; {median}, after the replay "
                  f"{loads('replay_load')}"},
         {"figure": f"{figure} / its in-loop stepSimulation rate per core",
