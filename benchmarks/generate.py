@@ -153,11 +153,11 @@ def stage_run(n_motions: int) -> dict[str, float]:
             "replay_load": table.load_average()}
 
 
-def floor_rows(done: list[dict[str, Any]], figure: str, target: float | None,
+def floor_rows(done: list[dict[str, Any]], figure: str, mode: str, target: float | None,
                load_key: str) -> list[dict[str, Any]]:
     """Two rows from rounds of stage_floor (each with `load_key` and `replay_load`): the stage
     against the floor per core (judged against `target`, or reported if None) and its in-loop
-    share, reported; median rounds."""
+    share, reported; median rounds. `mode` ends the figures' names (" (quick)" or "")."""
     def med(key: str) -> float:
         return table.median([r[key] for r in done])
 
@@ -169,7 +169,7 @@ def floor_rows(done: list[dict[str, Any]], figure: str, target: float | None,
              f"wall {med('wall_s'):.1f} s x {first['workers']} workers)")
     median = f"median of {len(done)}; load average {loads(load_key)}"
     return [
-        {"figure": f"{figure} / raw-physics floor per core",
+        {"figure": f"{figure} / raw-physics floor per core{mode}",
          "value": round(share, 3),
          "target": "reported" if target is None else f">= {target}",
          "met": target is None or share >= target,
@@ -180,7 +180,7 @@ def floor_rows(done: list[dict[str, Any]], figure: str, target: float | None,
                  f"in-loop "
                  f"{med('in_loop_floor'):,.0f}; {median}, after the replay "
                  f"{loads('replay_load')}"},
-        {"figure": f"{figure} / its in-loop stepSimulation rate per core",
+        {"figure": f"{figure} / its in-loop stepSimulation rate per core{mode}",
          "value": round(med("in_loop_share"), 3), "target": "reported", "met": True,
          "note": f"{stage} vs the workers' own stepSimulation calls "
                  f"{med('in_loop_floor'):,.0f} steps/s: the share of the cores' wall time "
@@ -195,7 +195,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
     mode = " (quick)" if quick else ""
     loads = ", ".join(str(r["stage_load"]) for r in done)
     return [
-        *floor_rows(done, f"generate stage ({n_motions} motions){mode}", None, "stage_load"),
+        *floor_rows(done, f"generate stage ({n_motions} motions)", mode, None, "stage_load"),
         {"figure": f"generate stage: stepSimulation share of the workers' CPU time{mode}",
          "value": round(table.median([r["cpu_share"] for r in done]), 3),
          "target": "reported", "met": True,

@@ -122,7 +122,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
         {"figure": f"paper1 warm wall time{mode}", "value": round(warm, 1),
          "target": f"<= {WARM_S} s", "met": warm <= WARM_S,
          "note": f"every dataset reused; median of {n}; {loads('warm_load')}"},
-        *floor_rows(done, f"paper1 generation{mode}", FLOOR_SHARE, "cold_load"),
+        *floor_rows(done, "paper1 generation", mode, FLOOR_SHARE, "cold_load"),
         {"figure": f"generation time saved by motion.early_stop{mode}",
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "

@@ -53,9 +53,10 @@ def test_a_loop_share_over_the_target_does_not_meet_it(load_benchmark) -> None:
     generate = load_benchmark("generate")
     got = generate.stage_floor(stage, {"floor": 2_000 / 0.78, "steps": 14_000, "motions": 12})
     judged, in_loop = generate.floor_rows([{**got, "cold_load": 1.9, "replay_load": 1.2}],
-                                          "paper1 generation", 0.8, "cold_load")
+                                          "paper1 generation", "", 0.8, "cold_load")
     assert (judged["value"], judged["met"], judged["target"]) == (0.78, False, ">= 0.8")
     assert (in_loop["value"], in_loop["target"]) == (0.85, "reported")
+    assert judged["figure"] == "paper1 generation / raw-physics floor per core"
     assert "load average 1.9, after the replay 1.2" in judged["note"]
 
 
