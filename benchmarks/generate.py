@@ -42,13 +42,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script 
 from benchmarks import table  # noqa: E402
 
 # Motions of the stage the floor replays, spread over the library (every ceil(n / 12)-th: 40th
-# of paper 1's 477); the library's order walks its grid of middle postures, so the sample has
-# the stage's mix of stand-ups and falls.
+# of paper 1's 477). The library's middle postures are a Halton sequence over their box, so
+# any stride spreads over it: in paper 1's dataset the 12 hold 7 falls (315 of 477 overall) and
+# 1,208 steps a motion (1,189 overall).
 SAMPLE_MOTIONS = 12
 # Rounds of the replay (the whole sample each), in quick mode too: its fastest round is the
-# floor. Other processes on the cores only slow it (thread CPU time still counts their cache
-# evictions: 3,083-4,220 steps/s between rounds at load average 2.3-3.0), never speed it up, and
-# the first round in a fresh world was the slowest or next to it in 3 of 3 processes.
+# floor. Other processes on the cores only slow it (thread CPU time still counts the cache
+# misses they cause; docs/benchmarks.md gives the spread), never speed it up.
 REPLAY_ROUNDS = 3
 
 
