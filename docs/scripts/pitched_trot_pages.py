@@ -8,9 +8,11 @@ between `foot_centre_mm` +- stride/2 (+ = ahead of the hip), each hand (centre 1
 floor) between `hand_centre_mm` +- stride/2 ahead of the shoulder. A cycle is one stride of each
 limb, two diagonal halves: the pair A (left hand, right foot) lifted on its way forward while B
 (right hand, left foot) pushes back (`keyframes_per_half` - 1 keyframes), then A planted in
-front and B at the back of its stance (all four down; `overlap_s` pause, so every limb's duty
-factor is above 0.5); then the mirror. The entry is to_crawl's, then a slow settle into the
-last keyframe.
+front and B at the back of its stance (all four at floor height; `overlap_s` pause); then the
+mirror. Simulated, the pause does not put all four down: the planted foot lands only as the
+other pair lifts, each foot's duty factor is under 0.5 and all four touch on 1 of the 996
+nominal cycle ticks (docs/paper2.md, "What the modes are, physically"). The entry is
+to_crawl's, then a slow settle into the last keyframe.
 
     python docs/scripts/pitched_trot_pages.py [KEY=VALUE ...] [--into PAGES_YAML]
 
@@ -162,7 +164,8 @@ def pages_text(g: dict) -> str:
         "    - move_s: 0.6\n      joints_deg: *crawl_pose\n"
         f"    - move_s: {g['settle_s']:.3f}\n      pause_s: 0.2\n      joints_deg: {settle}\n\n"
         "  # A diagonal trot with the trunk pitched nose up (a longer foot sweep under the hip):\n"
-        "  # the left hand and right foot swing while the others push, all four down, the mirror.\n"
+        "  # the left hand and right foot swing while the others push, a pause with all four at\n"
+        "  # floor height (simulated they are not all down: docs/paper2.md), the mirror.\n"
         "  pitched_trot:\n    repeat: 6\n    next: from_crawl\n    exit: from_crawl\n"
         f"    steps:\n{steps}")
 

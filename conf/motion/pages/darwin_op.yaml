@@ -787,7 +787,8 @@ pages:
       joints_deg: {l_ankle_pitch: -66.5, l_elbow: -31.9, l_hip_pitch: -99.8, l_knee: 91.5, l_shoulder_pitch: -37.2, l_shoulder_roll: 8.1, r_ankle_pitch: -48.8, r_elbow: -31.9, r_hip_pitch: -34.5, r_knee: 27.5, r_shoulder_pitch: -73.9, r_shoulder_roll: -8.1}
 
   # A diagonal trot with the trunk pitched nose up (a longer foot sweep under the hip):
-  # the left hand and right foot swing while the others push, all four down, the mirror.
+  # the left hand and right foot swing while the others push, a pause with all four at
+  # floor height (simulated they are not all down: docs/paper2.md), the mirror.
   pitched_trot:
     repeat: 6
     next: from_crawl
