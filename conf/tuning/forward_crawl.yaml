@@ -29,7 +29,8 @@
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
-# The forward_crawl mode plays the 4-beat walk since session 8 (conf/tuning/forward_walk.yaml);
+# The forward_crawl mode plays the pitched trot since session 9
+# (conf/tuning/forward_pitched_trot.yaml; the 4-beat walk in session 8, conf/tuning/forward_walk.yaml);
 # these overrides play the trot again.
 overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_crawl]",
             "motion.modes.forward_crawl.cycle_page=forward_crawl"]

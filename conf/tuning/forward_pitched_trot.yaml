@@ -6,8 +6,8 @@
 # (cross-entropy over the gait numbers, its BOUNDS; this file gives the objective, worlds and
 # search sizes), judged held out by
 #   python -m locomo.tuning.heldout conf/tuning/forward_pitched_trot.yaml --workers 2 --json
-# The forward_crawl mode plays these pages through the overrides below (and, once switched,
-# through conf/motion/locomotion.yaml). Scored on 4 cycles in the nominal world and the 6
+# The forward_crawl mode plays these pages through conf/motion/locomotion.yaml (Table I's
+# forward crawl since session 9) and through the overrides below. Scored on 4 cycles in the nominal world and the 6
 # worlds of the acceptance set, the 25 % quantile of the 7; objective as
 # conf/tuning/forward_crawl.yaml but 30 x the airborne share (a crawl has none: 1 % costs as
 # much as 0.075 m/cycle).

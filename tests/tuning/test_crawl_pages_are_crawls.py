@@ -1,5 +1,6 @@
-"""Issue 15, item 3: the crawl pages that are crawls (the backward trot and, since session 8,
-the forward 4-beat walk; the forward trot is a bound, docs/paper2.md), played nominally as the
+"""Issue 15, item 3: the crawl pages that are crawls (the backward trot, the forward pitched
+trot, Table I's forward crawl since session 9, and the 4-beat walk, the forward crawl in session
+8; the forward trot is a bound, docs/paper2.md), played nominally as the
 locomote stage plays them (the entry, 6 cycles and the way back), are crawls on every stored
 control tick of the cycles: nothing airborne, no floor force above 6 body weights; and they
 keep their speed (the backward one the paper's) and end standing. Slow (a whole crawl run):
@@ -11,11 +12,12 @@ import pytest
 
 from locomo.tuning.heldout import heldout_tasks, judge
 
-# tuning config -> the least steady displacement kept (BL/cycle; the paper: ~0.5 and ~0.25; the
-# forward walk's legs reach for ~0.2 without slip, docs/scripts/crawl_leg_reach.py; the pitched
-# trot's for ~0.45-0.52, docs/scripts/crawl_reach_bound.py)
+# tuning config -> the least steady displacement kept (BL/cycle; the paper: ~0.5 and ~0.25, the
+# report's target for both crawls; the forward walk's legs reach for ~0.2 without slip,
+# docs/scripts/crawl_leg_reach.py; the pitched trot reaches the paper's 0.5, and the f5fb60d
+# page at 0.455 must fail here)
 CRAWLS = {"conf/tuning/backward_crawl.yaml": 0.25, "conf/tuning/forward_walk.yaml": 0.2,
-          "conf/tuning/forward_pitched_trot.yaml": 0.4}
+          "conf/tuning/forward_pitched_trot.yaml": 0.5}
 
 
 @pytest.mark.slow
