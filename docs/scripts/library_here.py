@@ -22,7 +22,8 @@ from __future__ import annotations
 
 import argparse
 import collections
-from dataclasses import replace
+from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
@@ -37,6 +38,39 @@ from locomo.stages.search import acceptance_set, library_levels_ms, seated_relat
 from locomo.standup_library import library_keyframes
 
 
+@dataclass(frozen=True)
+class LibraryHere:
+    """paper1's config scoped to one environment, and the training library's motions
+    retargeted there (each a list of (t_s, posture) keyframes)."""
+
+    scoped: DictConfig
+    robot: Any
+    env: Any
+    library: Any
+    dfs: Any
+    motions: list
+
+
+def library_here(environment: str, overrides: list[str], retarget: str | None,
+                 slope: str) -> LibraryHere:
+    """The library in `environment` as the search reads it with `retarget` (None: the
+    config's search.retarget) and the slope rule `slope`."""
+    cfg = compose_config(["+experiment=paper1", *overrides])
+    scoped = config_for_environment(cfg, environments(cfg)[environment])
+    robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
+    library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
+    train_env = OmegaConf.to_object(scoped.train_env)
+    relative = train_env if seated_relative(retarget or dfs.retarget, env, train_env) else None
+    motions = library_keyframes(robot, env, library, scoped.seed, relative, slope)[1]
+    return LibraryHere(scoped, robot, env, library, dfs, motions)
+
+
+def at_levels(keyframes: list, dfs: Any, library: Any) -> list:
+    """A motion sampled at the search's level times (its postures there, as keyframes)."""
+    times_s = np.array([0, *library_levels_ms(dfs, library)]) / 1000
+    return list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s), strict=True))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("environment")
@@ -49,14 +83,9 @@ def main() -> None:
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a config override, e.g. search.library_levels=false")
     args = parser.parse_args()
-    cfg = compose_config(["+experiment=paper1", *args.set])
-    scoped = config_for_environment(cfg, environments(cfg)[args.environment])
-    robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
-    library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
-    train_env = OmegaConf.to_object(scoped.train_env)
-    relative = train_env if seated_relative(args.retarget, env, train_env) else None
-    motions = library_keyframes(robot, env, library, scoped.seed, relative,
-                                args.slope)[1]
+    here = library_here(args.environment, args.set, args.retarget, args.slope)
+    scoped, robot, env, library, dfs, motions = (here.scoped, here.robot, here.env,
+                                                 here.library, here.dfs, here.motions)
     episodes = list(range(len(motions)))
     if args.successes:
         episodes = [i for i in episodes if _labels(scoped)[i]]
@@ -65,13 +94,9 @@ def main() -> None:
     episodes = episodes[::args.stride]
     trunk_z_m = standing_trunk_z(robot, env, scoped.seed)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
-    times_s = np.array([0, *library_levels_ms(dfs, library)]) / 1000
     worlds, outcomes, robust = None, collections.Counter(), []
     for i in episodes:
-        keyframes = motions[i]
-        if args.levels:
-            keyframes = list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s),
-                                 strict=True))
+        keyframes = at_levels(motions[i], dfs, library) if args.levels else motions[i]
         task = StandupTask(robot, env, scoped.seed, freeze(keyframes), duration_s,
                            library.success, trunk_z_m)
         outcome = replay_standup(task, stop_at_fall=True)

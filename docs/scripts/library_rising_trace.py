@@ -18,10 +18,9 @@ import argparse
 import math
 from dataclasses import replace
 
-import numpy as np
+from library_here import at_levels, library_here
 from omegaconf import OmegaConf
 
-from locomo.config import compose_config
 from locomo.episodes import (
     StandupTask,
     freeze,
@@ -29,12 +28,8 @@ from locomo.episodes import (
     run_standup,
     standing_trunk_z,
 )
-from locomo.motions.interpolation import keyframe_trajectory
-from locomo.pipeline import config_for_environment, environments
 from locomo.search.config import SLOPE_RETARGETS
 from locomo.search.simulator import FootPlantedCom
-from locomo.stages.search import library_levels_ms, seated_relative
-from locomo.standup_library import library_keyframes
 
 
 def main() -> None:
@@ -45,18 +40,11 @@ def main() -> None:
     parser.add_argument("--world", default="friction_85pct")
     parser.add_argument("--levels", action="store_true")
     args = parser.parse_args()
-    cfg = compose_config(["+experiment=paper1"])
-    scoped = config_for_environment(cfg, environments(cfg)[args.environment])
-    robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
-    library, dfs = OmegaConf.to_object(scoped.motion), OmegaConf.to_object(scoped.search)
-    train_env = OmegaConf.to_object(scoped.train_env)
-    relative = train_env if seated_relative(dfs.retarget, env, train_env) else None
-    keyframes = library_keyframes(robot, env, library, scoped.seed, relative,
-                                  args.slope)[1][args.episode]
+    here = library_here(args.environment, [], None, args.slope)
+    scoped, robot, env, library, dfs = here.scoped, here.robot, here.env, here.library, here.dfs
+    keyframes = here.motions[args.episode]
     if args.levels:
-        times_s = np.array([0, *library_levels_ms(dfs, library)]) / 1000
-        keyframes = list(zip(times_s.tolist(), keyframe_trajectory(keyframes, times_s),
-                             strict=True))
+        keyframes = at_levels(keyframes, dfs, library)
     duration_s = (library.duration_ms + library.settle_ms) / 1000
     task = StandupTask(robot, env, scoped.seed, freeze(keyframes), duration_s, library.success,
                        standing_trunk_z(robot, env, scoped.seed))

@@ -3,28 +3,16 @@ memo answered or a whole-motion replay, and a repeated run simulates nothing."""
 
 from __future__ import annotations
 
-from omegaconf import OmegaConf
+from unguided_tasks import unguided_task
 
-from locomo.config import compose_config
 from locomo.parallel import worker_pool
-from locomo.stages.search import SearchTask, run_search
-
-GP_F = {"name": "GP_F", "t_ms": 2000, "conditions": [
-    {"attr": "COM_x", "op": "=", "value": 0.0085}, {"attr": "COM_z", "op": "=", "value": 0.237}]}
-
-
-def task() -> SearchTask:
-    cfg = compose_config(["+experiment=standup", "search.node_budget=25",
-                          "search.library_moves=false"])
-    return SearchTask("unguided", OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
-                      OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search),
-                      cfg.seed, (), GP_F)
+from locomo.stages.search import run_search
 
 
 def test_every_node_is_a_segment_or_a_replay_and_a_repeat_is_remembered():
     with worker_pool(1):
-        first = run_search(task())
-        again = run_search(task())
+        first = run_search(unguided_task(25))
+        again = run_search(unguided_task(25))
     cost = first.cost
     assert cost["segments_simulated"] > 10 and cost["segments_remembered"] == 0
     assert first.nodes_expanded == cost["segments_simulated"] + cost["replays"]

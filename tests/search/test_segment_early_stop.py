@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Iterator
 
 import numpy as np
 import pytest
@@ -50,6 +51,16 @@ def moves(task: SearchTask) -> list[tuple[np.ndarray, np.ndarray]]:
     return out
 
 
+def segmented_moves(task: SearchTask) -> Iterator[tuple]:
+    """Each of `moves` simulated as one segment from the seated root, in a one-worker pool:
+    (sim, root, q_from, q_to, sim.segment's (state, end, lost, q))."""
+    with worker_pool(1):
+        sim = segments(task)
+        root = sim.root()[0]
+        for q_from, q_to in moves(task):
+            yield sim, root, q_from, q_to, sim.segment(root, q_from, q_to, DURATION_S)
+
+
 def whole_segment(sim: simulator.WorldSegments, state: int, q_from: np.ndarray,
                   q_to: np.ndarray, duration_s: float):
     """The segment as simulated before early stop: every tick, then the whole test."""
@@ -78,26 +89,21 @@ def played(monkeypatch) -> list[int]:
 
 
 def test_a_lost_segment_stops_at_its_first_lost_tick_and_keeps_no_state(played):
-    task = standup_task()
-    with worker_pool(1):
-        sim = segments(task)
-        root = sim.root()[0]
-        stopped = 0
-        for q_from, q_to in moves(task):
-            state, end, lost, _ = sim.segment(root, q_from, q_to, DURATION_S)
-            whole, whole_lost = whole_segment(sim, root, q_from, q_to, DURATION_S)
-            assert lost == whole_lost
-            full = len(whole.t_s)
-            if not lost:
-                assert state is not None and played[-1] == full
-                continue
-            assert state is None  # nothing saved for a pruned child
-            ticks = played[-1]
-            stopped += ticks < full
-            if ticks < full:  # at the first tick of the whole segment that loses it
-                assert tipped_or_slipped(sim, whole.values, ticks)
-                assert not tipped_or_slipped(sim, whole.values, ticks - 1)
-        assert stopped >= 5  # the moves that tip or slip end early
+    stopped = 0
+    for sim, root, q_from, q_to, (state, _, lost, _) in segmented_moves(standup_task()):
+        ticks = played[-1]
+        whole, whole_lost = whole_segment(sim, root, q_from, q_to, DURATION_S)
+        assert lost == whole_lost
+        full = len(whole.t_s)
+        if not lost:
+            assert state is not None and ticks == full
+            continue
+        assert state is None  # nothing saved for a pruned child
+        stopped += ticks < full
+        if ticks < full:  # at the first tick of the whole segment that loses it
+            assert tipped_or_slipped(sim, whole.values, ticks)
+            assert not tipped_or_slipped(sim, whole.values, ticks - 1)
+    assert stopped >= 5  # the moves that tip or slip end early
 
 
 def tipped_or_slipped(sim: simulator.WorldSegments, values: dict[str, np.ndarray],
@@ -112,24 +118,19 @@ def tipped_or_slipped(sim: simulator.WorldSegments, values: dict[str, np.ndarray
 
 
 def test_a_kept_segment_ends_where_the_whole_segment_ends():
-    task = standup_task()
-    with worker_pool(1):
-        sim = segments(task)
-        root = sim.root()[0]
-        kept = 0
-        for q_from, q_to in moves(task):
-            state, end, lost, q = sim.segment(root, q_from, q_to, DURATION_S)
-            if lost:
-                continue
-            kept += 1
-            whole, _ = whole_segment(sim, root, q_from, q_to, DURATION_S)
-            assert end == {k: float(v[-1]) for k, v in whole.values.items()}
-            assert q.tobytes() == whole.q[-1].tobytes()
-            # its saved end is a state to go on from: twice the same, bit for bit
-            first, _ = whole_segment(sim, state, q_to, q_from, DURATION_S)
-            second, _ = whole_segment(sim, state, q_to, q_from, DURATION_S)
-            assert first.q.tobytes() == second.q.tobytes()
-        assert kept >= 5
+    kept = 0
+    for sim, root, q_from, q_to, (state, end, lost, q) in segmented_moves(standup_task()):
+        if lost:
+            continue
+        kept += 1
+        whole, _ = whole_segment(sim, root, q_from, q_to, DURATION_S)
+        assert end == {k: float(v[-1]) for k, v in whole.values.items()}
+        assert q.tobytes() == whole.q[-1].tobytes()
+        # its saved end is a state to go on from: twice the same, bit for bit
+        first, _ = whole_segment(sim, state, q_to, q_from, DURATION_S)
+        second, _ = whole_segment(sim, state, q_to, q_from, DURATION_S)
+        assert first.q.tobytes() == second.q.tobytes()
+    assert kept >= 5
 
 
 def test_the_search_finds_the_same_with_and_without_early_stop(monkeypatch, played):

@@ -5,23 +5,11 @@ from __future__ import annotations
 
 import dataclasses
 
-from omegaconf import OmegaConf
+from unguided_tasks import unguided_task
 
 import locomo.search.simulator as simulator
-from locomo.config import compose_config
 from locomo.parallel import worker_pool
-from locomo.stages.search import SearchTask, run_search
-
-GP_F = {"name": "GP_F", "t_ms": 2000, "conditions": [
-    {"attr": "COM_x", "op": "=", "value": 0.0085}, {"attr": "COM_z", "op": "=", "value": 0.237}]}
-
-
-def unguided_task() -> SearchTask:
-    cfg = compose_config(["+experiment=standup", "search.node_budget=20",
-                          "search.library_moves=false"])
-    return SearchTask("unguided", OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
-                      OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search),
-                      cfg.seed, (), GP_F)
+from locomo.stages.search import run_search
 
 
 def recorded(monkeypatch) -> list:
@@ -40,7 +28,7 @@ def recorded(monkeypatch) -> list:
 
 
 def test_a_repeated_search_is_remembered_and_sees_what_the_simulation_gives(monkeypatch):
-    task = unguided_task()
+    task = unguided_task(20)
     seen = recorded(monkeypatch)
     with worker_pool(1):  # the memos live as long as the run's pool
         first = run_search(task)
@@ -59,7 +47,7 @@ def test_a_repeated_search_is_remembered_and_sees_what_the_simulation_gives(monk
 
 
 def test_searching_another_environment_frees_the_first_ones_memo():
-    task = unguided_task()
+    task = unguided_task(20)
     with worker_pool(1):
         run_search(task)
         memos = simulator.search_memos()
