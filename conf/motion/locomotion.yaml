@@ -26,7 +26,7 @@ modes:
   # the pitched walking trot since session 9 (docs/paper2.md); the 4-beat walk (forward_walk)
   # and the trot (forward_crawl) are kept in the library, played by overrides only
   forward_crawl:
-    pages: [walk_ready, to_pitched_trot]
+    pages: [walk_ready, to_pitch_trot]
     cycle_page: pitched_trot
     cycles: 6
     posture: crawl

@@ -1,5 +1,5 @@
 # The pitched walking trot (issue 15, session 9; docs/paper2.md, the forward crawl): pages
-# to_pitched_trot and pitched_trot at the end of conf/motion/pages/darwin_op.yaml, written by
+# to_pitch_trot and pitched_trot at the end of conf/motion/pages/darwin_op.yaml, written by
 # docs/scripts/pitched_trot_pages.py from a few gait numbers (trunk pitch and height, stride,
 # foot and hand centres, lifts, times) by planar inverse kinematics. Searched by
 #   python docs/scripts/pitched_trot_search.py conf/tuning/forward_pitched_trot.yaml --workers 2 KEY=VALUE ...
@@ -12,7 +12,7 @@
 # conf/tuning/forward_crawl.yaml but 30 x the airborne share (a crawl has none: 1 % costs as
 # much as 0.075 m/cycle).
 # Compute (session 9): population 12, elite 3, 3 iterations, sigma 0.2 of each range: 37
-# candidates x 7 worlds = 259 rollouts from the start of to_pitched_trot, 23.5 min of wall time
+# candidates x 7 worlds = 259 rollouts from the start of to_pitch_trot, 23.5 min of wall time
 # on --workers 2 at load 8-9; score 0.324 (draft) -> 0.676 (commit e078b3b). The committed page
 # (b5c46da) then has six numbers set by hand on the acceptance set (overlap 0.18 s, stride
 # 114 mm, foot centre -103 mm, heel roll 19 deg, hand lift 20 mm, plant 0.2 s): the generator
@@ -24,7 +24,7 @@
 mode: forward_crawl
 cycles: 4
 hold_s: 0.5
-overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_pitched_trot]",
+overrides: ["+experiment=paper2", "motion.modes.forward_crawl.pages=[walk_ready,to_pitch_trot]",
             "motion.modes.forward_crawl.cycle_page=pitched_trot"]
 aggregate: quantile
 quantile: 0.25

@@ -1,4 +1,4 @@
-"""Write the pitched walking trot's pages (to_pitched_trot, pitched_trot) from a few gait
+"""Write the pitched walking trot's pages (to_pitch_trot, pitched_trot) from a few gait
 numbers by planar inverse kinematics (docs/paper2.md, the forward crawl;
 docs/scripts/crawl_reach_bound.py says why the trunk is pitched nose up).
 
@@ -158,7 +158,7 @@ def pages_text(g: dict) -> str:
         "  # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, forward crawl).\n"
         f"  # Written by python docs/scripts/pitched_trot_pages.py {made}\n"
         "  # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).\n"
-        "  to_pitched_trot:\n    next: pitched_trot\n    steps:\n"
+        "  to_pitch_trot:\n    next: pitched_trot\n    steps:\n"
         "    - move_s: 0.8\n      joints_deg: *leaning_squat\n"
         "    - move_s: 0.6\n      joints_deg: *hands_and_feet\n"
         "    - move_s: 0.6\n      joints_deg: *crawl_pose\n"

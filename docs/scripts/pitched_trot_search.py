@@ -3,7 +3,7 @@ docs/scripts/pitched_trot_pages.py), scored as locomo.tuning.pages scores a page
 config's objective (physical penalties included) over the nominal world and the perturbation
 suite's acceptance set (never its evaluation set), aggregated as the config says. Each
 candidate's pages are written by the generator's inverse kinematics (so the search moves gait
-numbers, not joint angles) and played from the start of the entry page to_pitched_trot, the
+numbers, not joint angles) and played from the start of the entry page to_pitch_trot, the
 start state saved once per process and world. A candidate the generator refuses (a target out
 of reach or outside the joint limits) scores BLOWN_UP_SCORE.
 
@@ -37,7 +37,7 @@ from locomo.tuning import pages as tp  # noqa: E402
 from locomo.tuning.cem import cem_maximise  # noqa: E402
 
 LIBRARY = Path(__file__).resolve().parents[2] / "conf/motion/pages/darwin_op.yaml"
-ENTRY = "to_pitched_trot"
+ENTRY = "to_pitch_trot"
 # The searched keys and their bounds (mm, deg, s): inside them the generator's keyframes are
 # mostly inside the joint limits (docs/scripts/crawl_reach_bound.py: the flat-foot window at
 # 15 deg nose up and 156 mm is -139.5..-45.5 mm behind the hip).

@@ -1,4 +1,4 @@
-"""The pitched walking trot (pages to_pitched_trot, pitched_trot; docs/paper2.md, the forward
+"""The pitched walking trot (pages to_pitch_trot, pitched_trot; docs/paper2.md, the forward
 crawl) and the reach bound that motivates it (docs/scripts/crawl_reach_bound.py)."""
 
 from __future__ import annotations

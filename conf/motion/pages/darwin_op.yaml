@@ -14,7 +14,7 @@
 # handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
 
 modes:
-  forward_crawl: to_pitched_trot  # since session 9; the walk and the trot are kept, unused
+  forward_crawl: to_pitch_trot  # since session 9; the walk and the trot are kept, unused
   backward_crawl: to_back_crawl
   handstand: to_handstand
   in_place_hop: in_place_hop
@@ -773,7 +773,7 @@ pages:
   # --- The pitched walking trot (issue 15, session 9; docs/paper2.md, forward crawl).
   # Written by python docs/scripts/pitched_trot_pages.py pitch_deg=15.22 hip_height_mm=154.9 stride_mm=114 foot_centre_mm=-103 hand_centre_mm=0 foot_lift_mm=14.48 hand_lift_mm=20 swing_s=0.2798 plant_s=0.2 overlap_s=0.18 arm_spread_deg=8.074 settle_s=0.8 roll_back_deg=19 hand_press_mm=0 foot_press_mm=0 leg_extra_mm=0 arm_extra_mm=0 keyframes_per_half=2 back_press_mm=0
   # to_crawl's entry, then a slow settle into the trot's last keyframe (nose up).
-  to_pitched_trot:
+  to_pitch_trot:
     next: pitched_trot
     steps:
     - move_s: 0.8
