@@ -100,50 +100,31 @@ def test_the_floor_refuses_a_replay_of_other_states(load_benchmark, motion_0) ->
 
 
 def test_the_floor_times_stepsimulation_alone(load_benchmark, motion_0, monkeypatch) -> None:
+    """On a clock that only stepSimulation (1 ms a step) and the motor commands between ticks
+    (2 ms each, as a slow loop's Python would) advance, the floor is exactly 1,000 steps/s:
+    nothing but stepSimulation is timed, and the world's own in-loop counters play no part."""
     import time
 
     import pybullet
+    import pytest
 
     task, ticks = motion_0
-    command = pybullet.setJointMotorControlArray
+    clock_s = [0.0]
+    step, command = pybullet.stepSimulation, pybullet.setJointMotorControlArray
 
-    def slow_command(*args, **kwargs):  # 2 ms of CPU between two ticks, as a slow loop would
-        started = time.thread_time()
-        while time.thread_time() - started < 0.002:
-            pass
+    def stepped(*args, **kwargs):
+        clock_s[0] += 0.001
+        return step(*args, **kwargs)
+
+    def commanded(*args, **kwargs):
+        clock_s[0] += 0.002
         return command(*args, **kwargs)
 
-    monkeypatch.setattr(pybullet, "setJointMotorControlArray", slow_command)
+    monkeypatch.setattr(time, "thread_time", lambda: clock_s[0])
+    monkeypatch.setattr(pybullet, "stepSimulation", stepped)
+    monkeypatch.setattr(pybullet, "setJointMotorControlArray", commanded)
     got = load_benchmark("generate").replay_floor(task.robot, task.env, task.seed, [ticks], 1)
-    # Counted, the 2 ms per tick alone would hold it under 2 steps / 2 ms = 1,000 steps/s.
-    assert got["floor"] > 1_500
-
-
-def test_the_floor_is_not_the_loops_stepping(load_benchmark, motion_0) -> None:
-    """A loop that evicts the caches between two ticks slows its own stepSimulation calls (the
-    in-loop rate) but not the replay of the same states, which is the floor."""
-    import numpy as np
-
-    from locomo import episodes as ep
-    from locomo.episodes import ticks_frame
-    from locomo.parallel import worker_pool
-
-    task, _ = motion_0
-    junk = np.zeros(2 * 4 * 2**20 // 8)  # twice the L2 cache of the development machine
-
-    def evict(world, ticks: int) -> None:
-        junk[:] += 1.0
-
-    generate, in_loop, replayed = load_benchmark("generate"), [], []
-    with worker_pool(1):
-        ep.run_standup(task)  # the world built and settled before timing
-        for _ in range(3):
-            result = ep.run_standup(task, on_tick=evict)
-            in_loop.append(result.physics_steps / result.physics_cpu_s)
-            ticks = ticks_frame(0, result.recording, task.robot.joint_names)
-            replayed.append(generate.replay_floor(task.robot, task.env, task.seed, [ticks],
-                                                  1)["floor"])
-    assert np.median(replayed) > 1.05 * np.median(in_loop)
+    assert got["floor"] == pytest.approx(1_000.0, rel=1e-9)
 
 
 def test_pool_benchmark_compares_identical_results(load_benchmark) -> None:
