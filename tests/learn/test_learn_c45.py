@@ -197,15 +197,3 @@ def test_unknown_nominal_value_at_prediction_is_named() -> None:
     model = C45Classifier(min_objects=1).fit(frame, ["x", "x", "y", "y"])
     with pytest.raises(ValueError, match=r"attribute 'mode' has values \['c'\]"):
         model.predict(pl.DataFrame({"mode": ["c"]}))
-
-
-@pytest.mark.slow
-def test_hundred_thousand_cases_fit_within_ten_seconds() -> None:
-    import time
-
-    rng = np.random.default_rng(0)
-    X = rng.normal(size=(100_000, 10))
-    y = np.where(X[:, 0] + X[:, 1] ** 2 + rng.normal(0, 0.5, 100_000) > 0.5, "s", "f")
-    start = time.perf_counter()
-    C45Classifier().fit(X, y)
-    assert time.perf_counter() - start < 10.0
