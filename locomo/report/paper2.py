@@ -79,37 +79,40 @@ def mode_target_met(name: str, mode: dict[str, Any]) -> bool:
     """Issue 6's target for one mode (on the steady state, cycles 2..N, where measured), no
     fall, and issue 15's physical judgement where measured (a crawl without airborne ticks or
     force spikes, a hop rising >= 8 mm in flight, a handstand on the hands)."""
-    if mode["fell"]:
-        return False
-    bl = mode.get("steady_bl_per_cycle", mode["displacement_bl_per_cycle"])
-    if name in CRAWL_TARGETS_BL:
-        return bl >= CRAWL_TARGETS_BL[name] and mode.get("is_crawl", True)
-    if name == "handstand":
-        return (bool(mode.get("reached")) and mode.get("held_s", 0.0) >= HANDSTAND_HELD_S
-                and mode.get("is_handstand", True))
-    rises = mode.get("flight_com_rise_m", HOP_MIN_RISE_M) >= HOP_MIN_RISE_M
-    if name == "in_place_hop":
-        return bool(mode.get("flight_every_cycle")) and abs(bl) < HOP_DISPLACEMENT_BL and rises
-    if name == "forward_hop":
-        return bool(mode.get("flight_every_cycle")) and bl > HOP_DISPLACEMENT_BL and rises
-    raise KeyError(f"no target for mode '{name}'")
+    return not missed_reasons(name, mode, None)
 
 
 def missed_reasons(name: str, mode: dict[str, Any], paper_bl: str | None) -> list[str]:
-    """Why a mode misses its nominal target, in words (mode_target_met's tests, one by one)."""
+    """The tests of a mode's nominal target it fails, in words (none: the target is met)."""
     bl = mode.get("steady_bl_per_cycle", mode["displacement_bl_per_cycle"])
     reasons = ["it fell"] if mode["fell"] else []
-    if name in CRAWL_TARGETS_BL and bl < CRAWL_TARGETS_BL[name]:
-        reasons.append(f"steady {bl:.3f} BL/cycle against the paper's ~{paper_bl}")
-    if not mode.get("is_crawl", True):
-        reasons.append("not a crawl (airborne ticks or contact force over "
-                       f"{CRAWL_MAX_FORCE_BW:g} BW)")
-    if mode.get("flight_com_rise_m", HOP_MIN_RISE_M) < HOP_MIN_RISE_M:
-        reasons.append(f"a drop, not a jump (COM rise in flight "
-                       f"{1000 * mode['flight_com_rise_m']:.1f} mm < "
-                       f"{1000 * HOP_MIN_RISE_M:g} mm)")
-    if not mode.get("is_handstand", True):
-        reasons.append("not on the hands (a headstand)")
+    if name in CRAWL_TARGETS_BL:
+        if bl < CRAWL_TARGETS_BL[name]:
+            reasons.append(f"steady {bl:.3f} BL/cycle against the paper's "
+                           f"~{paper_bl or CRAWL_TARGETS_BL[name]}")
+        if not mode.get("is_crawl", True):
+            reasons.append("not a crawl (airborne ticks or contact force over "
+                           f"{CRAWL_MAX_FORCE_BW:g} BW)")
+    elif name == "handstand":
+        if not mode.get("reached"):
+            reasons.append("never inverted")
+        if mode.get("held_s", 0.0) < HANDSTAND_HELD_S:
+            reasons.append(f"held {mode.get('held_s', 0.0):.2f} s < {HANDSTAND_HELD_S:g} s")
+        if not mode.get("is_handstand", True):
+            reasons.append("not on the hands (a headstand)")
+    elif name in ("in_place_hop", "forward_hop"):
+        if not mode.get("flight_every_cycle"):
+            reasons.append("no flight in every cycle")
+        if name == "in_place_hop" and abs(bl) >= HOP_DISPLACEMENT_BL:
+            reasons.append(f"moves {bl:.3f} BL/cycle, not in place")
+        if name == "forward_hop" and bl <= HOP_DISPLACEMENT_BL:
+            reasons.append(f"moves {bl:.3f} BL/cycle, not forward")
+        if mode.get("flight_com_rise_m", HOP_MIN_RISE_M) < HOP_MIN_RISE_M:
+            reasons.append(f"a drop, not a jump (COM rise in flight "
+                           f"{1000 * mode['flight_com_rise_m']:.1f} mm < "
+                           f"{1000 * HOP_MIN_RISE_M:g} mm)")
+    else:
+        raise KeyError(f"no target for mode '{name}'")
     return reasons
 
 
@@ -121,7 +124,7 @@ def missed_targets(modes: dict[str, dict[str, Any]], reference: dict[str, dict[s
         if mode["target_met"]:
             continue
         paper_bl = reference.get(name, {}).get("displacement_body_lengths_per_cycle")
-        reasons = missed_reasons(name, mode, paper_bl) or ["its cycles miss the target"]
+        reasons = missed_reasons(name, mode, paper_bl)
         lines.append(f"{mode.get('label', name)} ({name}): {'; '.join(reasons)}.")
     return ("Targets missed nominally: " + " ".join(lines)) if lines else \
         "Every mode meets its nominal target."

@@ -14,7 +14,7 @@ from PIL import Image
 from locomo.config import compose_config
 from locomo.lake import DatasetWriter, Lake
 from locomo.report import write_report
-from locomo.report.paper2 import MODES, mode_target_met
+from locomo.report.paper2 import MODES, missed_reasons, mode_target_met
 from locomo.run_datasets import RunDatasets, StageKey
 from locomo.stages import get_stage
 
@@ -252,3 +252,14 @@ def test_missed_targets_say_why_in_words() -> None:
     summaries["mode"] = {"backward_crawl": mode(0.3, steady_bl_per_cycle=0.3, is_crawl=True)}
     assert missed_targets(metrics_from(summaries, 0.4545)["modes"], reference_table()) == \
         "Every mode meets its nominal target."
+
+
+def test_every_missed_test_is_named_in_words() -> None:
+    """The words and the yes/no come from one list of failed tests: a hop without a flight in
+    every cycle, or a handstand held too briefly, is named (not 'its cycles miss the target')."""
+    hop = {**mode(0.0), "flight_every_cycle": False, "flight_com_rise_m": 0.01}
+    assert missed_reasons("in_place_hop", hop, None) == ["no flight in every cycle"]
+    assert not mode_target_met("in_place_hop", hop)
+    stand = {**mode(0.1), "reached": True, "held_s": 0.5, "is_handstand": True}
+    assert missed_reasons("handstand", stand, None) == ["held 0.50 s < 1 s"]
+    assert mode_target_met("handstand", {**stand, "held_s": 1.0})
