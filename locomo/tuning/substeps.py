@@ -14,9 +14,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import pybullet as p
-
 from locomo.motions.mode_metrics import FLOOR_STEP_PEAK_KEY
+from locomo.motions.runner import floor_contacts
 from locomo.sim.world import World
 
 
@@ -44,9 +43,7 @@ class StepPeakWorld(World):
 
     def floor_force_n(self) -> float:
         """The robot-floor normal force (N) now, summed over contact points."""
-        contacts = p.getContactPoints(bodyA=self.body, bodyB=self.meter.floor_id,
-                                      physicsClientId=self.client_id)
-        return math.fsum(c[9] for c in contacts if c[9] > 0.0)
+        return math.fsum(c[9] for c in floor_contacts(self))
 
 
 def with_step_peaks(columns: dict[str, list[Any]], step_peak_n: list[float]
