@@ -11,8 +11,8 @@ from locomo.stages.search import run_search
 
 def test_every_node_is_a_segment_or_a_replay_and_a_repeat_is_remembered():
     with worker_pool(1):
-        first = run_search(unguided_task(25))
-        again = run_search(unguided_task(25))
+        first = run_search(unguided_task(node_budget=25, library_moves="false"))
+        again = run_search(unguided_task(node_budget=25, library_moves="false"))
     cost = first.cost
     assert cost["segments_simulated"] > 10 and cost["segments_remembered"] == 0
     assert first.nodes_expanded == cost["segments_simulated"] + cost["replays"]

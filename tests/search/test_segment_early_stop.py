@@ -9,10 +9,9 @@ from collections.abc import Iterator
 
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
+from unguided_tasks import unguided_task
 
 import locomo.search.simulator as simulator
-from locomo.config import compose_config
 from locomo.episodes import seated_posture, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import fall_reason, leg_pitch_indices, slipped, with_held
@@ -20,14 +19,6 @@ from locomo.parallel import worker_pool
 from locomo.stages.search import SearchTask, _acceptance, run_search
 
 DURATION_S = 0.4
-
-
-def standup_task(**search: object) -> SearchTask:
-    cfg = compose_config(["+experiment=standup",
-                          *(f"search.{k}={v}" for k, v in search.items())])
-    return SearchTask("unguided", OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
-                      OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search),
-                      cfg.seed, (), {"conditions": [{"value": 0.0085}, {"value": 0.237}]})
 
 
 def segments(task: SearchTask) -> simulator.WorldSegments:
@@ -90,7 +81,7 @@ def played(monkeypatch) -> list[int]:
 
 def test_a_lost_segment_stops_at_its_first_lost_tick_and_keeps_no_state(played):
     stopped = 0
-    for sim, root, q_from, q_to, (state, _, lost, _) in segmented_moves(standup_task()):
+    for sim, root, q_from, q_to, (state, _, lost, _) in segmented_moves(unguided_task()):
         ticks = played[-1]
         whole, whole_lost = whole_segment(sim, root, q_from, q_to, DURATION_S)
         assert lost == whole_lost
@@ -119,7 +110,7 @@ def tipped_or_slipped(sim: simulator.WorldSegments, values: dict[str, np.ndarray
 
 def test_a_kept_segment_ends_where_the_whole_segment_ends():
     kept = 0
-    for sim, root, q_from, q_to, (state, end, lost, q) in segmented_moves(standup_task()):
+    for sim, root, q_from, q_to, (state, end, lost, q) in segmented_moves(unguided_task()):
         if lost:
             continue
         kept += 1
@@ -134,7 +125,7 @@ def test_a_kept_segment_ends_where_the_whole_segment_ends():
 
 
 def test_the_search_finds_the_same_with_and_without_early_stop(monkeypatch, played):
-    task = standup_task(node_budget=40, library_moves="false")
+    task = unguided_task(node_budget=40, library_moves="false")
     with worker_pool(1):
         early = run_search(task)
     early_ticks = sum(played)

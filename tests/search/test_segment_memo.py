@@ -28,7 +28,7 @@ def recorded(monkeypatch) -> list:
 
 
 def test_a_repeated_search_is_remembered_and_sees_what_the_simulation_gives(monkeypatch):
-    task = unguided_task(20)
+    task = unguided_task(node_budget=20, library_moves="false")
     seen = recorded(monkeypatch)
     with worker_pool(1):  # the memos live as long as the run's pool
         first = run_search(task)
@@ -47,7 +47,7 @@ def test_a_repeated_search_is_remembered_and_sees_what_the_simulation_gives(monk
 
 
 def test_searching_another_environment_frees_the_first_ones_memo():
-    task = unguided_task(20)
+    task = unguided_task(node_budget=20, library_moves="false")
     with worker_pool(1):
         run_search(task)
         memos = simulator.search_memos()

@@ -1,5 +1,5 @@
-"""A small library-unguided stand-up search task for the search tests (no library moves, a few
-nodes), shared by the memo and cost tests."""
+"""A small library-unguided stand-up search task for the search tests (`search.*` overrides, e.g.
+no library moves and a few nodes), shared by the memo, cost and early-stop tests."""
 
 from __future__ import annotations
 
@@ -12,9 +12,10 @@ GP_F = {"name": "GP_F", "t_ms": 2000, "conditions": [
     {"attr": "COM_x", "op": "=", "value": 0.0085}, {"attr": "COM_z", "op": "=", "value": 0.237}]}
 
 
-def unguided_task(node_budget: int) -> SearchTask:
-    cfg = compose_config(["+experiment=standup", f"search.node_budget={node_budget}",
-                          "search.library_moves=false"])
+def unguided_task(**search: object) -> SearchTask:
+    """The standup experiment's library-unguided search with `search.*` overrides."""
+    cfg = compose_config(["+experiment=standup",
+                          *(f"search.{k}={v}" for k, v in search.items())])
     return SearchTask("unguided", OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env),
                       OmegaConf.to_object(cfg.motion), OmegaConf.to_object(cfg.search),
                       cfg.seed, (), GP_F)
