@@ -42,7 +42,7 @@ from benchmarks.generate import floor_rows, replay_stage, stage_floor  # noqa: E
 REPO = Path(__file__).resolve().parents[1]
 QUICK = ["motion.n_motions=96", "learner.guideposts.min_support=3", "search.node_budget=150"]
 COLD_S, COLD_GOAL_S, WARM_S, FLOOR_SHARE = 150, 120, 10, 0.8
-FLOOR_EPISODES = 12  # training motions timed for early stop's saving (the library's first)
+EARLY_STOP_MOTIONS = 12  # training motions timed for early stop's saving (the library's first)
 
 
 def run_once(lake: Path, run_dir: Path, extra: list[str]) -> tuple[float, dict[str, Any]]:
@@ -92,7 +92,7 @@ def rounds(quick: bool) -> list[dict[str, Any]]:
             costs = search_costs(lake, metrics)
             warm_s, _ = run_once(lake, Path(tmp) / "warm", extra)
             warm_load = table.load_average()
-        time_saved, ticks_saved = early_stop_saving(FLOOR_EPISODES)
+        time_saved, ticks_saved = early_stop_saving(EARLY_STOP_MOTIONS)
         out.append({"time_saved": time_saved, "ticks_saved": ticks_saved,
                     "cold_s": cold_s, "cold_load": cold_load, "warm_s": warm_s,
                     "warm_load": warm_load, **generation, "replay_load": replay_load,
@@ -126,7 +126,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
         {"figure": f"generation time saved by motion.early_stop{mode}",
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "
-                 f"{FLOOR_EPISODES} motions with and without, alternately; median of {n}; "
+                 f"{EARLY_STOP_MOTIONS} motions with and without, alternately; median of {n}; "
                  f"{loads('early_stop_load')}"},
         robustness_share(done[-1]["costs"], mode),
         search_split(done[-1]["costs"], mode),
