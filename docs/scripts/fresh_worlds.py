@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import json
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
@@ -39,9 +38,8 @@ CRAWL_RUNS = ("mode_forward_crawl", "mode_backward_crawl")
 def check_fresh(config: dict[str, Any]) -> None:
     """Every fresh value (and seed) is one the dataset's suite never uses."""
     suite = suite_of(config)
-    used = {(f.name, getattr(p, f.name)) for p in [*suite.acceptance.values(),
-                                                  *suite.evaluation.values()]
-            for f in fields(Perturbation) if getattr(p, f.name) != getattr(Perturbation(), f.name)}
+    used = {change for p in [*suite.acceptance.values(), *suite.evaluation.values()]
+            for change in p.changes().items()}
     for name, p in FRESH.items():
         clash = set(p.changes().items()) & used
         if clash:
