@@ -28,11 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pitched_trot_pages as gen  # noqa: E402
 
 from locomo.motions.locomotion import page_library, with_cycles  # noqa: E402
-from locomo.motions.mode_metrics import mode_summary  # noqa: E402
-from locomo.motions.pages import MotionManager  # noqa: E402
-from locomo.motions.runner import Trace, inside_flag, play_pages  # noqa: E402
 from locomo.parallel import parallel_map, worker_pool  # noqa: E402
-from locomo.robots.roles import hop_knees  # noqa: E402
 from locomo.tuning import pages as tp  # noqa: E402
 from locomo.tuning.cem import cem_maximise  # noqa: E402
 
@@ -72,14 +68,7 @@ def rollout(task: tuple[str, dict, str]) -> float:
     except (SystemExit, ValueError):
         return tp.BLOWN_UP_SCORE
     library = tp._without_next(with_cycles(library, run), run.cycle_page)
-    b.world.restore_state(b.state)
-    manager = MotionManager(library, b.world.control_dt_s, zmp_inside=inside_flag)
-    trace = Trace(b.world.robot.joint_names)
-    play_pages(b.world, manager, [ENTRY], trace, run.cycle_page, tuning.hold_s, b.q_cmd)
-    summary = mode_summary(trace.columns, run, b.motion.fall, b.world.control_dt_s,
-                           b.motion.body_length_m, b.standing_com_z_m, b.motion.min_flight_s,
-                           b.weight_n, knees=hop_knees(b.world.robot),
-                           max_force_bw=tuning.objective.max_force_bw)
+    summary = tp.evaluate_library(tuning, b, run, library, ENTRY)
     return tp.score(tuning.objective, run.direction, summary)
 
 

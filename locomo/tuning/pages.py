@@ -240,13 +240,20 @@ def evaluate(tuning: TuningConfig, values: np.ndarray, ref: str | None = None,
         library = _without_next(library, tuning.tune.page)
     if run.cycle_page is not None and _chain_has(library, tuning.tune.page, run.cycle_page):
         library = _without_next(library, run.cycle_page)
+    return evaluate_library(tuning, b, run, library, tuning.tune.page)
+
+
+def evaluate_library(tuning: TuningConfig, b: Any, run: Any, library: PageLibrary,
+                     page: str) -> dict[str, Any]:
+    """Measurements of `run` on bench `b` (bench()'s world, restored to its start) playing
+    `library` from `page` on, as evaluate scores a candidate (with the every-step force peaks
+    where the bench's world records them)."""
     b.world.restore_state(b.state)
     manager = MotionManager(library, b.world.control_dt_s, zmp_inside=inside_flag)
     trace = Trace(b.world.robot.joint_names)
     if isinstance(b.world, StepPeakWorld):
         b.world.step_peak_n.clear()
-    play_pages(b.world, manager, [tuning.tune.page], trace, run.cycle_page, tuning.hold_s,
-               b.q_cmd)
+    play_pages(b.world, manager, [page], trace, run.cycle_page, tuning.hold_s, b.q_cmd)
     columns = (with_step_peaks(trace.columns, b.world.step_peak_n)
                if isinstance(b.world, StepPeakWorld) else trace.columns)
     # the objective's force limit, so a crawl's figures count the impacts over it
