@@ -141,6 +141,9 @@ CLI_CASES = [
     locomo_case("middle_posture_between_ticks", (*STANDUP, "motion.middle_at_ms=1002"),
                 "motion.middle_at_ms=1002 is not on the control ticks; allowed: a multiple of "
                 "robot.control_dt_s (4 ms)"),
+    locomo_case("motion_end_between_ticks", (*STANDUP, "motion.duration_ms=2002"),
+                "motion.duration_ms=2002 is not on the control ticks; allowed: a multiple of "
+                "robot.control_dt_s (4 ms)"),
     locomo_case("search_level_between_ticks", (*STANDUP, "search.step_ms=402"),
                 "search.step_ms=402 is not on the control ticks; allowed: a multiple of "
                 "robot.control_dt_s (4 ms)"),

@@ -356,10 +356,12 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
         return
     tick_ms = 1000 * float(cfg.robot.control_dt_s)
     dfs, library = OmegaConf.to_object(cfg.search), OmegaConf.to_object(cfg.motion)
-    steps = set(range(dfs.step_ms, library.duration_ms + 1, dfs.step_ms))
+    steps = level_times_ms(replace(dfs, library_levels=False), library.duration_ms)
     for t_ms in library_levels_ms(dfs, library):
         if abs(t_ms / tick_ms - round(t_ms / tick_ms)) > 1e-6:
             key, value = (("search.step_ms", dfs.step_ms) if t_ms in steps
+                          else ("motion.duration_ms", library.duration_ms)
+                          if t_ms == library.duration_ms
                           else ("motion.middle_at_ms", library.middle_at_ms))
             raise ConfigError(f"{key}={value} is not on the control ticks; allowed: a "
                               f"multiple of robot.control_dt_s ({tick_ms:g} ms)")
