@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from locomo.episodes import retire_world, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import StandupSuccessConfig, fall_reason, fallen, slipped
 from locomo.parallel import resources
@@ -54,16 +55,29 @@ class FootPlantedCom:
         return np.stack([x_g[..., 0], z_g[..., 0], z_g[..., 1]], axis=-1)
 
 
+@dataclass(eq=False)
+class SearchState:
+    """A state the search reached (a node's, WorldSegments' state): the saved state `state_id`
+    of `world` (None once released), and how it was reached, `made_from` (the state and the
+    segment q_from -> q_to of duration_s played from it; None: the settled seated root), so it
+    can be simulated again in another world: a search whose world blew up goes on in a fresh
+    one (WorldSegments._leave_world)."""
+
+    world: World
+    state_id: int | None
+    made_from: tuple[SearchState, np.ndarray, np.ndarray, float] | None
+
+
 @dataclass
 class _Memo:
     """What one world has simulated for searches with one success test, by what determines it
     (the physics is deterministic from a restored state)."""
 
-    root: tuple[int, dict[str, float], np.ndarray] | None = None
-    segments: dict[tuple, tuple[int, dict[str, float], bool, np.ndarray]] = \
+    root: tuple[SearchState, dict[str, float], np.ndarray] | None = None
+    segments: dict[tuple, tuple[SearchState | None, dict[str, float], bool, np.ndarray]] = \
         field(default_factory=dict)
     accepted: dict[bytes, tuple[int, bool]] = field(default_factory=dict)  # (replays, verdict)
-    states: set[int] = field(default_factory=set)  # the saved states held above
+    states: set[SearchState] = field(default_factory=set)  # the saved states held above
     hits: int = 0
     made_by: dict[object, str] = field(default_factory=dict)  # entry key -> search label
     lost_by: dict[tuple, LostBy] = field(default_factory=dict)  # a lost segment's first test
@@ -122,7 +136,8 @@ class SearchMemos:
         self._world, self._memos = None, {}
         for memo in memos.values():
             for state in memo.states if world is not None and world.client_id >= 0 else ():
-                world.discard_state(state)  # a closed world has freed them all
+                if state.world is world and state.state_id is not None:
+                    world.discard_state(state.state_id)  # a closed world has freed them all
             memo.root = None
             memo.segments.clear()
             memo.accepted.clear()
@@ -152,6 +167,10 @@ class SearchCost:
     replays: int = 0  # whole-motion replays simulated (nominal and perturbed)
     verdicts_remembered: int = 0
     replay_cpu_s: float = 0.0
+    # Worlds the search left because their physics blew up (a segment's or a nominal
+    # replay's), and the states it simulated again in the fresh world (not nodes).
+    worlds_left: int = 0
+    states_rebuilt: int = 0
 
     def as_dict(self) -> dict[str, float]:
         return {k: round(v, 3) if isinstance(v, float) else v for k, v in asdict(self).items()}
@@ -231,28 +250,33 @@ class WorldSegments:
         self.clearance = SoleClearance(robot, slope_deg)
         self.feet_start_xy_m = (0.0, 0.0)  # where the seated robot's feet are (set by root)
         self.cost = SearchCost()
-        self.memo = search_memos().memo(world, repr((test, acceptance.settle_s,
-                                                     acceptance.task.standing_trunk_z_m,
-                                                     acceptance.nominal,
-                                                     acceptance.perturbations)))
+        self.context = repr((test, acceptance.settle_s, acceptance.task.standing_trunk_z_m,
+                             acceptance.nominal, acceptance.perturbations))
+        self.memo = search_memos().memo(world, self.context)
+        # States of a world the search left, by those it holds (_here).
+        self._moved: dict[SearchState, SearchState] = {}
 
-    def root(self) -> tuple[int, dict[str, float], np.ndarray]:
+    def root(self) -> tuple[SearchState, dict[str, float], np.ndarray]:
         if self.memo.root is None:
             values = self.world.reset("seated").as_dict()
             values["trunk_z_m"] = float(self.world.base_pose()[2, 3] - values["feet_z_m"])
-            self.memo.root = (self.world.save_state(), values, self.world.joint_positions())
-            self.memo.states.add(self.memo.root[0])
+            root = SearchState(self.world, self.world.save_state(), None)
+            self.memo.root = (root, values, self.world.joint_positions())
+            self.memo.states.add(root)
         state, values, q = self.memo.root
         self.feet_start_xy_m = (values["feet_x_m"], values["feet_y_m"])
         return state, dict(values), q.copy()
 
-    def segment(self, state: int, q_from: np.ndarray, q_to: np.ndarray,
-                duration_s: float) -> tuple[int | None, dict[str, float], bool, np.ndarray]:
+    def segment(self, state: SearchState, q_from: np.ndarray, q_to: np.ndarray, duration_s: float
+                ) -> tuple[SearchState | None, dict[str, float], bool, np.ndarray]:
         """Play q_from -> q_to from a saved state; `lost` if the robot fell, its feet slipped
         beyond the success test's limit (the whole motion would fail it), the stretch breaks
         the acceptance's nominal margins (no motion through it can be accepted), or the
         simulation blew up (world.instability). A lost segment is pruned, so where it ends is
-        never used: it stops at its first lost tick (LossWatch) and saves no state (None)."""
+        never used: it stops at its first lost tick (LossWatch) and saves no state (None). A
+        segment that blows up retires its world, and the search goes on in a fresh one
+        (_leave_world)."""
+        state = self._here(state)
         key = (state, q_from.tobytes(), q_to.tobytes(), duration_s)
         if key in self.memo.segments:
             self.memo.answer(key, self.label, "segments")
@@ -261,26 +285,33 @@ class WorldSegments:
             _segments.notify(self.memo.lost_by.get(key))
             return end_state, dict(end), lost, q.copy()
         started = time.thread_time()
-        self.world.restore_state(state)
+        assert state.state_id is not None  # _here made it live
+        self.world.restore_state(state.state_id)
+        stable_start = self.world.instability is None  # (a root may be unstable as placed)
         watch = LossWatch(self.world, self.test, self.acceptance.nominal, self.feet_start_xy_m)
         recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
                          stop_early=watch)
         lost_by = watch.broken or self._whole_segment_broken(recording.values, recording.q)
         lost = lost_by is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
-        result = (None if lost else self.world.save_state(), end, lost, recording.q[-1])
+        made = None if lost else SearchState(self.world, self.world.save_state(),
+                                             (state, q_from.copy(), q_to.copy(), duration_s))
+        result = (made, end, lost, recording.q[-1])
         if len(self.memo.segments) < MEMO_SEGMENTS:
             self.memo.segments[key] = result
             self.memo.made_by[key] = self.label
-            if result[0] is not None:
-                self.memo.states.add(result[0])
+            if made is not None:
+                self.memo.states.add(made)
             if lost_by is not None:
                 self.memo.lost_by[key] = lost_by
         _segments.notify(lost_by)
         self.cost.segments_simulated += 1
         self.cost.segment_ticks += len(recording.t_s)
         self.cost.segment_cpu_s += time.thread_time() - started
-        return result[0], dict(end), lost, result[3].copy()
+        if stable_start and self.world.instability is not None:
+            retire_world(self.world.robot, self.world.env, self.world.seed)
+            self._leave_world()
+        return made, dict(end), lost, result[3].copy()
 
     def _whole_segment_broken(self, values: dict[str, np.ndarray], q: np.ndarray
                               ) -> LostBy | None:
@@ -317,6 +348,9 @@ class WorldSegments:
             spent_cpu_s = self.acceptance.spent_cpu_s  # the replay's own timer (_timed)
             passed = check()
             self.cost.replay_cpu_s += self.acceptance.spent_cpu_s - spent_cpu_s
+            if self.world.instability is not None:
+                # The nominal replay, in the search's world, blew up (run_standup retired it).
+                self._leave_world()
             if not passed:
                 self.memo.accepted[key] = (replays, False)
                 self.memo.made_by[key] = self.label
@@ -325,10 +359,54 @@ class WorldSegments:
         self.memo.made_by[key] = self.label
         return True
 
-    def release(self, state: int | None) -> None:
+    def release(self, state: SearchState | None) -> None:
         """Free a state unless it is remembered (a lost segment saved none)."""
-        if state is not None and state not in self.memo.states:
-            self.world.discard_state(state)
+        if state is None:
+            return
+        for held in (state, self._moved.pop(state, None)):
+            if held is not None and held not in self.memo.states:
+                _discard(held)
+
+    def _leave_world(self) -> None:
+        """Go on in this process's world for the same (robot, env, seed) if it is no longer
+        this one (retire_world after a blow-up: pybullet keeps something of the non-finite
+        state that restoring does not undo): a fresh world, and a memo of its own (the old
+        world's states are freed). The states the search still holds are simulated again
+        there when next used (_here), from the root, as a fresh world gives them."""
+        world = world_for(self.world.robot, self.world.env, self.world.seed)
+        if world is self.world:  # not retired: a posture unstable as placed stays so
+            return
+        self.world = world
+        self.memo = search_memos().memo(world, self.context)
+        self.cost.worlds_left += 1
+
+    def _here(self, state: SearchState) -> SearchState:
+        """The state in this search's world: a state saved in a world the search has left is
+        simulated again here (once) from its parent's, as it was reached (not a node)."""
+        if state.world is self.world:
+            return state
+        if state.made_from is None:
+            return self.root()[0]
+        moved = self._moved.get(state)
+        if moved is not None and moved.world is self.world:
+            return moved
+        parent, q_from, q_to, duration_s = state.made_from
+        start = self._here(parent)
+        self.world.restore_state(start.state_id)
+        play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
+        moved = SearchState(self.world, self.world.save_state(), (start, q_from, q_to, duration_s))
+        self._moved[state] = moved
+        self.cost.states_rebuilt += 1
+        if parent.state_id is None and start is not parent:  # released: only a step on the way
+            self.release(parent)
+        return moved
+
+
+def _discard(state: SearchState) -> None:
+    """Free a state's saved world state, if its world still holds it."""
+    if state.state_id is not None and state.world.client_id >= 0:
+        state.world.discard_state(state.state_id)
+    state.state_id = None
 
 
 class KinematicSegments:

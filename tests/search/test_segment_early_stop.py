@@ -52,10 +52,10 @@ def segmented_moves(task: SearchTask) -> Iterator[tuple]:
             yield sim, root, q_from, q_to, sim.segment(root, q_from, q_to, DURATION_S)
 
 
-def whole_segment(sim: simulator.WorldSegments, state: int, q_from: np.ndarray,
-                  q_to: np.ndarray, duration_s: float):
+def whole_segment(sim: simulator.WorldSegments, state: simulator.SearchState,
+                  q_from: np.ndarray, q_to: np.ndarray, duration_s: float):
     """The segment as simulated before early stop: every tick, then the whole test."""
-    sim.world.restore_state(state)
+    sim.world.restore_state(state.state_id)
     rec = play(sim.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
     lost = fall_reason(rec.values, sim.test) is not None \
         or slipped(rec.values, sim.test, sim.feet_start_xy_m) \

@@ -57,7 +57,7 @@ def test_searching_another_environment_frees_the_first_ones_memo():
         higher = type(task.env).from_dict({**task.env.to_dict(), "chair_height_mm": 140.0})
         run_search(dataclasses.replace(task, env=higher))
         assert memos.world not in (None, first_world)
-        assert not set(first_world._saved) & held  # its states were discarded
+        assert not set(first_world._saved) & {state.state_id for state in held}  # discarded
         second_world = memos.world
     assert memos.world is None and second_world.client_id == -1  # the pool closed both
 
