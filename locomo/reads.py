@@ -10,8 +10,18 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+# Keys added to a config group after datasets were made with it, and the value every older
+# dataset was made with: at that value the key is left out of the reads, so those datasets keep
+# their ids; any other value changes the id, as it changes the output.
+ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {"robot": {"servo_model": "velocity"}}
+
 
 def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:
     """The named top-level config entries as plain values (a stage's `reads`)."""
-    return {key: OmegaConf.to_container(cfg[key], resolve=True)
+    return {key: _without_added_defaults(key, OmegaConf.to_container(cfg[key], resolve=True))
             if isinstance(cfg[key], DictConfig) else cfg[key] for key in keys}
+
+
+def _without_added_defaults(key: str, part: Any) -> Any:
+    added = ADDED_AT_DEFAULT.get(key, {})
+    return {k: v for k, v in part.items() if k not in added or v != added[k]}

@@ -49,6 +49,9 @@ joint_roles:
 # limit (not its damping), times these factors; 1.0 = the model as described here.
 mass_scale: 1.0
 torque_scale: 1.0
+# Servo model (locomo.sim.servos): velocity (pybullet's position motor, every result so far) or
+# torque (the MX-28's P controller and DC-motor law, docs/robots.md "The MX-28 torque model").
+servo_model: velocity
 links:
 - name: body
   mass_kg: 0.9756

@@ -3,9 +3,11 @@
 the 8 held-out worlds of docs/scripts/fresh_worlds.py (values and seeds the suite never uses).
 Plays as `python -m locomo.motions.play FILE --page ... --from ...` does (its `play` and
 `outcome`; the CLI reaches the evaluation worlds with --perturbation, not the fresh ones).
-Prints one markdown row per sequence; quoted in docs/motions.md.
+Prints one markdown row per sequence; quoted in docs/motions.md. --servo-model picks the robot
+config's servo model (locomo.sim.servos: `velocity`, the default, or `torque`, the MX-28 law).
 
-    python docs/scripts/stock_pages_worlds.py [--sequence f_up ...] [--workers 2]
+    python docs/scripts/stock_pages_worlds.py [--sequence f_up ...] [--servo-model torque]
+        [--workers 2]
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from locomo.motions.play import (
     load_library,
     play_and_judge,
 )
+from locomo.robots.spec import SERVO_MODELS
 from locomo.sim.perturb import perturbed
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -59,11 +62,11 @@ def stock_library(setup: Setup) -> PageLibrary:
         return load_library(str(STOCK_MOTION_FILE), setup.robot, setup.robot.control_dt_s)
 
 
-def stands(job: tuple[str, str]) -> tuple[str, str, bool, float | None]:
-    """(sequence, world, ended standing, time to stand s) of one run."""
-    sequence, world = job
+def stands(job: tuple[str, str, str]) -> tuple[str, str, bool, float | None]:
+    """(sequence, world, ended standing, time to stand s) of one run with that servo model."""
+    sequence, world, servo_model = job
     pages, posture = STOCK_SEQUENCES[sequence]
-    setup = setup_of(world)
+    setup = setup_of(world, [f"robot.servo_model={servo_model}"])
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
     _, result = play_and_judge(setup, stock_library(setup), run)
     return sequence, world, bool(result["ended_standing"]), result["time_to_stand_s"]
@@ -85,10 +88,11 @@ def row(sequence: str, results: Sequence[tuple[str, str, bool, float | None]]) -
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sequence", action="append", choices=list(STOCK_SEQUENCES))
+    parser.add_argument("--servo-model", choices=SERVO_MODELS, default="velocity")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     sequences = args.sequence or list(STOCK_SEQUENCES)
-    jobs = [(s, w) for s in sequences for w in world_names()]
+    jobs = [(s, w, args.servo_model) for s in sequences for w in world_names()]
     with ProcessPoolExecutor(args.workers) as pool:
         results = list(pool.map(stands, jobs))
     print("| pages | nominal | evaluation worlds standing | fresh worlds standing |")

@@ -19,11 +19,12 @@ from pathlib import Path
 from typing import ClassVar
 
 from locomo.plugins import ROBOTS
-from locomo.ranges import Registered, Rule
+from locomo.ranges import OneOf, Registered, Rule
 from locomo.robots.roles import check_roles, require_roles
 from locomo.robots.schema import SchemaError, from_dict, load_yaml_config, to_dict
 
 GEOM_SHAPES = ("box", "sphere", "cylinder")
+SERVO_MODELS = ("velocity", "torque")  # locomo.sim.servos implements each
 SERVO_CENTRE = 2048
 SERVO_UNITS_PER_TURN = 4096
 CONF_ROBOT_DIR = Path(__file__).resolve().parents[2] / "conf" / "robot"
@@ -152,10 +153,17 @@ class RobotSpec:
     # every servo's torque limit (not its motor damping), scaled by these factors.
     mass_scale: float = 1.0
     torque_scale: float = 1.0
+    # How the servos are simulated (SERVO_MODELS; locomo.sim.servos): "velocity", pybullet's
+    # position motor (a velocity law at up to max_torque_nm; every dataset before session 11),
+    # or "torque", the DC-motor law of a Dynamixel MX-28 (torque = stall x (duty - speed /
+    # no-load speed), duty from the position error) evaluated every physics step. The default
+    # is left out of the stages' dataset ids (locomo.reads), so older ids stay valid.
+    servo_model: str = "velocity"
 
     # A robot config's name is a registered robot (its package's ROBOT: postures, page library),
     # checked at start (locomo.config.validate) rather than when the first world is built.
-    RANGES: ClassVar[dict[str, Rule]] = {"name": Registered(ROBOTS)}
+    RANGES: ClassVar[dict[str, Rule]] = {"name": Registered(ROBOTS),
+                                         "servo_model": OneOf(SERVO_MODELS)}
 
     @classmethod
     def from_dict(cls, data: object) -> RobotSpec:
@@ -195,6 +203,8 @@ class RobotSpec:
         _check_positive("control_dt_s", self.control_dt_s)
         _check_positive("mass_scale", self.mass_scale)
         _check_positive("torque_scale", self.torque_scale)
+        if self.servo_model not in SERVO_MODELS:
+            raise SchemaError(f"servo_model: {self.servo_model!r} is not one of {SERVO_MODELS}")
         _check_links(self.links)
         link_names = {link.name for link in self.links}
         if self.trunk_link not in link_names:

@@ -1,11 +1,34 @@
 """Position servos on pybullet joints, with each servo's torque and velocity limits.
 
-pybullet's POSITION_CONTROL motor is a velocity constraint solved together with the contacts:
-it drives the joint velocity to ``positionGain * error / dt + (1 - velocityGain) * velocity``,
-clamped to ``maxVelocity``, using at most ``force``. With positionGain = kp_per_s * dt that is
-the spec's servo model (velocity = kp_per_s * error, saturating at the servo's speed and
-torque). Being implicit it stays stable for stiff servos at the 1 ms step, and needs no Python
-work per physics step (a hand-written PD torque loop would: one call per substep).
+Two models (the robot config's `servo_model`):
+
+"velocity" (the default, every dataset before session 11). pybullet's POSITION_CONTROL motor
+is a velocity constraint solved together with the contacts: it drives the joint velocity to
+``positionGain * error / dt + (1 - velocityGain) * velocity``, clamped to ``maxVelocity``,
+using at most ``force``. With positionGain = kp_per_s * dt that is the spec's servo model
+(velocity = kp_per_s * error, saturating at the servo's speed and torque). Being implicit it
+stays stable for stiff servos at the 1 ms step, and needs no Python work per physics step. It
+holds any load up to max_torque_nm at zero position error.
+
+"torque": a Dynamixel MX-28 as its firmware and DC motor make it (docs/robots.md, "The
+MX-28 torque model", for the sources). The firmware's P controller turns the position error
+into a PWM duty, ``duty = clip(Kp * error, -1, 1)`` (Kp = P gain / 8 per position unit of
+0.088 deg, out of 1023 full duty: the default P gain 32 gives full duty at 256 units, 22.5
+deg); the motor's torque is then ``stall torque * (duty - speed / no-load speed)`` (its
+back-EMF), clipped at the stall torque: the stall torque at rest, nothing at the no-load
+speed, and under a static load a sag of load / (stall * Kp). It is computed before every
+physics step from the joint's angle and speed. The law is a damper, b * (target speed -
+speed), towards the target speed ``duty * no-load speed`` with b = stall / no-load speed. As
+an explicit joint torque (TORQUE_CONTROL) it is unstable at the 1 ms step: on a light link (an
+ankle roll, 9e-5 kg m2 about its axis) b * dt / I is 4.8, and an explicit damper overshoots
+once that passes 2 (the URDF's own joint damping, the same b, blows the model up by itself
+once the motors are off; docs/robots.md has the numbers). So the law is applied through
+pybullet's velocity motor, solved with the contacts: target speed ``duty * no-load speed``,
+force limit the law's torque at the step's speed. Wherever the joint's effective inertia
+(with whatever it pushes on) needs more than that to reach the target speed in one step,
+which is every loaded joint, the motor applies exactly the law's torque; where less would do
+(a light, unloaded link), it applies that less and reaches the target speed instead of
+overshooting it. The URDF's joint damping is switched off, as the law includes it.
 """
 
 from __future__ import annotations
@@ -30,11 +53,25 @@ class ServoBank:
         self._kd = [s.kd for s in servos]
         self.max_velocity = [s.max_velocity_rad_s for s in servos]
         self.targets = np.zeros(len(joint_ids))
+        # The torque model runs `drive` before every physics step (World.step_physics).
+        self.per_step = spec.servo_model == "torque"
+        if self.per_step:
+            # The URDF's joint damping is the same back-EMF (locomo.robots.urdf.motor_damping),
+            # which pybullet applies as an explicit torque: the law below takes it over.
+            for joint in joint_ids:
+                p.changeDynamics(body, joint, jointDamping=0.0, physicsClientId=client)
+            self.motor = MotorLaw(np.array(self.max_torque), np.array(self.max_velocity),
+                                  np.array([s.kp_per_s / s.max_velocity_rad_s for s in servos]))
+            self._duty_per_rad = self.motor.duty_per_rad
 
     def configure(self) -> None:
         """Set each motor's velocity limit and current target. pybullet keeps the limit across
         later array commands (which cannot carry it) and state restores, so this runs once per
-        placement."""
+        placement. The torque model sets its motors before every physics step instead
+        (`drive`), starting now."""
+        if self.per_step:
+            self.drive()
+            return
         for i, joint in enumerate(self._ids):
             p.setJointMotorControl2(
                 self._body, joint, p.POSITION_CONTROL, targetPosition=float(self.targets[i]),
@@ -45,12 +82,18 @@ class ServoBank:
         """New position targets (rad, spec order), clipped to the joint limits.
 
         kp_scale (spec order; None = 1): compliance for this command, a factor on each servo's
-        kp_per_s, e.g. a Robotis P gain relative to its default (locomo.motions.pages.kp_scale).
-        Every command sets the gains, so a command without it restores the spec's. A lower gain
-        makes the servo follow more slowly; it does not make it sag under a static load, since
-        the velocity-constraint motor holds any load up to max_torque_nm at zero error.
+        kp_per_s (the torque model: on its duty per radian, i.e. the MX-28's P gain), e.g. a
+        Robotis P gain relative to its default (locomo.motions.pages.kp_scale). Every command
+        sets the gains, so a command without it restores the spec's. With the velocity model a
+        lower gain makes the servo follow more slowly; it does not make it sag under a static
+        load, since the velocity-constraint motor holds any load up to max_torque_nm at zero
+        error. With the torque model it sags as the MX-28 does.
         """
         self.targets = self.clipped(targets)
+        if self.per_step:
+            self._duty_per_rad = (self.motor.duty_per_rad if kp_scale is None
+                                  else self.motor.duty_per_rad * kp_scale)
+            return
         gains = self._kp if kp_scale is None else (np.asarray(self._kp) * kp_scale).tolist()
         self._send(self.targets.tolist(), gains)
 
@@ -65,10 +108,56 @@ class ServoBank:
         """`command(targets)` (the spec's gains) for targets `clipped` already, with their
         tolist(): a trajectory clipped and listed at once costs no numpy call per tick."""
         self.targets = targets
+        if self.per_step:
+            self._duty_per_rad = self.motor.duty_per_rad
+            return
         self._send(as_list, self._kp)
+
+    def drive(self) -> None:
+        """The torque model's motors for the next physics step, from the joints' state now."""
+        states = p.getJointStates(self._body, self._ids, physicsClientId=self._client)
+        angle = np.fromiter((s[0] for s in states), float, len(states))
+        speed = np.fromiter((s[1] for s in states), float, len(states))
+        target_speed, force = self.motor.motor_command(self.targets - angle, speed,
+                                                       self._duty_per_rad)
+        p.setJointMotorControlArray(
+            self._body, self._ids, p.VELOCITY_CONTROL, targetVelocities=target_speed.tolist(),
+            forces=force.tolist(), physicsClientId=self._client)
 
     def _send(self, targets: list[float], gains: list[float]) -> None:
         p.setJointMotorControlArray(
             self._body, self._ids, p.POSITION_CONTROL, targetPositions=targets,
             forces=self.max_torque, positionGains=gains, velocityGains=self._kd,
             physicsClientId=self._client)
+
+
+class MotorLaw:
+    """The MX-28's torque law, per servo (arrays in spec order).
+
+    stall_nm: the stall torque (times the world's torque_scale); no_load_rad_s: the no-load
+    speed; duty_per_rad: the P controller's duty per radian of error at the default P gain,
+    kp_per_s / no-load speed (the config's kp_per_s = 15 1/s is Robotis' default P gain 32:
+    full duty at 22.5 deg gives 5.76 / 0.393 = 14.7 1/s, rounded)."""
+
+    def __init__(self, stall_nm: np.ndarray, no_load_rad_s: np.ndarray,
+                 duty_per_rad: np.ndarray):
+        self.stall_nm, self.no_load_rad_s, self.duty_per_rad = stall_nm, no_load_rad_s, duty_per_rad
+
+    def duty(self, error_rad: np.ndarray, duty_per_rad: np.ndarray) -> np.ndarray:
+        """The PWM duty (-1..1) the P controller outputs for a position error."""
+        return (duty_per_rad * error_rad).clip(-1.0, 1.0)
+
+    def torque_nm(self, error_rad: np.ndarray, speed_rad_s: np.ndarray,
+                  duty_per_rad: np.ndarray) -> np.ndarray:
+        """The motor's law: stall x (duty - speed / no-load speed), clipped at the stall."""
+        raw = self.stall_nm * (self.duty(error_rad, duty_per_rad)
+                               - speed_rad_s / self.no_load_rad_s)
+        return raw.clip(-self.stall_nm, self.stall_nm)
+
+    def motor_command(self, error_rad: np.ndarray, speed_rad_s: np.ndarray,
+                      duty_per_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(target speed rad/s, force limit N m) of the velocity motor that applies the law:
+        the law is stall / no-load speed x (target speed - speed), always towards the target
+        speed, so its magnitude at this speed is the limit (the module docstring says why)."""
+        target_speed = self.duty(error_rad, duty_per_rad) * self.no_load_rad_s
+        return target_speed, np.abs(self.torque_nm(error_rad, speed_rad_s, duty_per_rad))

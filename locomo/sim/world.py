@@ -209,8 +209,13 @@ class World:
         beside the raw-replay floor (docs/benchmarks.md). Two clock reads per tick, 0.54 us
         for the pair (tick_ab --costs), against the tick's 450-1000 us of physics."""
         started = time.thread_time()
-        for _ in range(self.substeps):
-            p.stepSimulation(physicsClientId=self.client_id)
+        if self.servos.per_step:  # the torque servo model: its motors follow every step
+            for _ in range(self.substeps):
+                self.servos.drive()
+                p.stepSimulation(physicsClientId=self.client_id)
+        else:
+            for _ in range(self.substeps):
+                p.stepSimulation(physicsClientId=self.client_id)
         self.physics_cpu_s += time.thread_time() - started
         self.physics_steps += self.substeps
 
