@@ -7,13 +7,15 @@ elbow targets at each step's end. Plays exactly as `python -m locomo.motions.pla
 "f up" --from prone` does (play_and_judge), so the outcome column agrees with the CLI. Page steps
 are counted from 1. Quoted in docs/motions.md.
 
-    python docs/scripts/stock_fup_diagnosis.py [--torque 0.85 0.9 ...] [--perturbation NAME ...]
-        [--evaluation] [--fresh] [--json FILE]
+    python docs/scripts/stock_fup_diagnosis.py [--torque 0.85 0.9 ...] [--friction 1.2 ...]
+        [--perturbation NAME ...] [--evaluation] [--fresh] [--servo-model torque] [--json FILE]
 
-Worlds: robot.torque_scale values (default the sweep 0.85, 0.86, ..., 1.0), evaluation
+Worlds: robot.torque_scale values (default the sweep 0.85, 0.86, ..., 1.0), env.friction
+values (default none), evaluation
 perturbations of the suite by name (--evaluation: all of them), and (--fresh) the held-out
 worlds of docs/scripts/fresh_worlds.py (docs/scripts/stock_pages_worlds.py plays all four stock
-sequences in those worlds).
+sequences in those worlds). --servo-model: the robot config's servo model in every world
+(locomo.sim.servos; default `velocity`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from locomo.motions.locomotion import PageRunConfig
 from locomo.motions.play import Setup, play_and_judge
 from locomo.motions.runner import FloorContact
 from locomo.motions.zmp import support_margin_m
+from locomo.robots.spec import SERVO_MODELS
 from locomo.sim.world import World
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -170,14 +173,18 @@ def diagnose(name: str, setup: Setup) -> Diagnosis:
                      step_end_s=ends, step_targets_deg=targets)
 
 
-def worlds(torques: Sequence[float], perturbations: Sequence[str], fresh: bool
+def worlds(torques: Sequence[float], perturbations: Sequence[str], fresh: bool,
+           frictions: Sequence[float] = (), servo_model: str = "velocity"
            ) -> list[tuple[str, Setup]]:
-    """(name, setup) of each world asked for, in the order given."""
-    found = [(f"torque x{t:g}", setup_of("nominal", [f"robot.torque_scale={t}"]))
+    """(name, setup) of each world asked for, in the order given, with that servo model."""
+    model = [f"robot.servo_model={servo_model}"]
+    found = [(f"torque x{t:g}", setup_of("nominal", [*model, f"robot.torque_scale={t}"]))
              for t in torques]
-    found += [(p, setup_of(p)) for p in perturbations]
+    found += [(f"friction {f:g}", setup_of("nominal", [*model, f"env.friction={f}"]))
+              for f in frictions]
+    found += [(p, setup_of(p, model)) for p in perturbations]
     if fresh:
-        found += [(w, setup_of(w)) for w in world_names() if w.startswith("fresh ")]
+        found += [(w, setup_of(w, model)) for w in world_names() if w.startswith("fresh ")]
     return found
 
 
@@ -214,18 +221,20 @@ def targets_table(d: Diagnosis) -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--torque", type=float, nargs="*", default=None)
+    parser.add_argument("--friction", type=float, nargs="*", default=[])
     parser.add_argument("--perturbation", nargs="*", default=[])
     parser.add_argument("--evaluation", action="store_true",
                         help="every evaluation perturbation of the suite")
     parser.add_argument("--fresh", action="store_true")
+    parser.add_argument("--servo-model", choices=SERVO_MODELS, default="velocity")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     torques = DEFAULT_TORQUES if args.torque is None else args.torque
     perturbations = list(args.perturbation)
     if args.evaluation:
         perturbations += list(compose_config().perturbations.evaluation)
-    results = [diagnose(name, setup) for name, setup in worlds(torques, perturbations,
-                                                              args.fresh)]
+    results = [diagnose(name, setup) for name, setup in worlds(
+        torques, perturbations, args.fresh, args.friction, args.servo_model)]
     throw, rise = step_label(THROW_STEP), step_label(RISE_STEP)
     print(f"| world | stands | feet off s | feet back s | feet loaded in {rise} % | "
           f"{rise} entry s | pitch deg | "

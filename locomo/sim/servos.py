@@ -24,7 +24,8 @@ ankle roll, 9e-5 kg m2 about its axis) b * dt / I is 4.8, and an explicit damper
 once that passes 2 (the URDF's own joint damping, the same b, blows the model up by itself
 once the motors are off; docs/robots.md has the numbers). So the law is applied through
 pybullet's velocity motor, solved with the contacts: target speed ``duty * no-load speed``,
-force limit the law's torque at the step's speed. Wherever the joint's effective inertia
+force limit the law's torque at the step's speed (within a control tick, the mean of this and
+the previous step's start speeds: `drive` says why). Wherever the joint's effective inertia
 (with whatever it pushes on) needs more than that to reach the target speed in one step,
 which is every loaded joint, the motor applies exactly the law's torque; where less would do
 (a light, unloaded link), it applies that less and reaches the target speed instead of
@@ -113,12 +114,21 @@ class ServoBank:
             return
         self._send(as_list, self._kp)
 
-    def drive(self) -> None:
-        """The torque model's motors for the next physics step, from the joints' state now."""
+    def drive(self, substep: int = 0) -> None:
+        """The torque model's motors for the next physics step (`substep` of the control tick,
+        from 0), from the joints' state now. The force limit reads the mean of this step's and
+        the previous step's start speeds within the tick: where the law's damping is stiffer
+        than the joint's inertia (b dt / I > 1), the start speed alone alternates the limit
+        between ~0 and twice the load from step to step, which at 1 ms buckled the
+        straight-legged stand within 1.04 s (at 0.5 ms it stood; docs/robots.md). The first
+        step of a tick reads its own speed only, so nothing but pybullet's state carries over
+        a tick boundary, where world states are saved and restored."""
         states = p.getJointStates(self._body, self._ids, physicsClientId=self._client)
         angle = np.fromiter((s[0] for s in states), float, len(states))
         speed = np.fromiter((s[1] for s in states), float, len(states))
-        target_speed, force = self.motor.motor_command(self.targets - angle, speed,
+        seen = speed if substep == 0 else 0.5 * (speed + self._last_speed)
+        self._last_speed = speed
+        target_speed, force = self.motor.motor_command(self.targets - angle, seen,
                                                        self._duty_per_rad)
         p.setJointMotorControlArray(
             self._body, self._ids, p.VELOCITY_CONTROL, targetVelocities=target_speed.tolist(),

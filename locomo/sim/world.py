@@ -210,8 +210,8 @@ class World:
         for the pair (tick_ab --costs), against the tick's 450-1000 us of physics."""
         started = time.thread_time()
         if self.servos.per_step:  # the torque servo model: its motors follow every step
-            for _ in range(self.substeps):
-                self.servos.drive()
+            for substep in range(self.substeps):
+                self.servos.drive(substep)
                 p.stepSimulation(physicsClientId=self.client_id)
         else:
             for _ in range(self.substeps):

@@ -67,9 +67,9 @@ def test_the_motor_command_applies_the_law_through_a_capped_velocity_motor() -> 
 
 
 def shoulder_steps(spec: RobotSpec, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    """(speed at the step's start, torque applied in the step) of the left shoulder pitch at
-    every physics step after commanding it 120 deg forward from hanging down (a light load:
-    the duty stays full)."""
+    """(speed towards the target at the step's start, torque applied in the step) of the left
+    shoulder pitch at every physics step after commanding it 120 deg forward (negative) from
+    hanging down (a light load: the duty stays full)."""
     with World(spec, env()) as world:
         world.reset("standing")
         joint = spec.joint_names.index("l_shoulder_pitch")
@@ -81,7 +81,7 @@ def shoulder_steps(spec: RobotSpec, steps: int) -> tuple[np.ndarray, np.ndarray]
                 world.servos.drive()
             p.stepSimulation(physicsClientId=world.client_id)
             torques.append(world.joint_torques()[joint])
-    return np.abs(speeds), np.abs(torques)
+    return -np.array(speeds), -np.array(torques)
 
 
 def test_in_the_simulation_the_torque_is_the_stall_torque_less_the_back_emf() -> None:
@@ -90,7 +90,7 @@ def test_in_the_simulation_the_torque_is_the_stall_torque_less_the_back_emf() ->
     assert torques[0] == pytest.approx(STALL_NM, rel=0.05)  # from rest: the stall torque
     # each step: the law's torque at the step's speed, or less where less reaches the target
     # speed (the no-load speed at full duty) within the step instead of overshooting it
-    law_nm = STALL_NM * (1 - speeds / NO_LOAD_RAD_S)
+    law_nm = (STALL_NM * (1 - speeds / NO_LOAD_RAD_S)).clip(max=STALL_NM)
     exact = np.isclose(torques, law_nm, atol=1e-6)
     assert exact.mean() > 0.8
     assert np.all(torques[~exact] < law_nm[~exact])
@@ -141,18 +141,30 @@ def test_the_torque_model_sags_under_a_static_load_as_the_p_controller_says() ->
 @pytest.mark.parametrize("time_step_s", [0.001, 0.0005])
 @pytest.mark.parametrize("posture", ["prone", "supine"])
 def test_lying_still_stays_still_at_paper_2s_steps(posture: str, time_step_s: float) -> None:
-    """No blow-up: from the settled posture, 1 s more moves no joint by more than 1 deg and the
-    world reports nothing unphysical. (A loaded light link's speed alternates from step to
-    step, up to ~2 rad/s at 1 ms: the motor's force limit is set from the speed at the step's
-    start; docs/robots.md.)"""
+    """No blow-up: from the settled posture, 1 s more moves no joint by more than 3 deg (the
+    soft servos still creep into their sag) and the world reports nothing unphysical; no joint
+    chatters faster than 1 rad/s."""
     with World(darwin(), env(time_step_s)) as world:
         world.reset(posture)
         start = world.joint_positions()
         for _ in range(round(1.0 / world.control_dt_s)):
             world.step()
         assert world.instability is None
-        assert np.degrees(np.abs(world.joint_positions() - start)).max() < 1.0
-        assert np.abs(world.joint_velocities()).max() < 2.5
+        assert np.degrees(np.abs(world.joint_positions() - start)).max() < 3.0
+        assert np.abs(world.joint_velocities()).max() < 1.0
+
+
+@pytest.mark.parametrize("time_step_s", [0.001, 0.0005])
+def test_the_straight_legged_stand_holds_at_both_steps(time_step_s: float) -> None:
+    """With the force limit read from the step's start speed alone, the limit alternated from
+    step to step at 1 ms and the stand buckled (trunk under 75 % of its height at 1.04 s);
+    at 0.5 ms it stood. Both must stand: the model may not depend on the step."""
+    with World(darwin(), env(time_step_s)) as world:
+        world.reset("standing")
+        height_m = world.base_pose()[2, 3]
+        for _ in range(round(2.0 / world.control_dt_s)):
+            world.step()
+        assert world.base_pose()[2, 3] > 0.95 * height_m
 
 
 def test_the_default_servo_model_stays_out_of_the_dataset_ids() -> None:
