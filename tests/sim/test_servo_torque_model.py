@@ -4,6 +4,7 @@ that the default model and the dataset ids stay as they were."""
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import replace
 
@@ -13,6 +14,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
+from locomo.motions.play import STOCK_MOTION_FILE, main
 from locomo.reads import config_part
 from locomo.robots import get_robot
 from locomo.robots.schema import SchemaError
@@ -183,3 +185,17 @@ def test_an_unknown_servo_model_is_refused_naming_the_key() -> None:
     data["servo_model"] = "hydraulic"
     with pytest.raises(SchemaError, match="servo_model"):
         RobotSpec.from_dict(data)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("perturbation", ["torque_90pct", "friction_125pct"])
+def test_the_stock_f_up_stands_with_the_torque_model(
+        perturbation: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """The velocity model's f up fails at torque_90pct (tests/motions/test_stock_motion_file.py,
+    strict xfail); the torque model's stands there, and at friction_125pct, where it failed
+    while its force limit read the step's start speed alone (docs/motions.md)."""
+    argv = [str(STOCK_MOTION_FILE), "--page", "f up", "--from", "prone",
+            "--perturbation", perturbation, "--json", "robot.servo_model=torque"]
+    code = main(argv)
+    result = json.loads(capsys.readouterr().out)
+    assert code == 0 and result["ended_standing"] is True
