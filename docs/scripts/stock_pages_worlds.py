@@ -5,9 +5,11 @@ Plays as `python -m locomo.motions.play FILE --page ... --from ...` does (its `p
 `outcome`; the CLI reaches the evaluation worlds with --perturbation, not the fresh ones).
 Prints one markdown row per sequence; quoted in docs/motions.md. --servo-model picks the robot
 config's servo model (locomo.sim.servos: `velocity`, the default, or `torque`, the MX-28 law).
+--own plays the project's own get-ups (`get_up_prone`, `get_up_supine` of the `darwin_op`
+page library) instead of the stock pages.
 
     python docs/scripts/stock_pages_worlds.py [--sequence f_up ...] [--servo-model torque]
-        [--workers 2]
+        [--own] [--workers 2]
 """
 
 from __future__ import annotations
@@ -37,6 +39,9 @@ sys.path.insert(0, str(Path(__file__).parent))
 from fresh_worlds import FRESH  # noqa: E402
 
 HOLD_S = 1.0
+OWN_LIBRARY = "darwin_op"
+OWN_SEQUENCES: dict[str, tuple[tuple[str, ...], str]] = {
+    "get_up_prone": (("get_up_prone",), "prone"), "get_up_supine": (("get_up_supine",), "supine")}
 
 
 def world_names() -> list[str]:
@@ -55,20 +60,23 @@ def setup_of(world: str, overrides: Sequence[str] = ()) -> Setup:
     return Setup(robot, env, base.motion, seed)
 
 
-def stock_library(setup: Setup) -> PageLibrary:
-    """The stock motion file imported for the setup's robot, as the play CLI imports it."""
+def stock_library(setup: Setup, source: str = str(STOCK_MOTION_FILE)) -> PageLibrary:
+    """The stock motion file (or another library the play CLI takes) for the setup's robot,
+    as the play CLI loads it."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the import warnings are the CLI's business
-        return load_library(str(STOCK_MOTION_FILE), setup.robot, setup.robot.control_dt_s)
+        return load_library(source, setup.robot, setup.robot.control_dt_s)
 
 
 def stands(job: tuple[str, str, str]) -> tuple[str, str, bool, float | None]:
     """(sequence, world, ended standing, time to stand s) of one run with that servo model."""
     sequence, world, servo_model = job
-    pages, posture = STOCK_SEQUENCES[sequence]
+    own = sequence in OWN_SEQUENCES
+    pages, posture = (OWN_SEQUENCES if own else STOCK_SEQUENCES)[sequence]
     setup = setup_of(world, [f"robot.servo_model={servo_model}"])
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
-    _, result = play_and_judge(setup, stock_library(setup), run)
+    library = stock_library(setup, OWN_LIBRARY) if own else stock_library(setup)
+    _, result = play_and_judge(setup, library, run)
     return sequence, world, bool(result["ended_standing"]), result["time_to_stand_s"]
 
 
@@ -87,11 +95,12 @@ def row(sequence: str, results: Sequence[tuple[str, str, bool, float | None]]) -
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sequence", action="append", choices=list(STOCK_SEQUENCES))
+    parser.add_argument("--sequence", action="append", choices=[*STOCK_SEQUENCES, *OWN_SEQUENCES])
     parser.add_argument("--servo-model", choices=SERVO_MODELS, default="velocity")
+    parser.add_argument("--own", action="store_true", help="the project's own get-ups")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    sequences = args.sequence or list(STOCK_SEQUENCES)
+    sequences = args.sequence or list(OWN_SEQUENCES if args.own else STOCK_SEQUENCES)
     jobs = [(s, w, args.servo_model) for s in sequences for w in world_names()]
     with ProcessPoolExecutor(args.workers) as pool:
         results = list(pool.map(stands, jobs))
