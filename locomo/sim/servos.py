@@ -120,7 +120,7 @@ class ServoBank:
         the previous step's start speeds within the tick: where the law's damping is stiffer
         than the joint's inertia (b dt / I > 1), the start speed alone alternates the limit
         between ~0 and twice the load from step to step, which at 1 ms buckled the
-        straight-legged stand within 1.04 s (at 0.5 ms it stood; docs/robots.md). The first
+        straight-legged stand within 1.06 s (at 0.5 ms it stood; docs/robots.md). The first
         step of a tick reads its own speed only, so nothing but pybullet's state carries over
         a tick boundary, where world states are saved and restored."""
         states = p.getJointStates(self._body, self._ids, physicsClientId=self._client)

@@ -159,8 +159,9 @@ def test_lying_still_stays_still_at_paper_2s_steps(posture: str, time_step_s: fl
 @pytest.mark.parametrize("time_step_s", [0.001, 0.0005])
 def test_the_straight_legged_stand_holds_at_both_steps(time_step_s: float) -> None:
     """With the force limit read from the step's start speed alone, the limit alternated from
-    step to step at 1 ms and the stand buckled (trunk under 75 % of its height at 1.04 s);
-    at 0.5 ms it stood. Both must stand: the model may not depend on the step."""
+    step to step at 1 ms and the stand buckled (trunk under 75 % of its height at 1.06 s,
+    docs/scripts/stock_servo_stability.py); at 0.5 ms it stood. Both must stand: the model
+    may not depend on the step."""
     with World(darwin(), env(time_step_s)) as world:
         world.reset("standing")
         height_m = world.base_pose()[2, 3]
