@@ -64,6 +64,7 @@ class ServoBank:
             self.motor = MotorLaw(np.array(self.max_torque), np.array(self.max_velocity),
                                   np.array([s.kp_per_s / s.max_velocity_rad_s for s in servos]))
             self._duty_per_rad = self.motor.duty_per_rad
+            self._last_speed = np.zeros(len(joint_ids))  # drive's previous start speeds
 
     def configure(self) -> None:
         """Set each motor's velocity limit and current target. pybullet keeps the limit across
