@@ -60,6 +60,9 @@ joint_roles:
 # limit (not its damping), times these factors; 1.0 = the model as described here.
 mass_scale: 1.0
 torque_scale: 1.0
+# Servo model (locomo.sim.servos): velocity (every result so far) or torque (the DC-motor law
+# of docs/robots.md, "The MX-28 torque model", with this robot's servo limits).
+servo_model: velocity
 links:
 - name: body_link
   mass_kg: 1.34928

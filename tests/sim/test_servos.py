@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -57,7 +58,7 @@ def test_speed_limit_is_the_servo_no_load_speed(robot: str) -> None:
 def test_torque_limit_caps_the_servo() -> None:
     """A shoulder limited to 0.2 N m cannot lift HOAP-1's arm (about 0.4 N m of gravity torque
     when horizontal): it pushes with exactly its limit and stalls short of the target."""
-    spec = get_robot("hoap1").spec
+    spec = copy.deepcopy(get_robot("hoap1").spec)  # the registry's spec is shared: not in place
     joint = spec.joint_names.index("l_shoulder_pitch")
     spec.joints[joint].servo.max_torque_nm = 0.2
     with World(spec, load_env_config("flat")) as world:
