@@ -63,7 +63,7 @@ from locomo.sim.config import EnvConfig
 from locomo.sim.perturb import Perturbation, perturbed
 from locomo.sim.scene import scene_boxes
 from locomo.sim.stability import STABILITY_COLUMNS, TRUNK_POSE_COLUMNS, StabilityValues
-from locomo.sim.world import Tick, World, joint_positions_of
+from locomo.sim.world import Tick, World
 
 # Worlds one process keeps (about 30 MB each): more than the worlds a task uses at once (a
 # search's nominal and acceptance worlds, an evaluation's nominal and perturbed ones), fewer than
@@ -270,10 +270,11 @@ def _deferred_ticks(world: World, commands: np.ndarray,
                 reached = True
                 break
         played += len(ticks)
-        for tick in ticks:
-            values = world.tick_values(tick)
+        # The chunk's joint angles in one array, as its values (World.ticks_values)
+        joint_angles = np.array([[state[0] for state in tick[2]] for tick in ticks])
+        for values, q in zip(world.ticks_values(ticks), joint_angles, strict=True):
             rows.append(tick_row(world, values))
-            measured.append(joint_positions_of(tick[2]))
+            measured.append(q)
             if stop_early(values):
                 return True, played
         if reached:

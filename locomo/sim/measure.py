@@ -9,6 +9,7 @@ part of a saved world state.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from itertools import chain
 from typing import Any
@@ -36,6 +37,9 @@ ContactPoint = tuple[Any, ...]
 # and angular velocity, contact points.
 Reading = tuple[tuple[LinkState, ...], Vec3, tuple[float, float, float, float], Vec3, Vec3,
                 tuple[ContactPoint, ...]]
+# A reading's trunk link frame: its origin in the world (None: not computed yet, World computes
+# it from the base COM position), the base COM position, rotation matrix and the matrix's rows.
+TrunkFrame = tuple[list[float] | None, Vec3, np.ndarray, list[list[float]]]
 
 
 @dataclass
@@ -66,8 +70,8 @@ class Meter:
         self._foot_rows = [names.index(f.link) for f in feet]
         self._sole = [(f.sole_xyz_m[0], f.sole_xyz_m[1], f.sole_xyz_m[2] - f.sole_size_m[2] / 2)
                       for f in feet]
-        trunk_com = np.array(spec.link(spec.trunk_link).com_xyz_m)
-        self._imu_offset = np.asarray(spec.imu_xyz_m) - trunk_com  # from the base COM
+        self._trunk_com = np.array(spec.link(spec.trunk_link).com_xyz_m)
+        self._imu_offset = np.asarray(spec.imu_xyz_m) - self._trunk_com  # from the base COM
         self._part = self._part_table(spec, link_ids)
         self.floor_id = -1
         self.chair_id = -1
@@ -75,9 +79,9 @@ class Meter:
         self.foot_points: list[tuple[float, float, float]] = []
         self.feet_origin = (0.0, 0.0, 0.0)
         self.feet_yaw = 0.0
-        # The base position, rotation matrix and its rows read by the last measure
+        # The trunk frame of each reading of the last `values` or `values_of`
         # (World.base_pose, World.trunk_pose).
-        self.base: tuple[tuple[float, float, float], np.ndarray, list[list[float]]] | None = None
+        self.frames: list[TrunkFrame] = []
 
     def measure(self, t_s: float) -> StabilityValues:
         """Stability values of the current physics state (advances the finite differences)."""
@@ -95,17 +99,64 @@ class Meter:
     def values(self, reading: Reading, t_s: float) -> StabilityValues:
         """Stability values of a `read` at time t_s (advances the finite differences: readings
         go in tick order). Nothing here queries pybullet, so a reading taken in a tick may be
-        turned into values later (World.advance) with the same result bit for bit."""
-        states, base_pos, base_orn, lin_vel, ang_vel, contacts = reading
-        total = self._total_mass
+        turned into values later (World.advance) with the same result bit for bit. One
+        reading's products as `values_of` stacks them, each alone (a stack of one costs
+        microseconds more), and its trunk origin left to World (computed when asked)."""
+        states, base_pos, base_orn = reading[:3]
         # fromiter: the (links, 3) array of COM positions at a third of np.array's cost
         positions = np.fromiter(chain(base_pos, *[s[0] for s in states]), float,
                                 self._n_positions).reshape(-1, 3)
-        mx, my, mz = (self._masses @ positions).tolist()
-        com = (mx / total, my / total, mz / total)
         rows = quaternion_rows(base_orn)  # entries read as Python floats, products by numpy
         rot = np.array(rows)
-        self.base = base_pos, rot, rows
+        self.frames = [(None, base_pos, rot, rows)]
+        head, vectors, tail = self._tick_scalars(reading, t_s, (self._masses @ positions).tolist(),
+                                                 rows, (rot @ self._imu_offset).tolist())
+        acc_imu, gyro = (np.array(vectors) @ rot).tolist()
+        return StabilityValues(*head, *acc_imu, *gyro, *tail)
+
+    def values_of(self, readings: Sequence[Reading], times_s: Sequence[float]
+                  ) -> list[StabilityValues]:
+        """`values` of each reading in turn (tick order), the same bit for bit, and `frames`
+        their trunk frames. numpy's products run once for all the readings (a stacked
+        product's rows equal each reading's own product bit for bit,
+        tests/sim/test_meter_products.py): each small numpy call costs about a microsecond,
+        several per tick, so a chunk of deferred ticks (World.ticks_values) pays them once."""
+        coms, all_rows, rots, offsets = self._products(readings)
+        ticks = [self._tick_scalars(reading, t_s, com, rows, offset) for reading, t_s, com, rows,
+                 offset in zip(readings, times_s, coms, all_rows, offsets, strict=True)]
+        # Specific force and angular velocity in the trunk frame: both vectors of every tick
+        # in one (ticks, 2, 3) @ (ticks, 3, 3) product
+        imu = (np.array([vectors for _, vectors, _ in ticks]) @ rots).tolist()
+        return [StabilityValues(*head, *acc_imu, *gyro, *tail)
+                for (head, _, tail), (acc_imu, gyro) in zip(ticks, imu, strict=True)]
+
+    def _products(self, readings: Sequence[Reading]
+                  ) -> tuple[list[list[float]], list[list[list[float]]], np.ndarray,
+                             list[list[float]]]:
+        """The readings' numpy products, stacked: each tick's mass-weighted COM sum, its trunk
+        rotation's rows (Python floats) and matrix, and the IMU offset from the base COM in
+        the world; sets `frames`."""
+        n = len(readings)
+        # fromiter: the (ticks, links, 3) array of COM positions at a third of np.array's cost
+        positions = np.fromiter(
+            chain.from_iterable(chain(r[1], *[s[0] for s in r[0]]) for r in readings), float,
+            n * self._n_positions).reshape(n, -1, 3)
+        all_rows = [quaternion_rows(r[2]) for r in readings]
+        rots = np.array(all_rows)
+        origins = (positions[:, 0] - rots @ self._trunk_com).tolist()
+        self.frames = list(zip(origins, (r[1] for r in readings), rots, all_rows, strict=True))
+        return ((self._masses @ positions).tolist(), all_rows, rots,
+                (rots @ self._imu_offset).tolist())
+
+    def _tick_scalars(self, reading: Reading, t_s: float, com_sum: list[float],
+                      rows: list[list[float]], offset: list[float]
+                      ) -> tuple[tuple[float, ...], tuple[Vec3, Vec3], tuple[float | bool, ...]]:
+        """One reading's values but the IMU's, in Python floats (advances the finite
+        differences): those before the IMU's, the two IMU vectors in the world frame
+        (acceleration plus gravity, angular velocity) and those after."""
+        states, _, _, lin_vel, ang_vel, contacts = reading
+        total = self._total_mass
+        com = (com_sum[0] / total, com_sum[1] / total, com_sum[2] / total)
         (ox, oy, oz), yaw = self._feet_frame(states, rows)
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy, com_z = com[0] - ox, com[1] - oy, com[2] - oz
@@ -116,9 +167,9 @@ class Meter:
         r20, r21, r22 = rows[2]
         pitch = math.atan2(-r20, math.hypot(r21, r22))
         roll = math.atan2(r21, r22)
-        acc_imu, gyro = self._imu(rot, lin_vel, ang_vel)
-        return StabilityValues(t_s, *com, com_x, com_y, com_z, zmp_x, zmp_y, pitch, roll,
-                               *acc_imu, *gyro, ox, oy, oz, yaw, *self._contacts(contacts))
+        return ((t_s, *com, com_x, com_y, com_z, zmp_x, zmp_y, pitch, roll),
+                (self._imu_acceleration(offset, lin_vel, ang_vel), ang_vel),
+                (ox, oy, oz, yaw, *self._contacts(contacts)))
 
     def support_polygon(self) -> list[tuple[float, float]]:
         """Convex hull (feet frame, x/y) of the last tick's foot-floor contact points."""
@@ -158,22 +209,20 @@ class Meter:
         self.history.com = [*hist[-1:], com]
         return acc
 
-    def _imu(self, rot: np.ndarray, lin_vel: tuple[float, float, float],
-             ang_vel: tuple[float, float, float]) -> tuple[list[float], list[float]]:
-        """Specific force and angular velocity in the trunk frame at the IMU point."""
+    def _imu_acceleration(self, offset: list[float], lin_vel: Vec3, ang_vel: Vec3) -> Vec3:
+        """The IMU point's acceleration plus gravity (world frame), by differences of its
+        velocity over control ticks; `offset`: the IMU from the base COM in the world frame."""
         # Elementwise arithmetic in Python floats (the same IEEE operations as numpy's); the
         # products stay numpy's (its BLAS rounds differently from a written-out sum), and both
-        # vectors go through one (2, 3) @ (3, 3) product, whose rows equal the two separate
-        # vector products bit for bit (tests/sim/test_meter_products.py).
-        (rx, ry, rz), (wx, wy, wz) = (rot @ self._imu_offset).tolist(), ang_vel
+        # vectors go through one (2, 3) @ (3, 3) product per tick, whose rows equal the two
+        # separate vector products bit for bit (tests/sim/test_meter_products.py).
+        (rx, ry, rz), (wx, wy, wz) = offset, ang_vel
         vx, vy, vz = velocity = (lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
                                  lin_vel[2] + wx * ry - wy * rx)
         previous, dt = self.history.imu_velocity, self._dt
-        acc = (0.0, 0.0, self._g) if previous is None else (
-            (vx - previous[0]) / dt, (vy - previous[1]) / dt, (vz - previous[2]) / dt + self._g)
         self.history.imu_velocity = velocity
-        specific_force, gyro = (np.array((acc, ang_vel)) @ rot).tolist()
-        return specific_force, gyro
+        return (0.0, 0.0, self._g) if previous is None else (
+            (vx - previous[0]) / dt, (vy - previous[1]) / dt, (vz - previous[2]) / dt + self._g)
 
     def _contacts(self, contacts: tuple[ContactPoint, ...]) -> tuple[bool | float, ...]:
         """The contact fields of StabilityValues from the body's contact points (pybullet's

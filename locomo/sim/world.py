@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -29,7 +29,7 @@ from locomo.robots.registry import postures_for
 from locomo.robots.spec import RobotSpec
 from locomo.robots.urdf import urdf_path
 from locomo.sim.config import EnvConfig, control_substeps
-from locomo.sim.measure import History, Meter, Reading
+from locomo.sim.measure import History, Meter, Reading, TrunkFrame
 from locomo.sim.scene import build_scene, floor_transform
 from locomo.sim.servos import ServoBank
 from locomo.sim.stability import StabilityValues, instability
@@ -121,10 +121,9 @@ class World:
         # step this world took and the thread CPU time its stepSimulation calls spent.
         self.physics_steps = 0
         self.physics_cpu_s = 0.0
-        # The base (position, rotation, its rows) the last step measured; None once anything
-        # but a step has moved the body (_clear_contacts: every restore and placement).
-        self._measured_base: tuple[tuple[float, float, float], np.ndarray,
-                                   list[list[float]]] | None = None
+        # The trunk frame (origin, rotation, its rows) of the last tick measured; None once
+        # anything but a step has moved the body (_clear_contacts: every restore and placement).
+        self._measured_base: TrunkFrame | None = None
         # Every placement starts from this untouched state (velocities, motors, contacts), so
         # nothing from earlier runs leaks into a new posture's settling.
         self._pristine = p.saveState(physicsClientId=self.client_id)
@@ -166,11 +165,12 @@ class World:
     def step(self) -> StabilityValues:
         """Advance one control tick and return its stability values."""
         t_s = self._tick_physics()  # before the reading: the arguments would read first
-        return self._measured(self.meter.read(), t_s)
+        (values,) = self._measured([self.meter.values(self.meter.read(), t_s)])
+        return values
 
     def advance(self) -> Tick:
         """Advance one control tick like `step`, but only read its state (the pybullet
-        queries of its stability values and joint angles): `tick_values` turns the ticks into
+        queries of its stability values and joint angles): `ticks_values` turns the ticks into
         values later, in order, with the same result bit for bit. Between two physics steps
         the loop then runs only the queries and the values' Python runs after the stepping
         (on a loaded machine this left the workers' CPU more to stepSimulation;
@@ -180,15 +180,18 @@ class World:
         t_s = self._tick_physics()
         return t_s, self.meter.read(), self._joint_states()
 
-    def tick_values(self, tick: Tick) -> StabilityValues:
-        """The stability values of a tick from `advance`, as `step` returns them; `last`,
-        `instability` and trunk_pose follow that tick. The contract (not checked: it runs
-        every tick): every tick advanced is turned into values once, in the order advanced,
-        with no `step`, `reset` or restore between, since the meter's finite differences
-        (COM and IMU accelerations) advance with each; a tick skipped, repeated or out of
-        order gives other values. Ticks advanced after the last one turned into values may be
-        left unread (episodes.play_deferred stops reading at a blow-up)."""
-        return self._measured(tick[1], tick[0])
+    def ticks_values(self, ticks: Sequence[Tick]) -> Iterator[StabilityValues]:
+        """The stability values of ticks from `advance`, in order, as `step` returns them;
+        `last`, `instability` and trunk_pose follow the tick last yielded. The contract (not
+        checked: it runs every tick): every tick advanced is turned into values once, in the
+        order advanced, with no `step`, `reset` or restore between, since the meter's finite
+        differences (COM and IMU accelerations) advance with each; a tick skipped, repeated or
+        out of order gives other values. Ticks advanced after the last one turned into values
+        may be left unread (episodes.play_deferred stops reading at a blow-up). The meter
+        turns all `ticks` into values here (Meter.values_of: numpy's products once for all),
+        so its differences and contact points are the last tick's from then on."""
+        return self._measured(self.meter.values_of([tick[1] for tick in ticks],
+                                                   [tick[0] for tick in ticks]))
 
     def _tick_physics(self) -> float:
         """One control tick's physics steps; the new time (s)."""
@@ -196,12 +199,14 @@ class World:
         self.t_s += self.control_dt_s
         return self.t_s
 
-    def _measured(self, reading: Reading, t_s: float) -> StabilityValues:
-        previous, self.last = self.last, self.meter.values(reading, t_s)
-        self._measured_base = self.meter.base
-        if self.instability is None:
-            self.instability = instability(self.last, previous, self.control_dt_s)
-        return self.last
+    def _measured(self, all_values: list[StabilityValues]) -> Iterator[StabilityValues]:
+        """The meter's last values (tick order), each tick's state taken as it is yielded."""
+        for values, frame in zip(all_values, self.meter.frames, strict=True):
+            previous, self.last = self.last, values
+            self._measured_base = frame
+            if self.instability is None:
+                self.instability = instability(values, previous, self.control_dt_s)
+            yield values
 
     def step_physics(self) -> None:
         """The control tick's physics steps (a subclass may observe each one), counted in
@@ -265,17 +270,19 @@ class World:
         stores, without building the 4x4 (the quaternion is matrix_to_quaternion's of its
         rotation, not pybullet's own, as recorded before)."""
         origin, _, rows = self._trunk_frame()
-        return (*origin.tolist(), *matrix_to_quaternion(rows))
+        return (*origin, *matrix_to_quaternion(rows))
 
-    def _trunk_frame(self) -> tuple[np.ndarray, np.ndarray, list[list[float]]]:
+    def _trunk_frame(self) -> tuple[list[float], np.ndarray, list[list[float]]]:
         """The trunk link origin in the world, its rotation and the rotation's rows."""
         if self._measured_base is None:
             pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client_id)
-            rows = quaternion_rows(orn)
+            origin, rows = None, quaternion_rows(orn)
             rot = np.array(rows)
-        else:  # the state is the last step's: its meter read the base already (every tick)
-            pos, rot, rows = self._measured_base
-        return np.asarray(pos) - rot @ self._base_com, rot, rows
+        else:  # the state is the last tick's: its meter read the base already (every tick)
+            origin, pos, rot, rows = self._measured_base
+        if origin is None:
+            origin = (np.asarray(pos) - rot @ self._base_com).tolist()
+        return origin, rot, rows
 
     def link_frames(self) -> np.ndarray:
         """All link frames in the world, spec link order, shape (n_links, 4, 4)."""
