@@ -40,7 +40,6 @@ from locomo.motions.interpolation import keyframe_trajectory
 from locomo.motions.playback import (
     Recording,
     play,
-    play_ticks,
     recording_of,
     tick_row,
     tick_times,
@@ -220,27 +219,28 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
 def play_deferred(world: World, keyframes: list[tuple[float, np.ndarray]], duration_s: float,
                   stop_early: Callable[[StabilityValues], bool],
                   defer_until_s: float | None) -> Recording:
-    """play(world, keyframes, duration_s, stop_early), the same recording bit for bit, with its
-    ticks up to the first at or after defer_until_s (all of them if None) stepped first
-    (World.advance), DEFERRED_CHUNK_TICKS at a time, each chunk turned into values after its
-    stepping, then the rest played as play plays. For a stop_early that only a blow-up
-    (world.instability) can make true before defer_until_s: the deferred ticks are then
-    checked in order and the record ends where play's would, the world having stepped at most
-    to the end of that chunk (a blow-up is rare, and every episode starts from a restored
-    state)."""
+    """play(world, keyframes, duration_s, stop_early), the same recording bit for bit, its
+    ticks stepped in chunks (World.advance), each chunk turned into values after its stepping
+    and the stop test seeing every tick in order: up to the first tick at or after
+    defer_until_s (all of them if None) DEFERRED_CHUNK_TICKS at a time, for a stop_early that
+    only a blow-up (world.instability) can make true before defer_until_s, then STOP_CHUNK_TICKS
+    at a time. The record ends where play's would; the world may have stepped to the end of
+    that tick's chunk (a blow-up is rare, an early stop after defer_until_s costs at most
+    STOP_CHUNK_TICKS - 1 ticks, and every episode starts from a restored state). A blow-up in
+    those unread ticks retires the world (World.unread_instability) and changes no value."""
     times = tick_times(duration_s, world.control_dt_s)
     commands = keyframe_trajectory(keyframes, times)
     rows: list[tuple[float | bool, ...]] = []
     measured: list[np.ndarray] = []
-    # The deferred ticks are ~200 tuples each (pybullet's answers), all-atomic ones untracked
+    # The chunks' ticks are ~200 tuples each (pybullet's answers), all-atomic ones untracked
     # by CPython but the rest allocated fast enough to trigger collection after collection
     # that frees nothing (tick_ab.py --gc measures what they cost). Paused until they are
     # freed, the collector never runs on them.
     with paused_gc():
-        stopped, played = _deferred_ticks(world, commands, stop_early, defer_until_s, rows,
-                                          measured)
-    if not stopped:
-        play_ticks(world, commands[played:], stop_early, rows, measured)
+        _chunked_ticks(world, commands, stop_early, defer_until_s, rows, measured)
+    if world.instability is None and (why := world.unread_instability()) is not None:
+        log.warning("the physics blew up after the episode's last recorded tick: %s", why)
+        retire_world(world.robot, world.env, world.seed)
     return recording_of(times, commands, rows, measured)
 
 
@@ -249,25 +249,35 @@ def play_deferred(world: World, keyframes: list[tuple[float, np.ndarray]], durat
 # tick. Any chunk gives the same record: only a blow-up can stop the deferred ticks before
 # defer_until_s.
 DEFERRED_CHUNK_TICKS = 128
+# The same from defer_until_s on, where the stop test may end the episode at any tick (a fall):
+# each chunk pays numpy's products once (Meter.values_of) and an early stop steps at most
+# this many ticks minus one past the record's end (paper 1: 38 of 477 motions fall after
+# 2.0 s). docs/benchmarks.md, "Session 11".
+STOP_CHUNK_TICKS = 8
 
 
-def _deferred_ticks(world: World, commands: np.ndarray,
-                    stop_early: Callable[[StabilityValues], bool], defer_until_s: float | None,
-                    rows: list[tuple[float | bool, ...]], measured: list[np.ndarray]
-                    ) -> tuple[bool, int]:
-    """play_deferred's deferred ticks, recorded into rows and measured: whether stop_early
-    stopped the episode there, and the ticks stepped."""
+def _chunked_ticks(world: World, commands: np.ndarray,
+                   stop_early: Callable[[StabilityValues], bool], defer_until_s: float | None,
+                   rows: list[tuple[float | bool, ...]], measured: list[np.ndarray]) -> None:
+    """play_deferred's ticks, recorded into rows and measured until stop_early says stop."""
     targets = world.servos.clipped(commands)
     listed, played = targets.tolist(), 0
+    repeated = repeated_rows(targets).tolist()
+    deferring = True  # before the tick at or after defer_until_s
     while played < len(targets):
+        chunk = DEFERRED_CHUNK_TICKS if deferring else STOP_CHUNK_TICKS
         ticks: list[Tick] = []
-        reached = False  # the tick at or after defer_until_s stepped
-        for q_cmd, as_list in zip(targets[played:played + DEFERRED_CHUNK_TICKS],
-                                  listed[played:played + DEFERRED_CHUNK_TICKS], strict=True):
-            world.command_clipped(q_cmd, as_list)
+        for q_cmd, as_list, repeat in zip(targets[played:played + chunk],
+                                          listed[played:played + chunk],
+                                          repeated[played:played + chunk], strict=True):
+            # A target the tick before sent already is not sent again (the settle time holds
+            # the last keyframe): pybullet's motors keep target, gains and force limit until
+            # the next command
+            if not repeat:
+                world.command_clipped(q_cmd, as_list)
             ticks.append(world.advance())
-            if defer_until_s is not None and ticks[-1][0] >= defer_until_s:
-                reached = True
+            if deferring and defer_until_s is not None and ticks[-1][0] >= defer_until_s:
+                deferring = False
                 break
         played += len(ticks)
         # The chunk's joint angles in one array, as its values (World.ticks_values)
@@ -276,10 +286,13 @@ def _deferred_ticks(world: World, commands: np.ndarray,
             rows.append(tick_row(world, values))
             measured.append(q)
             if stop_early(values):
-                return True, played
-        if reached:
-            break
-    return False, played
+                return
+
+
+def repeated_rows(targets: np.ndarray) -> np.ndarray:
+    """Whether each row of a trajectory is the row before it bit for bit (the first: False)."""
+    bits = np.ascontiguousarray(targets).view(np.uint64)
+    return np.concatenate(([False], (bits[1:] == bits[:-1]).all(axis=1)))
 
 
 @contextmanager

@@ -114,6 +114,8 @@ class World:
         self._saved: dict[int, _Saved] = {}
         self.t_s = 0.0
         self.last: StabilityValues | None = None
+        # The last ticks_values' values and how many of them were read (unread_instability)
+        self._unread: tuple[list[StabilityValues], int] = ([], 0)
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
         self.instability: str | None = None
@@ -199,9 +201,25 @@ class World:
         self.t_s += self.control_dt_s
         return self.t_s
 
+    def unread_instability(self) -> str | None:
+        """Why the physics blew up in a tick of the last `ticks_values` that was advanced but
+        not read (its values never yielded: the reader stopped before it), None if no such
+        tick did. A world whose physics blew up must not be reused
+        (episodes.retire_world), whether or not its record kept that tick."""
+        all_values, start = self._unread
+        previous = self.last
+        for values in all_values[start:]:
+            why = instability(values, previous, self.control_dt_s)
+            if why is not None:
+                return why
+            previous = values
+        return None
+
     def _measured(self, all_values: list[StabilityValues]) -> Iterator[StabilityValues]:
         """The meter's last values (tick order), each tick's state taken as it is yielded."""
-        for values, frame in zip(all_values, self.meter.frames, strict=True):
+        for read, (values, frame) in enumerate(zip(all_values, self.meter.frames, strict=True),
+                                               start=1):
+            self._unread = all_values, read
             previous, self.last = self.last, values
             self._measured_base = frame
             if self.instability is None:
