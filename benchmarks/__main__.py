@@ -16,9 +16,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from benchmarks import table
+from benchmarks import SCRIPTS, table
 
-SCRIPTS = ("sim_overhead", "pool", "generate", "lake", "c45", "paper1", "sweep")
 RESULTS = Path(__file__).with_name("results.json")
 
 

@@ -9,6 +9,8 @@ import statistics
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from benchmarks import SCRIPTS
+
 
 def format_value(value: Any) -> str:
     if isinstance(value, float):
@@ -48,8 +50,7 @@ def median(values: Sequence[float]) -> float:
 def markdown_table(results: dict[str, Any]) -> str:
     """benchmarks/results.json as the Markdown table docs/benchmarks.md quotes."""
     machine = results["machine"]
-    full = " --full" if results.get("mode") == "full" else ""
-    lines = [f"`python -m benchmarks{full}`, {results['created']}, {machine['cores']} cores, "
+    lines = [f"`{last_command(results)}`, {results['created']}, {machine['cores']} cores, "
              f"Python {machine['python']}, load average "
              f"{machine.get('load_average_start', '?')} at the start, "
              f"{machine['load_average']} at the end.", "",
@@ -61,6 +62,17 @@ def markdown_table(results: dict[str, Any]) -> str:
         lines.append(f"| {f['benchmark']} | {f['figure']} | {value} | {f['target']} | {met} | "
                      f"{f['note']} |")
     return "\n".join(lines)
+
+
+def last_command(results: dict[str, Any]) -> str:
+    """The command of results.json's last run: `python -m benchmarks` with its mode, and the
+    benchmarks it ran unless it ran all of them (a partial run: the others' figures are
+    earlier runs', runs_lines). A file from before `runs` existed was one run of all."""
+    full = " --full" if results.get("mode") == "full" else ""
+    runs = results.get("runs", {})
+    ran = [name for name in SCRIPTS if runs.get(name, {}).get("created") == results["created"]]
+    named = "" if not runs or len(ran) == len(SCRIPTS) else " " + " ".join(ran)
+    return f"python -m benchmarks{full}{named}"
 
 
 def runs_lines(results: dict[str, Any]) -> list[str]:

@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from benchmarks import SCRIPTS
 from benchmarks.__main__ import merged, read_results
 from benchmarks.table import markdown_table
 
@@ -50,3 +51,15 @@ def test_a_corrupt_results_file_is_one_line_naming_it(tmp_path) -> None:
     with pytest.raises(SystemExit, match=r"results\.json: not a benchmarks results file"):
         read_results(path)
     assert read_results(tmp_path / "missing.json") is None
+
+
+def test_the_header_names_what_the_last_run_ran() -> None:
+    """A partial run's header is its own command, not `--full` alone as if the suite ran."""
+    partial = merged(OLD, ["paper1", "sim_overhead"], _run("2026-12-17T21:00:00+00:00", 0.3),
+                     [_figure("sim_overhead", 0.9), _figure("paper1", 190.0)])
+    assert markdown_table(partial).startswith(
+        "`python -m benchmarks --full sim_overhead paper1`, 2026-12-17T21:00:00+00:00,")
+    every = merged(None, list(SCRIPTS), _run("2026-12-17T22:00:00+00:00", 0.3),
+                   [_figure(n, 1.0) for n in SCRIPTS])
+    assert markdown_table(every).startswith("`python -m benchmarks --full`, ")
+    assert markdown_table({**every, "mode": "quick"}).startswith("`python -m benchmarks`, ")
