@@ -1,4 +1,4 @@
-"""Deferred tick values (episodes.play_deferred, World.advance / tick_values) record what play
+"""Deferred tick values (episodes.play_deferred, World.advance / ticks_values) record what play
 records, bit for bit: with early stop deciding after the deferred ticks, with every tick
 deferred, and when the physics blows up in the middle of the deferred ticks (which then step
 no further than their chunk, and leave the world as fresh for the next episode)."""
