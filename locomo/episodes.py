@@ -146,8 +146,9 @@ class StandupResult:
     stop: str = STOP_END  # STOP_END, STOP_FALLEN (stopped early) or SIM_UNSTABLE
     # What the episode cost in physics (its world's settling on first use included): its
     # physics steps and their stepSimulation thread CPU time, the in-loop stepping rate
-    # (docs/benchmarks.md). A timing, not a result: equal results may differ in it. A blow-up
-    # among deferred ticks counts the steps to the end of its chunk (DEFERRED_CHUNK_TICKS).
+    # (docs/benchmarks.md). A timing, not a result: equal results may differ in it. The steps
+    # are those simulated: a record that ends inside a chunk of play_deferred counts the
+    # chunk's steps past it (a blow-up, DEFERRED_CHUNK_TICKS; an early stop, STOP_CHUNK_TICKS).
     physics_steps: int = field(default=0, compare=False)
     physics_cpu_s: float = field(default=0.0, compare=False)
 
