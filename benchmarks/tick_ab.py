@@ -140,6 +140,17 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
             meter.history = history.copy()
             meter.measure(values.t_s)
 
+        reading = meter.read()
+        chunk = [reading] * CHUNK  # one state's reading: what is timed is the cost, not values
+
+        def one_reading() -> None:
+            meter.history = history.copy()
+            meter.values(reading, values.t_s)
+
+        def chunk_values() -> None:
+            meter.history = history.copy()
+            meter.values_of(chunk, [values.t_s] * CHUNK)
+
         pieces = {
             "servo command (ServoBank.command)": lambda: world.servos.command(targets),
             "getLinkStates (all links, forward kinematics)": lambda: p.getLinkStates(
@@ -151,6 +162,9 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
             "contact values (Meter._contacts, its query included)": lambda: meter._contacts(
                 p.getContactPoints(bodyA=body, physicsClientId=cid)),
             "stability values (Meter.measure, every query above but the servos)": measure,
+            "values of one reading (Meter.values, the per-tick path; no query)": one_reading,
+            f"values of a {CHUNK}-tick chunk, per reading (Meter.values_of, deferred ticks; "
+            "no query)": chunk_values,
             "getJointStates": world._joint_states,
             "measured joint angles (World.joint_positions)": world.joint_positions,
             "trunk pose record (World.trunk_pose)": world.trunk_pose,
@@ -163,13 +177,19 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
         costs = {}
         for name, piece in pieces.items():
             n = repeats // 10 if name.startswith("stepSimulation") else repeats
+            per_call = CHUNK if "-tick chunk" in name else 1  # readings per call
+            n //= per_call
             started = time.thread_time()
             for _ in range(n):
                 piece()
-            costs[name] = (time.thread_time() - started) / n * 1e6
+            costs[name] = (time.thread_time() - started) / n / per_call * 1e6
         costs["contacts in this state"] = len(p.getContactPoints(bodyA=body,
                                                                  physicsClientId=cid))
     return costs
+
+
+# The readings per Meter.values_of call that --costs times: play_deferred's deferred chunk.
+CHUNK = 128
 
 
 def measure(checkout: Path, n_motions: int) -> dict[str, Any]:
