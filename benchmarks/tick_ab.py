@@ -178,7 +178,7 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
         for name, piece in pieces.items():
             n = repeats // 10 if name.startswith("stepSimulation") else repeats
             per_call = CHUNK if "-tick chunk" in name else 1  # readings per call
-            n //= per_call
+            n = max(1, n // per_call)
             started = time.thread_time()
             for _ in range(n):
                 piece()
