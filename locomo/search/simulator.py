@@ -55,17 +55,32 @@ class FootPlantedCom:
         return np.stack([x_g[..., 0], z_g[..., 0], z_g[..., 1]], axis=-1)
 
 
-@dataclass(eq=False)
 class SearchState:
     """A state the search reached (a node's, WorldSegments' state): the saved state `state_id`
-    of `world` (None once released), and how it was reached, `made_from` (the state and the
-    segment q_from -> q_to of duration_s played from it; None: the settled seated root), so it
-    can be simulated again in another world: a search whose world blew up goes on in a fresh
-    one (WorldSegments._leave_world)."""
+    of `world` (None once freed), how it was reached, `made_from` (the state and the segment
+    q_from -> q_to of duration_s played from it; None: the settled seated root), and the joint
+    angles it ends in, `q_end_rad`, so it can be simulated again in another world and checked:
+    a search whose world blew up goes on in a fresh one (WorldSegments._leave_world, _here).
 
-    world: World
-    state_id: int | None
-    made_from: tuple[SearchState, np.ndarray, np.ndarray, float] | None
+    The world is held weakly: a world retired after a blow-up is freed (its pybullet client
+    disconnected, episodes.retire_world) once the search has left it, whatever states of it
+    the search still holds; `world` is then None."""
+
+    def __init__(self, world: World, state_id: int,
+                 made_from: tuple[SearchState, np.ndarray, np.ndarray, float] | None,
+                 q_end_rad: np.ndarray):
+        self.moved_to(world, state_id)
+        self.made_from = made_from
+        self.q_end_rad = q_end_rad
+
+    @property
+    def world(self) -> World | None:
+        return self._world()
+
+    def moved_to(self, world: World, state_id: int) -> None:
+        """The state is now `state_id` of `world` (saved there, simulated again: _here)."""
+        self._world: weakref.ref[World] = weakref.ref(world)
+        self.state_id: int | None = state_id
 
 
 @dataclass
@@ -78,6 +93,10 @@ class _Memo:
         field(default_factory=dict)
     accepted: dict[bytes, tuple[int, bool]] = field(default_factory=dict)  # (replays, verdict)
     states: set[SearchState] = field(default_factory=set)  # the saved states held above
+    # States searches hold that no entry above remembers (simulated again after a blow-up, or
+    # made once the memo was full): a search frees them as it releases them, and the memo
+    # frees the rest (a found path's, what a node budget's end left) when it is closed.
+    held: set[SearchState] = field(default_factory=set)
     hits: int = 0
     made_by: dict[object, str] = field(default_factory=dict)  # entry key -> search label
     lost_by: dict[tuple, LostBy] = field(default_factory=dict)  # a lost segment's first test
@@ -132,16 +151,16 @@ class SearchMemos:
     def close(self) -> None:
         """Free every memo's saved states and empty it. A memo is emptied, not only dropped:
         pybullet reuses freed state ids, so a stale memo would answer for other states."""
-        world, memos = self.world, self._memos
+        memos = self._memos
         self._world, self._memos = None, {}
         for memo in memos.values():
-            for state in memo.states if world is not None and world.client_id >= 0 else ():
-                if state.world is world and state.state_id is not None:
-                    world.discard_state(state.state_id)  # a closed world has freed them all
+            for state in memo.states | memo.held:
+                _discard(state)  # clears state_id: pybullet reuses it for later states
             memo.root = None
             memo.segments.clear()
             memo.accepted.clear()
             memo.states.clear()
+            memo.held.clear()
             memo.made_by.clear()
             memo.answered.clear()
             memo.lost_by.clear()
@@ -253,14 +272,13 @@ class WorldSegments:
         self.context = repr((test, acceptance.settle_s, acceptance.task.standing_trunk_z_m,
                              acceptance.nominal, acceptance.perturbations))
         self.memo = search_memos().memo(world, self.context)
-        # States of a world the search left, by those it holds (_here).
-        self._moved: dict[SearchState, SearchState] = {}
 
     def root(self) -> tuple[SearchState, dict[str, float], np.ndarray]:
         if self.memo.root is None:
             values = self.world.reset("seated").as_dict()
             values["trunk_z_m"] = float(self.world.base_pose()[2, 3] - values["feet_z_m"])
-            root = SearchState(self.world, self.world.save_state(), None)
+            root = SearchState(self.world, self.world.save_state(), None,
+                               self.world.joint_positions())
             self.memo.root = (root, values, self.world.joint_positions())
             self.memo.states.add(root)
         state, values, q = self.memo.root
@@ -295,7 +313,8 @@ class WorldSegments:
         lost = lost_by is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
         made = None if lost else SearchState(self.world, self.world.save_state(),
-                                             (state, q_from.copy(), q_to.copy(), duration_s))
+                                             (state, q_from.copy(), q_to.copy(), duration_s),
+                                             recording.q[-1].copy())
         result = (made, end, lost, recording.q[-1])
         if len(self.memo.segments) < MEMO_SEGMENTS:
             self.memo.segments[key] = result
@@ -304,6 +323,8 @@ class WorldSegments:
                 self.memo.states.add(made)
             if lost_by is not None:
                 self.memo.lost_by[key] = lost_by
+        elif made is not None:
+            self.memo.held.add(made)
         _segments.notify(lost_by)
         self.cost.segments_simulated += 1
         self.cost.segment_ticks += len(recording.t_s)
@@ -361,11 +382,10 @@ class WorldSegments:
 
     def release(self, state: SearchState | None) -> None:
         """Free a state unless it is remembered (a lost segment saved none)."""
-        if state is None:
+        if state is None or state in self.memo.states:
             return
-        for held in (state, self._moved.pop(state, None)):
-            if held is not None and held not in self.memo.states:
-                _discard(held)
+        self.memo.held.discard(state)
+        _discard(state)
 
     def _leave_world(self) -> None:
         """Go on in this process's world for the same (robot, env, seed) if it is no longer
@@ -382,30 +402,45 @@ class WorldSegments:
 
     def _here(self, state: SearchState) -> SearchState:
         """The state in this search's world: a state saved in a world the search has left is
-        simulated again here (once) from its parent's, as it was reached (not a node)."""
+        simulated again here (once) from its parent's, as it was reached (not a node), and
+        moved here itself (SearchState.moved_to), so the search's nodes and memo keys stay
+        the same objects and nothing refers to the world left. A root is the fresh world's."""
         if state.world is self.world:
             return state
         if state.made_from is None:
-            return self.root()[0]
-        moved = self._moved.get(state)
-        if moved is not None and moved.world is self.world:
-            return moved
+            root = self.root()[0]
+            self._check_same(state, root.q_end_rad, "the seated root")
+            return root
         parent, q_from, q_to, duration_s = state.made_from
         start = self._here(parent)
+        assert start.state_id is not None  # _here made it live
         self.world.restore_state(start.state_id)
-        play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s)
-        moved = SearchState(self.world, self.world.save_state(), (start, q_from, q_to, duration_s))
-        self._moved[state] = moved
+        q_end_rad = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s).q[-1]
+        self._check_same(state, q_end_rad, f"a {duration_s} s segment")
+        _discard(state)  # its world's memo freed it, unless that world has no memo of it
+        state.moved_to(self.world, self.world.save_state())
+        state.made_from = (start, q_from, q_to, duration_s)  # a root: the fresh one
+        self.memo.held.add(state)
         self.cost.states_rebuilt += 1
-        if parent.state_id is None and start is not parent:  # released: only a step on the way
-            self.release(parent)
-        return moved
+        return state
+
+
+    def _check_same(self, state: SearchState, q_end_rad: np.ndarray, what: str) -> None:
+        """A state simulated again must end where it was reached, bit for bit: else the fresh
+        world would not give what the search saw (the memo's premise), and results would
+        depend on where a blow-up happened."""
+        if not np.array_equal(q_end_rad, state.q_end_rad):
+            raise RuntimeError(
+                f"search {self.label!r}: {what} simulated again in a fresh world ends "
+                f"{np.abs(q_end_rad - state.q_end_rad).max():.3g} rad from where it was reached")
 
 
 def _discard(state: SearchState) -> None:
-    """Free a state's saved world state, if its world still holds it."""
-    if state.state_id is not None and state.world.client_id >= 0:
-        state.world.discard_state(state.state_id)
+    """Free a state's saved world state, if its world still holds it, and forget its id:
+    pybullet reuses a freed id for a later state, which a second discard would free."""
+    world = state.world
+    if state.state_id is not None and world is not None and world.client_id >= 0:
+        world.discard_state(state.state_id)
     state.state_id = None
 
 

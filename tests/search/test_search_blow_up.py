@@ -1,10 +1,13 @@
 """A search whose world blows up (in a segment, or in its nominal acceptance replay) retires
 that world and goes on in a fresh one: a state it reached before the blow-up gives, after it,
-what a fresh process's search gives from the same state."""
+what a fresh process's search gives from the same state. The states it simulates again there
+are freed as the search releases them or with the memo, and the worlds it left are freed."""
 
 from __future__ import annotations
 
+import gc
 import math
+import weakref
 
 import numpy as np
 import pybullet as p
@@ -21,6 +24,8 @@ from locomo.stages.search import SearchTask, _acceptance
 
 BLOW_UP_TICK = 40  # of a 0.4 s segment's 100 ticks, or of a replay's
 DURATION_S = 0.4
+
+Segment = tuple[simulator.SearchState | None, dict[str, float], bool, np.ndarray]
 
 
 class BlowingUp(World):
@@ -39,7 +44,7 @@ class BlowingUp(World):
 
 
 @pytest.fixture
-def task(monkeypatch) -> SearchTask:
+def task(monkeypatch: pytest.MonkeyPatch) -> SearchTask:
     monkeypatch.setattr(episodes, "World", BlowingUp)  # world_for builds BlowingUp worlds
     return unguided_task()
 
@@ -49,36 +54,59 @@ def segments(task: SearchTask) -> simulator.WorldSegments:
                                    task.env.slope_deg, task.library.success, _acceptance(task))
 
 
-def postures(task: SearchTask) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The seated start, a small lean forward from it (a kept segment) and one more."""
+def postures(task: SearchTask) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The seated start and three leans forward from it, each 5 degrees more (kept segments)."""
     start = with_held(seated_posture(task.robot, task.env, task.seed), task.robot.joint_names,
                       task.library.hold_deg)
     hip = leg_pitch_indices(task.robot)[0]
-    lean, further = start.copy(), start.copy()
-    lean[hip] -= math.radians(5)
-    further[hip] -= math.radians(10)
-    return start, lean, further
+    leans = []
+    for degrees in (5, 10, 15):
+        lean = start.copy()
+        lean[hip] -= math.radians(degrees)
+        leans.append(lean)
+    return start, *leans
 
 
-def after_the_lean(task: SearchTask) -> tuple:
-    """A fresh process's search: start -> lean, then lean -> further from there."""
-    start, lean, further = postures(task)
+def from_the_root(task: SearchTask, chain: tuple[np.ndarray, ...]) -> Segment:
+    """A fresh process's search: the segments chain[0] -> chain[1] -> ... from the root, the
+    last one's result."""
     with worker_pool(1):
         sim = segments(task)
-        leaned, _, lost, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
-        assert not lost
-        return sim.segment(leaned, lean, further, DURATION_S)
+        state = sim.root()[0]
+        for q_from, q_to in zip(chain[:-2], chain[1:-1], strict=True):
+            state, _, lost, _ = sim.segment(state, q_from, q_to, DURATION_S)
+            assert not lost
+        return sim.segment(state, chain[-2], chain[-1], DURATION_S)
 
 
-def assert_same(a: tuple, b: tuple) -> None:
+def assert_same(a: Segment, b: Segment) -> None:
     (state_a, end_a, lost_a, q_a), (state_b, end_b, lost_b, q_b) = a, b
     assert end_a == end_b and lost_a == lost_b and np.array_equal(q_a, q_b)
     assert (state_a is None) == (state_b is None)
 
 
-def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_fresh_one(task):
-    reference = after_the_lean(task)
-    start, lean, further = postures(task)
+def blow_up(sim: simulator.WorldSegments, task: SearchTask) -> None:
+    """A segment from the root that blows up in the search's world: the search leaves it."""
+    start, _, further, _ = postures(task)
+    left = sim.cost.worlds_left
+    sim.world.ticks = 0
+    blown = sim.segment(sim.root()[0], start, further, DURATION_S)
+    assert blown[0] is None and blown[2]  # lost, nothing saved
+    assert sim.cost.worlds_left == left + 1 and sim.world.ticks is None
+
+
+def unremembered(sim: simulator.WorldSegments) -> set[int]:
+    """The states saved in the search's world that neither its memo nor the world's postures
+    hold: those the search still holds."""
+    world = sim.world
+    return (set(world._saved) - {s.state_id for s in sim.memo.states}
+            - set(world._postures.values()))
+
+
+def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_fresh_one(
+        task: SearchTask) -> None:
+    start, lean, further, _ = postures(task)
+    reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
         sim = segments(task)
         old = sim.world
@@ -93,12 +121,14 @@ def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_f
         after = sim.segment(leaned, lean, further, DURATION_S)  # `leaned` was old's
         assert sim.cost.states_rebuilt == 1
         assert_same(after, reference)
+        assert unremembered(sim) == {leaned.state_id}
         sim.release(leaned)
+        assert not unremembered(sim) and not sim.memo.held
 
 
-def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task):
-    reference = after_the_lean(task)
-    start, lean, further = postures(task)
+def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task: SearchTask) -> None:
+    start, lean, further, _ = postures(task)
+    reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
         sim = segments(task)
         old = sim.world
@@ -111,3 +141,113 @@ def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task):
         fresh = world_for(task.robot, task.env, task.seed)
         assert fresh is not old and sim.world is fresh and sim.cost.worlds_left == 1
         assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
+        sim.release(leaned)
+        assert not unremembered(sim) and not sim.memo.held
+
+
+def test_a_chain_of_two_segments_is_simulated_again_from_the_root(task: SearchTask) -> None:
+    start, lean, further, furthest = postures(task)
+    reference = from_the_root(task, (start, lean, further, furthest))
+    with worker_pool(1):
+        sim = segments(task)
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        leaned_further, _, _, _ = sim.segment(leaned, lean, further, DURATION_S)
+        blow_up(sim, task)
+        assert_same(sim.segment(leaned_further, further, furthest, DURATION_S), reference)
+        assert sim.cost.states_rebuilt == 2  # both steps, the root being the fresh world's
+        assert unremembered(sim) == {leaned.state_id, leaned_further.state_id}
+        sim.release(leaned_further)
+        sim.release(leaned)
+        assert not unremembered(sim) and not sim.memo.held
+
+
+def test_a_second_blow_up_moves_the_states_again(task: SearchTask) -> None:
+    start, lean, further, _ = postures(task)
+    reference = from_the_root(task, (start, lean, further))
+    with worker_pool(1):
+        sim = segments(task)
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        blow_up(sim, task)
+        assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
+        second = sim.world
+        blow_up(sim, task)
+        assert sim.world is not second and sim.cost.worlds_left == 2
+        assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
+        assert sim.cost.states_rebuilt == 2 and leaned.world is sim.world
+        sim.release(leaned)
+        assert not unremembered(sim) and not sim.memo.held
+
+
+def test_a_segment_from_a_state_simulated_again_is_remembered(task: SearchTask) -> None:
+    start, lean, further, _ = postures(task)
+    with worker_pool(1):
+        sim = segments(task)
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        blow_up(sim, task)
+        first = sim.segment(leaned, lean, further, DURATION_S)
+        remembered = sim.cost.segments_remembered
+        assert_same(sim.segment(leaned, lean, further, DURATION_S), first)
+        assert sim.cost.segments_remembered == remembered + 1 and sim.cost.states_rebuilt == 1
+
+
+def test_states_simulated_again_and_never_released_go_with_the_memo(task: SearchTask) -> None:
+    """A found path's states are never released: the memo frees those simulated again."""
+    start, lean, further, _ = postures(task)
+    with worker_pool(1):
+        sim = segments(task)
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        blow_up(sim, task)
+        sim.segment(leaned, lean, further, DURATION_S)
+        fresh, rebuilt = sim.world, leaned.state_id
+        assert rebuilt in unremembered(sim)
+        simulator.search_memos().close()
+        assert rebuilt not in fresh._saved and leaned.state_id is None
+
+
+def connected_clients() -> int:
+    return sum(p.getConnectionInfo(client)["isConnected"] for client in range(1024))
+
+
+def test_the_worlds_a_search_left_are_freed(task: SearchTask) -> None:
+    """Three blow-ups while the search holds a state of each world: no client piles up."""
+    start, lean, further, _ = postures(task)
+    with worker_pool(1):
+        sim = segments(task)
+        clients = connected_clients()
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        left = []
+        for _ in range(3):
+            left.append(weakref.ref(sim.world))
+            blow_up(sim, task)
+            sim.segment(leaned, lean, further, DURATION_S)  # `leaned` simulated again
+        gc.collect()
+        assert [world() for world in left] == [None, None, None]
+        assert connected_clients() == clients
+
+
+def test_a_state_that_does_not_come_out_the_same_again_is_an_error(task: SearchTask) -> None:
+    start, lean, further, _ = postures(task)
+    with worker_pool(1):
+        sim = segments(task)
+        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        blow_up(sim, task)
+        leaned.q_end_rad[0] = np.nextafter(leaned.q_end_rad[0], math.inf)  # one bit off
+        with pytest.raises(RuntimeError, match=r"a 0.4 s segment simulated again in a fresh "
+                                               r"world ends [0-9.e-]+ rad from where it was "
+                                               r"reached$"):
+            sim.segment(leaned, lean, further, DURATION_S)
+
+
+def test_closing_the_memos_forgets_the_ids_pybullet_reuses(task: SearchTask) -> None:
+    """A state the memo freed is not freed again by a release: pybullet has given its id to
+    a later state."""
+    with worker_pool(1):
+        sim = segments(task)
+        root = sim.root()[0]
+        freed = root.state_id
+        simulator.search_memos().close()
+        assert root.state_id is None
+        later = sim.world.save_state()
+        assert later == freed  # the premise: pybullet reuses the freed id
+        sim.release(root)
+        sim.world.restore_state(later)  # still saved

@@ -54,10 +54,12 @@ def test_searching_another_environment_frees_the_first_ones_memo():
         first_world = memos.world
         held = set().union(*(memo.states for memo in memos._memos.values()))
         assert len(held) >= 2  # the start and the end of a child kept
+        ids = {state.state_id for state in held}
         higher = type(task.env).from_dict({**task.env.to_dict(), "chair_height_mm": 140.0})
         run_search(dataclasses.replace(task, env=higher))
         assert memos.world not in (None, first_world)
-        assert not set(first_world._saved) & {state.state_id for state in held}  # discarded
+        assert not set(first_world._saved) & ids  # discarded
+        assert {state.state_id for state in held} == {None}  # and forgotten
         second_world = memos.world
     assert memos.world is None and second_world.client_id == -1  # the pool closed both
 
