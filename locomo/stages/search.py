@@ -385,7 +385,10 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 #     with a level's duration.
 # 11: on a sloped floor the library's middle postures have their ankles turned by the slope
 #     (search.retarget_slope: upright).
-STAGE = Stage(name="search", schema_version=11, inputs=("generate", "learn"),
+# 12: a segment or nominal acceptance replay that blows up moves the search to a fresh world
+#     (results can differ from 11 only where a blow-up happened); timing.json's `cost` gains
+#     worlds_left and states_rebuilt.
+STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
               checks=(check_ablation, check_levels_on_ticks),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
