@@ -45,7 +45,8 @@ def test_costs_may_differ(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
                  stages__generate__reused=True)
     b["stages"]["generate"].pop("physics")
     assert metrics_diff.main([str(_write(tmp_path, "a", RUN)), str(_write(tmp_path, "b", b))]) == 0
-    assert "5 differ in costs; 0 differ otherwise" in capsys.readouterr().out
+    assert "5 differ in costs; 0 differ otherwise; of the 4 results in both, 4 equal" \
+        in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("change", [
@@ -68,3 +69,12 @@ def test_a_leaf_in_one_run_only_is_a_difference(tmp_path: Path) -> None:
 def test_a_missing_run_is_one_line(tmp_path: Path) -> None:
     with pytest.raises(SystemExit, match="cannot read .*nowhere"):
         metrics_diff.main([str(tmp_path / "nowhere"), str(_write(tmp_path, "a", RUN))])
+
+
+@pytest.mark.parametrize("empty", [{}, []])
+def test_an_empty_container_is_a_leaf(tmp_path: Path, empty: dict | list) -> None:
+    """`margins: {}` in one run and no `margins` in the other differ."""
+    a, b = _variant(environments__chair_100__margins=empty), _variant()
+    b["environments"]["chair_100"].pop("margins")
+    assert metrics_diff.main([str(_write(tmp_path, "a", a)), str(_write(tmp_path, "b", b))]) == 1
+    assert dict(metrics_diff.flatten(a))["environments.chair_100.margins"] == empty

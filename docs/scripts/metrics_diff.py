@@ -4,10 +4,10 @@ difference is a cost (wall or CPU time, whether a stage was reused, how a stage 
     python docs/scripts/metrics_diff.py runs/2026-12-17/paper1_s9 runs/2026-12-17/paper1_s10
 
 Each argument is a run directory or its metrics.json. The values are compared leaf by leaf
-(nested keys joined by dots, list items as [i]). It prints one summary line, then every
-differing leaf that is not a cost, and exits 1 if there is any (0 otherwise): "equal but for
-costs" is what the docs mean by "all non-timing values equal".
-"""
+(nested keys joined by dots, list items as [i]; an empty {} or [] is a leaf itself). It prints
+one summary line, then every differing leaf that is not a cost, and exits 1 if there is any (0
+otherwise): "equal but for costs" is what the docs mean by "all result values equal" (or,
+before, "all non-timing values equal")."""
 
 from __future__ import annotations
 
@@ -28,7 +28,11 @@ COST_LEAF = re.compile(
 
 
 def flatten(value: Any, path: str = "") -> Iterator[tuple[str, Any]]:
-    if isinstance(value, dict):
+    """Every leaf by its path. An empty dict or list is a leaf itself, so `margins: {}` does
+    not read equal to a run without `margins`."""
+    if isinstance(value, dict | list) and not value:
+        yield path, value
+    elif isinstance(value, dict):
         for key, item in value.items():
             yield from flatten(item, f"{path}.{key}" if path else str(key))
     elif isinstance(value, list):
@@ -59,8 +63,10 @@ def main(argv: list[str] | None = None) -> int:
     costs = [k for k in differ if COST_LEAF.search(k)]
     results = [k for k in differ if not COST_LEAF.search(k)]
     common = len(a.keys() & b.keys())
+    in_both = [k for k in a.keys() & b.keys() if not COST_LEAF.search(k)]
     print(f"{len(a)} and {len(b)} leaves, {common} in both; {len(keys) - len(differ)} equal; "
-          f"{len(costs)} differ in costs; {len(results)} differ otherwise")
+          f"{len(costs)} differ in costs; {len(results)} differ otherwise; of the "
+          f"{len(in_both)} results in both, {sum(a[k] == b[k] for k in in_both)} equal")
     for key in results:
         print(f"  {key}: {a.get(key, '<absent>')!r} -> {b.get(key, '<absent>')!r}")
     return 1 if results else 0
