@@ -54,7 +54,7 @@ def main() -> None:
         continuous, contacts = _played(world, commands, args.tick, args.later, lambda: None)
         line = [f"motion {n}: {len(commands)} ticks, {_segment_ticks_differing(keyframes, world)}"
                 f" ticks' commands differ segment by segment;"]
-        for name, hook in (("World.save_state", world.save_state),
+        for name, hook in (("World.save_state", _world_restore(world)),
                            ("pybullet save+restore", _raw_restore(world))):
             played, restored = _played(world, commands, args.tick, args.later, hook)
             differing = np.flatnonzero(np.any(played != continuous, axis=1))
@@ -82,6 +82,13 @@ def _played(world: World, commands: np.ndarray, tick: int, later: int,
             counts.append(len(pybullet.getContactPoints(world.body,
                                                         physicsClientId=world.client_id)))
     return np.array(angles), tuple(counts)
+
+
+def _world_restore(world: World) -> Callable[[], None]:
+    def restore() -> None:
+        # save_state restores what it saved; the snapshot is then freed, as the raw one is.
+        world.discard_state(world.save_state())
+    return restore
 
 
 def _raw_restore(world: World) -> Callable[[], None]:
