@@ -87,15 +87,21 @@ def world_for(robot: RobotSpec, env: EnvConfig, seed: int) -> World:
     return worlds[key]
 
 
-def retire_world(robot: RobotSpec, env: EnvConfig, seed: int) -> None:
-    """Stop handing out this process's world for (robot, env, seed): the next world_for builds
-    it anew. For a world whose physics blew up: pybullet keeps something of the non-finite
-    state that restoring a snapshot does not undo (its next episode was not a fresh world's;
-    tests/sim/test_deferred_ticks.py). Not closed here (a caller may still hold it: a search's
-    world is also its nominal acceptance replays'): its pybullet client is freed once the last
-    holder drops it, so retirements do not pile up clients."""
-    world = resources().get("worlds", OrderedDict).pop(_world_key(robot, env, seed), None)
-    if world is not None and world.client_id >= 0:
+def retire_world(world: World) -> None:
+    """Stop handing out this world: if it is this process's world for its (robot, env, seed),
+    the next world_for builds that anew; a world world_for did not hand out (a caller's own
+    World) leaves the cached one, another world, in use. For a world whose physics blew up:
+    pybullet keeps something of the non-finite state that restoring a snapshot does not undo
+    (its next episode was not a fresh world's; tests/sim/test_deferred_ticks.py). Not closed
+    here (a caller may still hold it: a search's world is also its nominal acceptance
+    replays'): a cached world's pybullet client is freed once the last holder drops it, so
+    retirements do not pile up clients; a caller's own World is the caller's to close."""
+    worlds = resources().get("worlds", OrderedDict)
+    key = _world_key(world.robot, world.env, world.seed)
+    if worlds.get(key) is not world:
+        return
+    del worlds[key]
+    if world.client_id >= 0:
         # Nothing else closes a retired world, so the finalizer is its only disconnect.
         weakref.finalize(world, pybullet.disconnect, physicsClientId=world.client_id)
 
@@ -148,7 +154,8 @@ class StandupResult:
     # physics steps and their stepSimulation thread CPU time, the in-loop stepping rate
     # (docs/benchmarks.md). A timing, not a result: equal results may differ in it. The steps
     # are those simulated: a record that ends inside a chunk of play_deferred counts the
-    # chunk's steps past it (a blow-up, DEFERRED_CHUNK_TICKS; an early stop, STOP_CHUNK_TICKS).
+    # chunk's steps past it (a blow-up before the deferral's last tick: DEFERRED_CHUNK_TICKS;
+    # from that tick on, a blow-up or an early stop: STOP_CHUNK_TICKS).
     physics_steps: int = field(default=0, compare=False)
     physics_cpu_s: float = field(default=0.0, compare=False)
 
@@ -205,7 +212,7 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
         # Its next episode would not be a fresh world's (unless the posture itself was unstable
         # before any tick: every restore is that state again).
         if not unstable_from_start:
-            retire_world(task.robot, task.env, task.seed)
+            retire_world(world)
         # play stops right after the tick that set world.instability: it is the last one.
         kept = 0 if unstable_from_start else len(recording.t_s) - 1
         outcome = Outcome(False, SIM_UNSTABLE) if certain_ticks is None else classify(
@@ -241,7 +248,7 @@ def play_deferred(world: World, keyframes: list[tuple[float, np.ndarray]], durat
         _chunked_ticks(world, commands, stop_early, defer_until_s, rows, measured)
     if world.instability is None and (why := world.unread_instability()) is not None:
         log.warning("the physics blew up after the episode's last recorded tick: %s", why)
-        retire_world(world.robot, world.env, world.seed)
+        retire_world(world)
     return recording_of(times, commands, rows, measured)
 
 

@@ -330,7 +330,7 @@ class WorldSegments:
         self.cost.segment_ticks += len(recording.t_s)
         self.cost.segment_cpu_s += time.thread_time() - started
         if stable_start and self.world.instability is not None:
-            retire_world(self.world.robot, self.world.env, self.world.seed)
+            retire_world(self.world)
             self._leave_world()
         return made, dict(end), lost, result[3].copy()
 

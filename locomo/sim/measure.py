@@ -118,9 +118,10 @@ class Meter:
                   ) -> list[StabilityValues]:
         """`values` of each reading in turn (tick order), the same bit for bit, and `frames`
         their trunk frames. numpy's products run once for all the readings (a stacked
-        product's rows equal each reading's own product bit for bit,
-        tests/sim/test_meter_products.py): each small numpy call costs about a microsecond,
-        several per tick, so a chunk of deferred ticks (World.ticks_values) pays them once."""
+        product's rows equal each reading's own product bit for bit, tests/sim/
+        test_chunked_ticks.py::test_values_of_readings_are_each_reading_s_values_bit_for_bit):
+        each small numpy call costs about a microsecond, several per tick, so a chunk of
+        deferred ticks (World.ticks_values) pays them once."""
         coms, all_rows, rots, offsets = self._products(readings)
         ticks = [self._tick_scalars(reading, t_s, com, rows, offset) for reading, t_s, com, rows,
                  offset in zip(readings, times_s, coms, all_rows, offsets, strict=True)]

@@ -114,7 +114,8 @@ class World:
         self._saved: dict[int, _Saved] = {}
         self.t_s = 0.0
         self.last: StabilityValues | None = None
-        # The last ticks_values' values and how many of them were read (unread_instability)
+        # The last ticks_values' values and how many of them were read (unread_instability):
+        # the episode's own, so emptied by every restore and placement
         self._unread: tuple[list[StabilityValues], int] = ([], 0)
         # Why the simulation stopped being physical (first tick it was seen), None while it is;
         # cleared by placing a posture, restored with a saved state.
@@ -189,7 +190,8 @@ class World:
         order advanced, with no `step`, `reset` or restore between, since the meter's finite
         differences (COM and IMU accelerations) advance with each; a tick skipped, repeated or
         out of order gives other values. Ticks advanced after the last one turned into values
-        may be left unread (episodes.play_deferred stops reading at a blow-up). The meter
+        may be left unread (episodes.play_deferred stops reading at a blow-up or an early
+        stop; unread_instability checks them until the next restore or placement). The meter
         turns all `ticks` into values here (Meter.values_of: numpy's products once for all),
         so its differences and contact points are the last tick's from then on."""
         return self._measured(self.meter.values_of([tick[1] for tick in ticks],
@@ -204,8 +206,9 @@ class World:
     def unread_instability(self) -> str | None:
         """Why the physics blew up in a tick of the last `ticks_values` that was advanced but
         not read (its values never yielded: the reader stopped before it), None if no such
-        tick did. A world whose physics blew up must not be reused
-        (episodes.retire_world), whether or not its record kept that tick."""
+        tick did, or if a restore or placement came after it (those were another episode's).
+        A world whose physics blew up must not be reused (episodes.retire_world), whether or
+        not its record kept that tick."""
         all_values, start = self._unread
         previous = self.last
         for values in all_values[start:]:
@@ -264,6 +267,7 @@ class World:
         self.meter.history = saved.history.copy()
         self.t_s, self.last = saved.t_s, saved.values
         self.instability = saved.instability
+        self._unread = [], 0
 
     def discard_state(self, state_id: int) -> None:
         """Free a snapshot from `save_state` (posture snapshots are kept by the world)."""
@@ -393,6 +397,7 @@ class World:
         self.t_s = 0.0
         self.last = None
         self.instability = None
+        self._unread = [], 0
 
     def _clear_contacts(self) -> None:
         """Drop every cached contact (and its warm-start impulses) left by earlier runs: lift

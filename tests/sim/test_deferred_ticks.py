@@ -101,7 +101,8 @@ def test_after_a_blow_up_world_for_gives_a_fresh_world_s_episode(task, monkeypat
     import locomo.episodes as episodes
 
     key = task.robot, task.env, task.seed
-    episodes.retire_world(*key)  # none kept from other tests: world_for builds a BlowingUp
+    # none kept from other tests: world_for builds a BlowingUp
+    episodes.retire_world(episodes.world_for(*key))
     monkeypatch.setattr(episodes, "World", BlowingUp)
     try:
         before = run_standup(task)
@@ -111,7 +112,8 @@ def test_after_a_blow_up_world_for_gives_a_fresh_world_s_episode(task, monkeypat
         assert blown.stop == episodes.SIM_UNSTABLE and episodes.world_for(*key) is not world
         after = run_standup(task)
     finally:
-        episodes.retire_world(*key)  # no BlowingUp left for later tests
+        # no BlowingUp left for later tests
+        episodes.retire_world(episodes.world_for(*key))
     assert after.outcome == before.outcome and after.stop == before.stop
     assert_same(after.recording, before.recording)
 
@@ -126,7 +128,7 @@ def test_a_retired_world_frees_its_client_once_nobody_holds_it(task) -> None:
     key = task.robot, task.env, task.seed
     world = episodes.world_for(*key)
     client = world.client_id
-    episodes.retire_world(*key)
+    episodes.retire_world(world)
     assert pybullet.isConnected(physicsClientId=client)  # still held here
     del world
     gc.collect()
