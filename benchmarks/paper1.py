@@ -59,10 +59,11 @@ def run_once(lake: Path, run_dir: Path, extra: list[str]) -> tuple[float, dict[s
 def early_stop_saving(n_motions: int) -> tuple[float, float]:
     """The share of simulation time and of ticks that motion.early_stop saves on the library's
     first training motions: each motion timed with and without it, alternately. The two sides
-    are not played alike (episodes.run_standup): without early stop every tick is deferred
-    (play_deferred to the end), with it the ticks up to 2.0 s are and the rest of a success
-    or a late fall is played tick by tick; so the time saved also holds what the deferral
-    saves on the ticks the sides share, which is not early stop's (the ticks' share is)."""
+    are not played alike (episodes.play_deferred): without early stop every tick is deferred
+    (chunks of DEFERRED_CHUNK_TICKS to the end), with it the ticks up to 2.0 s are and the
+    rest of a success or a late fall is stepped in chunks of STOP_CHUNK_TICKS; so the time
+    saved also holds what the chunk sizes' difference costs on the ticks the sides share,
+    which is not early stop's (the ticks' share is)."""
     import dataclasses
 
     from benchmarks.training import training_tasks
@@ -138,8 +139,8 @@ def run(quick: bool) -> list[dict[str, Any]]:
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "
                  f"{EARLY_STOP_MOTIONS} motions with and without, alternately; without, every "
-                 f"tick's values deferred, with, those after 2.0 s per tick (the time saved "
-                 f"mixes in the deferral's difference); median of {n}; "
+                 f"tick's values deferred, with, those after 2.0 s in chunks of 8 (the time "
+                 f"saved mixes in the chunk sizes' difference); median of {n}; "
                  f"{loads('early_stop_load')}"},
         robustness_share(done[-1]["costs"], mode),
         search_split(done[-1]["costs"], mode),

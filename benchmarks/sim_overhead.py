@@ -8,10 +8,12 @@
    (one `setJointMotorControlArray` per tick, untimed) and times its `stepSimulation` calls
    alone (docs/benchmarks.md, "The physics floor"). Both worlds end in the same joint angles
    bit for bit, or the benchmark fails. Target: locomo >= 0.8 of raw stepping. The locomo
-   side is the per-tick path (set_joint_targets, then World.step: what play runs, and
-   generation after 2.0 s), not the deferred loop generation runs up to 2.0 s
-   (episodes.play_deferred: World.advance, the values after); benchmarks/tick_ab.py and the
-   generate benchmark measure that one.
+   side is the per-tick path (set_joint_targets, then World.step: what play runs, i.e. the
+   searches' segments, the acceptance replays and evaluation's episode), not generation's:
+   episodes.play_deferred steps every training motion in chunks (World.advance, each chunk's
+   values after its stepping: DEFERRED_CHUNK_TICKS up to 2.0 s, STOP_CHUNK_TICKS after),
+   which the generate benchmark's floor figures measure (benchmarks/tick_ab.py compares two
+   checkouts on it).
 2. The floor: raw steps/s of each robot seated on the training chair (where every stand-up
    starts) and standing, with every collision pair (what locomo simulates) and with only the
    pairs that can touch in its experiments (feet, hands, head, pelvis and thighs against the

@@ -27,7 +27,7 @@ import os
 import subprocess
 import sys
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -141,7 +141,9 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
             meter.measure(values.t_s)
 
         reading = meter.read()
-        chunk = [reading] * CHUNK  # one state's reading: what is timed is the cost, not values
+        # One state's reading: what is timed is the cost, not values
+        chunk_ticks = ep.DEFERRED_CHUNK_TICKS
+        chunk = [reading] * chunk_ticks
 
         def one_reading() -> None:
             meter.history = history.copy()
@@ -149,35 +151,37 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
 
         def chunk_values() -> None:
             meter.history = history.copy()
-            meter.values_of(chunk, [values.t_s] * CHUNK)
+            meter.values_of(chunk, [values.t_s] * chunk_ticks)
 
-        pieces = {
-            "servo command (ServoBank.command)": lambda: world.servos.command(targets),
-            "getLinkStates (all links, forward kinematics)": lambda: p.getLinkStates(
-                body, meter._link_ids, computeForwardKinematics=1, physicsClientId=cid),
-            "getBasePositionAndOrientation": lambda: p.getBasePositionAndOrientation(
-                body, physicsClientId=cid),
-            "getBaseVelocity": lambda: p.getBaseVelocity(body, physicsClientId=cid),
-            "getContactPoints": lambda: p.getContactPoints(bodyA=body, physicsClientId=cid),
-            "contact values (Meter._contacts, its query included)": lambda: meter._contacts(
-                p.getContactPoints(bodyA=body, physicsClientId=cid)),
-            "stability values (Meter.measure, every query above but the servos)": measure,
-            "values of one reading (Meter.values, the per-tick path; no query)": one_reading,
-            f"values of a {CHUNK}-tick chunk, per reading (Meter.values_of, deferred ticks; "
-            "no query)": chunk_values,
-            "getJointStates": world._joint_states,
-            "measured joint angles (World.joint_positions)": world.joint_positions,
-            "trunk pose record (World.trunk_pose)": world.trunk_pose,
-            "instability check": lambda: instability(values, values, world.control_dt_s),
-            "fall test (standup.fallen)": lambda: fallen(values, task.success),
-            "two thread-CPU clock reads (the floor's timing)": lambda: (time.thread_time(),
-                                                                       time.thread_time()),
-            "stepSimulation (one physics step)": lambda: p.stepSimulation(physicsClientId=cid),
+        # Each piece with the readings one call of it turns into values: its cost is per
+        # reading (1: per call)
+        pieces: dict[str, tuple[Callable[[], object], int]] = {
+            "servo command (ServoBank.command)": (lambda: world.servos.command(targets), 1),
+            "getLinkStates (all links, forward kinematics)": (lambda: p.getLinkStates(
+                body, meter._link_ids, computeForwardKinematics=1, physicsClientId=cid), 1),
+            "getBasePositionAndOrientation": (lambda: p.getBasePositionAndOrientation(
+                body, physicsClientId=cid), 1),
+            "getBaseVelocity": (lambda: p.getBaseVelocity(body, physicsClientId=cid), 1),
+            "getContactPoints": (lambda: p.getContactPoints(bodyA=body, physicsClientId=cid), 1),
+            "contact values (Meter._contacts, its query included)": (lambda: meter._contacts(
+                p.getContactPoints(bodyA=body, physicsClientId=cid)), 1),
+            "stability values (Meter.measure, every query above but the servos)": (measure, 1),
+            "values of one reading (Meter.values, the per-tick path; no query)": (one_reading, 1),
+            f"values of a {chunk_ticks}-tick chunk, per reading (Meter.values_of, deferred "
+            "ticks; no query)": (chunk_values, chunk_ticks),
+            "getJointStates": (world._joint_states, 1),
+            "measured joint angles (World.joint_positions)": (world.joint_positions, 1),
+            "trunk pose record (World.trunk_pose)": (world.trunk_pose, 1),
+            "instability check": (lambda: instability(values, values, world.control_dt_s), 1),
+            "fall test (standup.fallen)": (lambda: fallen(values, task.success), 1),
+            "two thread-CPU clock reads (the floor's timing)": (lambda: (time.thread_time(),
+                                                                        time.thread_time()), 1),
+            "stepSimulation (one physics step)": (lambda: p.stepSimulation(physicsClientId=cid),
+                                                  1),
         }
         costs = {}
-        for name, piece in pieces.items():
+        for name, (piece, per_call) in pieces.items():
             n = repeats // 10 if name.startswith("stepSimulation") else repeats
-            per_call = CHUNK if "-tick chunk" in name else 1  # readings per call
             n = max(1, n // per_call)
             started = time.thread_time()
             for _ in range(n):
@@ -186,10 +190,6 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
         costs["contacts in this state"] = len(p.getContactPoints(bodyA=body,
                                                                  physicsClientId=cid))
     return costs
-
-
-# The readings per Meter.values_of call that --costs times: play_deferred's deferred chunk.
-CHUNK = 128
 
 
 def measure(checkout: Path, n_motions: int) -> dict[str, Any]:

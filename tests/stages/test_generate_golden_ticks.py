@@ -2,10 +2,11 @@
 generate stage builds them, are bit for bit those of the code before the deferred tick values
 (commit a065f29): motion 0's are those of paper 1's generation dataset
 `generate/3e70f6747aeb811ecb15` (built before the physics floor's timing in
-World.step_physics), and a small sample's (a success, played tick by tick after 2.0 s, and a
-fall at 2.912 s) are those a065f29 gives, with early stop and without it (every tick
-deferred: the held-out replays' path and motion.early_stop=false's). Digests:
-benchmarks.tick_ab.frames_digest."""
+World.step_physics), and a small sample's (a success and a fall at 2.912 s, whose ticks after
+2.0 s a065f29 played one by one and play_deferred now steps in chunks of
+episodes.STOP_CHUNK_TICKS, its held target sent once) are those a065f29 gives, with early stop
+and without it (every tick deferred: the held-out replays' path and motion.early_stop=false's).
+Digests: benchmarks.tick_ab.frames_digest."""
 
 from __future__ import annotations
 
