@@ -40,6 +40,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run as a script too
 from benchmarks import generate, table  # noqa: E402
 from benchmarks.generate import floor_rows, replay_stage, stage_floor  # noqa: E402
+from locomo.episodes import STOP_CHUNK_TICKS  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 QUICK = ["motion.n_motions=96", "learner.guideposts.min_support=3", "search.node_budget=150"]
@@ -139,8 +140,9 @@ def run(quick: bool) -> list[dict[str, Any]]:
          "value": round(med("time_saved"), 3), "target": "reported", "met": True,
          "note": f"{med('ticks_saved'):.1%} of the ticks; the library's first "
                  f"{EARLY_STOP_MOTIONS} motions with and without, alternately; without, every "
-                 f"tick's values deferred, with, those after 2.0 s in chunks of 8 (the time "
-                 f"saved mixes in the chunk sizes' difference); median of {n}; "
+                 f"tick's values deferred, with, those after 2.0 s in chunks of "
+                 f"{STOP_CHUNK_TICKS} (the time saved mixes in the chunk sizes' difference); "
+                 f"median of {n}; "
                  f"{loads('early_stop_load')}"},
         robustness_share(done[-1]["costs"], mode),
         search_split(done[-1]["costs"], mode),
