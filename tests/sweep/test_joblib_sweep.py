@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 
 import polars as pl
 from sweep_runs import SweepRun
@@ -76,7 +77,11 @@ def test_parallel_jobs_compute_the_shared_datasets_once(finished_sweep: SweepRun
 
 def test_progress_and_core_share(finished_sweep: SweepRun) -> None:
     out = finished_sweep.output()
-    assert "sweep: 1/2 jobs done" in out and "sweep: 2/2 jobs done" in out
+    # Each job logs the sweep's count once its own record is written. The two jobs run at
+    # once, so both may find both records ("2/2" twice, no "1/2"): a full suite at load 4
+    # did; only the last count is certain.
+    counts = re.findall(r"sweep: (\d)/2 jobs done \(job #[01]", out)
+    assert len(counts) == 2 and max(counts) == "2", counts
     cores = len(os.sched_getaffinity(0))
     jobs = min(2, cores)  # joblib n_jobs=-1: one job per core, at most the sweep's 2 jobs
     workers = max(1, cores // jobs)
