@@ -20,59 +20,57 @@ import numpy as np
 import pybullet as p
 
 from locomo.motions.play import compose_setup
-from locomo.sim.servos import ServoBank
 from locomo.sim.world import World
 
 DURATION_S = 3.0
-DRIVE = ServoBank.drive
 
 
-def explicit(with_law: bool) -> Callable[[ServoBank, int], None]:
-    """A `drive` applying the law (or no torque) as an explicit joint torque, the URDF's joint
-    damping back on."""
-    def drive(bank: ServoBank, substep: int = 0) -> None:
-        client, body, ids = bank._client, bank._body, bank._ids
-        states = p.getJointStates(body, ids, physicsClientId=client)
-        error = bank.targets - np.array([s[0] for s in states])
-        speed = np.array([s[1] for s in states])
-        torque = bank.motor.torque_nm(error, speed, bank._duty_per_rad) if with_law else 0 * speed
-        p.setJointMotorControlArray(body, ids, p.VELOCITY_CONTROL, forces=[0.0] * len(ids),
-                                    physicsClientId=client)
-        p.setJointMotorControlArray(body, ids, p.TORQUE_CONTROL, forces=list(torque),
-                                    physicsClientId=client)
-    return drive
+def explicit(with_law: bool) -> Callable[[World], None]:
+    """Sets a world's servos to apply the law (or no torque) as an explicit joint torque before
+    every physics step, every motor off, the URDF's joint damping back on."""
+    def install(world: World) -> None:
+        bank, client, body = world.servos, world.client_id, world.body
+        ids = list(bank.joint_ids)
+        for joint, spec in zip(ids, world.robot.joints, strict=True):
+            p.changeDynamics(body, joint, physicsClientId=client,
+                             jointDamping=spec.servo.max_torque_nm / spec.servo.max_velocity_rad_s)
+
+        def drive() -> None:
+            error = bank.targets - world.joint_positions()
+            speed = world.joint_velocities()
+            torque = (bank.motor.torque_nm(error, speed, bank.duty_per_rad) if with_law
+                      else 0 * speed)
+            p.setJointMotorControlArray(body, ids, p.VELOCITY_CONTROL, forces=[0.0] * len(ids),
+                                        physicsClientId=client)
+            p.setJointMotorControlArray(body, ids, p.TORQUE_CONTROL, forces=list(torque),
+                                        physicsClientId=client)
+        bank.drive = drive  # this world's bank only: World.step_physics calls it every step
+    return install
 
 
-def start_speed_only(bank: ServoBank, substep: int = 0) -> None:
-    DRIVE(bank, 0)
+def start_speed_only(world: World) -> None:
+    world.servos.reads_two_step_mean = False
 
 
-def standing_run(model: str, time_step_s: float, drive: Callable | None, damping: bool
+def standing_run(model: str, time_step_s: float, variant: Callable[[World], None] | None
                  ) -> tuple[float | None, float, float, float]:
     """(first time under 75 % of the start height s or None, end height m, start height m,
     largest joint speed rad/s) of one run."""
     setup = compose_setup([f"robot.servo_model={model}", "env.physics.settle_s=0",
                            f"env.physics.time_step_s={time_step_s}"])
-    ServoBank.drive = drive or DRIVE
-    try:
-        with World(setup.robot, setup.env, setup.seed) as world:
-            if damping:  # explicit rows: the URDF's damping as pybullet applies it
-                for joint, spec in zip(world._joint_ids, setup.robot.joints, strict=True):
-                    p.changeDynamics(world.body, joint, physicsClientId=world.client_id,
-                                     jointDamping=spec.servo.max_torque_nm
-                                     / spec.servo.max_velocity_rad_s)
-            world.reset("standing")
-            start_m = world.base_pose()[2, 3]
-            fell_s, fastest = None, 0.0
-            for tick in range(round(DURATION_S / world.control_dt_s)):
-                world.step()
-                height_m = world.base_pose()[2, 3]
-                fastest = max(fastest, float(np.abs(world.joint_velocities()).max()))
-                if fell_s is None and height_m < 0.75 * start_m:
-                    fell_s = (tick + 1) * world.control_dt_s
-            return fell_s, height_m, start_m, fastest
-    finally:
-        ServoBank.drive = DRIVE
+    with World(setup.robot, setup.env, setup.seed) as world:
+        if variant is not None:
+            variant(world)
+        world.reset("standing")
+        start_m = world.base_pose()[2, 3]
+        fell_s, fastest = None, 0.0
+        for tick in range(round(DURATION_S / world.control_dt_s)):
+            world.step()
+            height_m = world.base_pose()[2, 3]
+            fastest = max(fastest, float(np.abs(world.joint_velocities()).max()))
+            if fell_s is None and height_m < 0.75 * start_m:
+                fell_s = (tick + 1) * world.control_dt_s
+        return fell_s, height_m, start_m, fastest
 
 
 def inertia_table() -> None:
@@ -86,7 +84,7 @@ def inertia_table() -> None:
         base = len(mass) - len(movable)
         print("| joint | I kg m2 | b dt / I at 1 ms |")
         print("|---|---|---|")
-        for spec, joint in zip(setup.robot.joints, world._joint_ids, strict=True):
+        for spec, joint in zip(setup.robot.joints, world.servos.joint_ids, strict=True):
             i = base + movable.index(joint)
             damping = spec.servo.max_torque_nm / spec.servo.max_velocity_rad_s
             print(f"| {spec.name} | {mass[i][i]:.2e} | {damping * 0.001 / mass[i][i]:.2f} |")
@@ -98,16 +96,16 @@ def main() -> None:
     if parser.parse_args().inertia:
         inertia_table()
         return
-    rows = [("velocity", "velocity", None, False), ("torque", "torque", None, False),
-            ("torque, start speed only", "torque", start_speed_only, False),
-            ("explicit law (TORQUE_CONTROL)", "torque", explicit(True), True),
-            ("explicit, damping only", "torque", explicit(False), True)]
+    rows = [("velocity", "velocity", None), ("torque", "torque", None),
+            ("torque, start speed only", "torque", start_speed_only),
+            ("explicit law (TORQUE_CONTROL)", "torque", explicit(True)),
+            ("explicit, damping only", "torque", explicit(False))]
     print("| servo model | physics step | under 75 % height at | trunk height after 3 s | "
           "largest joint speed |")
     print("|---|---|---|---|---|")
-    for label, model, drive, damping in rows:
+    for label, model, variant in rows:
         for time_step_s in (0.001, 0.0005):
-            fell_s, end_m, start_m, fastest = standing_run(model, time_step_s, drive, damping)
+            fell_s, end_m, start_m, fastest = standing_run(model, time_step_s, variant)
             fell = "never" if fell_s is None else f"{fell_s:.2f} s"
             print(f"| {label} | {time_step_s * 1000:g} ms | {fell} | {end_m:.3f} of "
                   f"{start_m:.3f} m | {fastest:.1f} rad/s |")

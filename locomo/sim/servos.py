@@ -15,21 +15,26 @@ MX-28 torque model", for the sources). The firmware's P controller turns the pos
 into a PWM duty, ``duty = clip(Kp * error, -1, 1)`` (Kp = P gain / 8 per position unit of
 0.088 deg, out of 1023 full duty: the default P gain 32 gives full duty at 256 units, 22.5
 deg); the motor's torque is then ``stall torque * (duty - speed / no-load speed)`` (its
-back-EMF), clipped at the stall torque: the stall torque at rest, nothing at the no-load
-speed, and under a static load a sag of load / (stall * Kp). It is computed before every
-physics step from the joint's angle and speed. The law is a damper, b * (target speed -
-speed), towards the target speed ``duty * no-load speed`` with b = stall / no-load speed. As
-an explicit joint torque (TORQUE_CONTROL) it is unstable at the 1 ms step: on a light link (an
-ankle roll, 9e-5 kg m2 about its axis) b * dt / I is 4.8, and an explicit damper overshoots
-once that passes 2 (the URDF's own joint damping, the same b, blows the model up by itself
-once the motors are off; docs/robots.md has the numbers). So the law is applied through
-pybullet's velocity motor, solved with the contacts: target speed ``duty * no-load speed``,
-force limit the law's torque at the step's speed (within a control tick, the mean of this and
-the previous step's start speeds: `drive` says why). Wherever the joint's effective inertia
-(with whatever it pushes on) needs more than that to reach the target speed in one step,
-which is every loaded joint, the motor applies exactly the law's torque; where less would do
-(a light, unloaded link), it applies that less and reaches the target speed instead of
-overshooting it. The URDF's joint damping is switched off, as the law includes it.
+back-EMF), clipped at +-stall torque (an assumption of ours, no source: a back-driven DC
+motor's current, and so its torque, can exceed the stall value): the stall torque at rest,
+nothing at the no-load speed, and under a static load a sag of load / (stall * Kp). The law
+is a damper, b * (target speed - speed), towards the target speed ``duty * no-load speed``
+with b = stall / no-load speed. As an explicit joint torque (TORQUE_CONTROL) it is unstable
+at the 1 ms step: on a light link (an ankle roll, 9e-5 kg m2 about its axis) b * dt / I is
+4.8, and an explicit damper overshoots the target speed once that passes 1 and diverges once
+it passes 2 (the URDF's own joint damping, the same b, blows the model up by itself once the
+motors are off; docs/robots.md has the numbers). So the law is applied through pybullet's
+velocity motor, solved with the contacts: target speed ``duty * no-load speed``, force limit
+the law's torque at a speed the law reads before the step (`drive`: the step's start speed on
+a tick's first physics step, else the mean of this and the previous step's start speeds).
+Where the joint's effective inertia (with whatever it pushes on) needs more than that limit to
+reach the target speed in one step, which is every loaded joint, the motor applies the law's
+torque at that read speed; where less would do (a light, unloaded link), it applies that less
+and reaches the target speed instead of overshooting it. The read speed is not the law's
+exact discretisation: while a joint accelerates, the two-step mean lags the start speed, and
+the torque exceeds the law at the step's own start speed (docs/robots.md gives the measured
+excess: docs/scripts/stock_servo_law_excess.py). The URDF's joint damping is switched off, as
+the law includes it.
 """
 
 from __future__ import annotations
@@ -38,10 +43,15 @@ import numpy as np
 import pybullet as p
 
 from locomo.robots.spec import RobotSpec
+from locomo.sim.config import control_substeps
 
 
 class ServoBank:
-    """The robot's servos in spec joint order."""
+    """The robot's servos in spec joint order.
+
+    Torque-model state (None under the velocity model): `motor`, the MX-28 law; `duty_per_rad`,
+    the P controller's duty per radian of this command (the law's, times the command's
+    kp_scale); `seen_speed_rad_s`, the speeds the law read for the last physics step."""
 
     def __init__(self, client: int, body: int, joint_ids: list[int], spec: RobotSpec,
                  time_step_s: float):
@@ -56,6 +66,18 @@ class ServoBank:
         self.targets = np.zeros(len(joint_ids))
         # The torque model runs `drive` before every physics step (World.step_physics).
         self.per_step = spec.servo_model == "torque"
+        self.motor: MotorLaw | None = None
+        self.duty_per_rad: np.ndarray | None = None
+        self.seen_speed_rad_s: np.ndarray | None = None
+        # drive's place in the control tick (physics steps since the tick's start): counted
+        # here, not passed by the caller, so a World subclass that steps one physics step at
+        # a time (locomo.tuning.substeps.StepPeakWorld) runs the same law as World.
+        self._substeps = control_substeps(spec.control_dt_s, time_step_s)
+        self._substep = 0
+        self._start_speed = np.zeros(len(joint_ids))  # the previous step's start speeds
+        # False: read every physics step's start speed alone (the model before commit 2fe3f08;
+        # docs/scripts/stock_servo_stability.py compares the two)
+        self.reads_two_step_mean = True
         if self.per_step:
             # The URDF's joint damping is the same back-EMF (locomo.robots.urdf.motor_damping),
             # which pybullet applies as an explicit torque: the law below takes it over.
@@ -63,16 +85,23 @@ class ServoBank:
                 p.changeDynamics(body, joint, jointDamping=0.0, physicsClientId=client)
             self.motor = MotorLaw(np.array(self.max_torque), np.array(self.max_velocity),
                                   np.array([s.kp_per_s / s.max_velocity_rad_s for s in servos]))
-            self._duty_per_rad = self.motor.duty_per_rad
-            self._last_speed = np.zeros(len(joint_ids))  # drive's previous start speeds
+            self.duty_per_rad = self.motor.duty_per_rad
+
+    @property
+    def joint_ids(self) -> tuple[int, ...]:
+        """The servos' pybullet joint indices, in spec order."""
+        return tuple(self._ids)
 
     def configure(self) -> None:
-        """Set each motor's velocity limit and current target. pybullet keeps the limit across
-        later array commands (which cannot carry it) and state restores, so this runs once per
-        placement. The torque model sets its motors before every physics step instead
-        (`drive`), starting now."""
+        """Set each motor's velocity limit, the spec's gains and the current target. pybullet
+        keeps the limit across later array commands (which cannot carry it) and state restores,
+        so this runs once per placement. The torque model sets its motors before every physics
+        step instead (`drive`), starting now, with a control tick starting."""
         if self.per_step:
+            self.duty_per_rad = self.motor.duty_per_rad
+            self._substep = 0
             self.drive()
+            self._substep = 0
             return
         for i, joint in enumerate(self._ids):
             p.setJointMotorControl2(
@@ -89,12 +118,14 @@ class ServoBank:
         sets the gains, so a command without it restores the spec's. With the velocity model a
         lower gain makes the servo follow more slowly; it does not make it sag under a static
         load, since the velocity-constraint motor holds any load up to max_torque_nm at zero
-        error. With the torque model it sags as the MX-28 does.
+        error. With the torque model it sags as the MX-28 does. Commands come between control
+        ticks (a restore is one), so the torque model's next physics step starts a tick.
         """
         self.targets = self.clipped(targets)
         if self.per_step:
-            self._duty_per_rad = (self.motor.duty_per_rad if kp_scale is None
-                                  else self.motor.duty_per_rad * kp_scale)
+            self.duty_per_rad = (self.motor.duty_per_rad if kp_scale is None
+                                 else self.motor.duty_per_rad * kp_scale)
+            self._substep = 0
             return
         gains = self._kp if kp_scale is None else (np.asarray(self._kp) * kp_scale).tolist()
         self._send(self.targets.tolist(), gains)
@@ -111,26 +142,31 @@ class ServoBank:
         tolist(): a trajectory clipped and listed at once costs no numpy call per tick."""
         self.targets = targets
         if self.per_step:
-            self._duty_per_rad = self.motor.duty_per_rad
+            self.duty_per_rad = self.motor.duty_per_rad
+            self._substep = 0
             return
         self._send(as_list, self._kp)
 
-    def drive(self, substep: int = 0) -> None:
-        """The torque model's motors for the next physics step (`substep` of the control tick,
-        from 0), from the joints' state now. The force limit reads the mean of this step's and
-        the previous step's start speeds within the tick: where the law's damping is stiffer
-        than the joint's inertia (b dt / I > 1), the start speed alone alternates the limit
-        between ~0 and twice the load from step to step, which at 1 ms buckled the
-        straight-legged stand within 1.06 s (at 0.5 ms it stood; docs/robots.md). The first
-        step of a tick reads its own speed only, so nothing but pybullet's state carries over
-        a tick boundary, where world states are saved and restored."""
+    def drive(self) -> None:
+        """The torque model's motors for the next physics step, from the joints' state now.
+        The force limit is the law at a read speed: on the control tick's first physics step
+        its start speed, on the others the mean of this step's and the previous step's start
+        speeds. Where the law's damping is stiffer than the joint's inertia (b dt / I > 1),
+        the start speed alone alternates the limit between ~0 and twice the load from step to
+        step, which at 1 ms buckled the straight-legged stand within 1.06 s (at 0.5 ms it
+        stood; docs/robots.md); the mean damps that alternation, at the price of exceeding
+        the law at the start speed while a joint accelerates (the module docstring). The
+        first step of a tick reads its own speed only, so nothing but pybullet's state carries
+        over a tick boundary, where world states are saved and restored."""
         states = p.getJointStates(self._body, self._ids, physicsClientId=self._client)
         angle = np.fromiter((s[0] for s in states), float, len(states))
         speed = np.fromiter((s[1] for s in states), float, len(states))
-        seen = speed if substep == 0 else 0.5 * (speed + self._last_speed)
-        self._last_speed = speed
+        first = self._substep == 0 or not self.reads_two_step_mean
+        seen = speed if first else 0.5 * (speed + self._start_speed)
+        self._start_speed, self.seen_speed_rad_s = speed, seen
+        self._substep = (self._substep + 1) % self._substeps
         target_speed, force = self.motor.motor_command(self.targets - angle, seen,
-                                                       self._duty_per_rad)
+                                                       self.duty_per_rad)
         p.setJointMotorControlArray(
             self._body, self._ids, p.VELOCITY_CONTROL, targetVelocities=target_speed.tolist(),
             forces=force.tolist(), physicsClientId=self._client)
@@ -160,7 +196,8 @@ class MotorLaw:
 
     def torque_nm(self, error_rad: np.ndarray, speed_rad_s: np.ndarray,
                   duty_per_rad: np.ndarray) -> np.ndarray:
-        """The motor's law: stall x (duty - speed / no-load speed), clipped at the stall."""
+        """The motor's law: stall x (duty - speed / no-load speed), clipped at +-stall (our
+        assumption: the module docstring)."""
         raw = self.stall_nm * (self.duty(error_rad, duty_per_rad)
                                - speed_rad_s / self.no_load_rad_s)
         return raw.clip(-self.stall_nm, self.stall_nm)

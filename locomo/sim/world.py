@@ -207,11 +207,13 @@ class World:
         """The control tick's physics steps (a subclass may observe each one), counted in
         physics_steps and physics_cpu_s: the in-loop stepping rate, which benchmarks report
         beside the raw-replay floor (docs/benchmarks.md). Two clock reads per tick, 0.54 us
-        for the pair (tick_ab --costs), against the tick's 450-1000 us of physics."""
+        for the pair (tick_ab --costs), against the tick's 450-1000 us of physics. Under the
+        torque servo model physics_cpu_s also counts `ServoBank.drive`'s Python and pybullet
+        calls before every step (the model's own cost, part of its stepping rate)."""
         started = time.thread_time()
         if self.servos.per_step:  # the torque servo model: its motors follow every step
-            for substep in range(self.substeps):
-                self.servos.drive(substep)
+            for _ in range(self.substeps):
+                self.servos.drive()
                 p.stepSimulation(physicsClientId=self.client_id)
         else:
             for _ in range(self.substeps):

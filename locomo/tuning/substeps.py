@@ -30,7 +30,8 @@ class StepPeakWorld(World):
     def step_physics(self) -> None:
         """World's stepping one physics step at a time, so the floor counters (physics_steps,
         physics_cpu_s: the stepSimulation calls only) count them as for any World, and the
-        floor force is read after each."""
+        floor force is read after each. The torque servo model counts its place in the tick
+        itself (ServoBank.drive), so it runs the same law here as in World."""
         substeps, self.substeps = self.substeps, 1
         peak_n = 0.0
         try:

@@ -7,6 +7,7 @@ import math
 from dataclasses import astuple, replace
 
 import numpy as np
+import pytest
 
 from locomo.robots import get_robot
 from locomo.sim import World, load_env_config
@@ -83,3 +84,19 @@ def test_init_noise_is_seeded() -> None:
     assert np.array_equal(angles[0], angles[1])
     assert not np.array_equal(angles[0], angles[2])
     assert np.abs(angles[2] - angles[0]).max() <= math.radians(4.0)
+
+
+@pytest.mark.parametrize("servo_model", ["velocity", "torque"])
+def test_a_compliant_command_does_not_outlive_a_reset(servo_model: str) -> None:
+    """A command with kp_scale (a soft servo) and then a reset to a posture the world has not
+    placed yet: the placement's settle runs at the spec's gains, as in a fresh world."""
+    spec = replace(get_robot("darwin_op").spec, servo_model=servo_model)
+    with World(spec, load_env_config("flat")) as fresh:
+        fresh.reset("standing")
+        expected = rise(fresh, ticks=40)
+    with World(spec, load_env_config("flat")) as used:
+        used.reset("prone")
+        used.servos.command(used.servos.targets, np.full(len(spec.joints), 0.25))
+        used.step()
+        used.reset("standing")
+        assert rise(used, ticks=40) == expected

@@ -5,6 +5,7 @@ stay under issue 15's 6 body weights on every physics step nominally (docs/paper
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -71,6 +72,23 @@ def test_the_world_counts_its_physics_steps_and_keeps_the_same_peaks() -> None:
     assert peaks[1] == plain[1] > 0 and peaks[2] > 0.0  # counted as any World's steps
     assert peaks[3] == old[3]  # bit for bit the peaks of the first version
     assert any(peak > f for peak, f in zip(peaks[3], peaks[0], strict=True))
+
+
+@pytest.mark.parametrize("servo_model", ["velocity", "torque"])
+def test_the_world_and_the_step_peak_world_run_the_same_physics(servo_model: str) -> None:
+    """Under the torque servo model too, whose law reads its place in the tick (ServoBank.drive):
+    StepPeakWorld's one-step-at-a-time stepping must not restart it every physics step."""
+    robot = replace(load_robot_spec("darwin_op"), servo_model=servo_model)
+    env = load_env_config("flat")
+    angles = []
+    for kind in (World, StepPeakWorld):
+        with kind(robot, env) as world:
+            world.reset("prone")
+            world.set_joint_targets(world.joint_positions() + 0.3)
+            for _ in range(40):
+                world.step()
+            angles.append(world.joint_positions())
+    assert np.array_equal(angles[0], angles[1])
 
 
 def crawl_columns() -> dict[str, list[Any]]:
