@@ -118,6 +118,7 @@ def test_an_override_changes_the_world_and_is_reported(
     assert replayed["overrides"] == overrides
     world = replayed["world"]
     assert (world["friction"], world["chair_friction"], world["torque_scale"]) == (0.6, 0.6, 0.95)
+    assert world["servo_model"] == "velocity"  # the dataset's, shown as simulated
     assert replayed["margins"] != evaluated.json("outcome")["margins"]
 
 

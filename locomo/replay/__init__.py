@@ -91,14 +91,16 @@ class ReplayWorld:
     env: EnvConfig
     seed: int
 
-    def describe(self) -> dict[str, float | int]:
-        """The values overrides and perturbations change, as simulated."""
+    def describe(self) -> dict[str, float | int | str]:
+        """The values overrides and perturbations change, as simulated (servo_model: the
+        robot's, locomo.sim.servos)."""
         env, physics = self.env, self.env.physics
         return {"friction": env.friction, "chair_friction": env.chair.friction,
                 "solver_iterations": physics.solver_iterations,
                 "time_step_s": physics.time_step_s, "init_noise_deg": env.init_noise_deg,
                 "seed": self.seed, "mass_scale": self.robot.mass_scale,
-                "torque_scale": self.robot.torque_scale}
+                "torque_scale": self.robot.torque_scale,
+                "servo_model": self.robot.servo_model}
 
 
 @dataclass(frozen=True)
@@ -114,7 +116,7 @@ class Replay:
     margins: dict[str, Any]
     perturbation: str | None
     overrides: tuple[str, ...]
-    world: dict[str, float | int]
+    world: dict[str, float | int | str]
     summary: dict[str, Any] | None = None
 
     def as_dict(self) -> dict[str, Any]:
@@ -133,7 +135,7 @@ class ReplayContext:
     stage: str
     perturbation: str | None
     overrides: tuple[str, ...]
-    world: dict[str, float | int]
+    world: dict[str, float | int | str]
 
     def replay(self, run: str, outcome: ReplayOutcome,
                summary: dict[str, Any] | None = None) -> Replay:

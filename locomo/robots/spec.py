@@ -24,7 +24,10 @@ from locomo.robots.roles import check_roles, require_roles
 from locomo.robots.schema import SchemaError, from_dict, load_yaml_config, to_dict
 
 GEOM_SHAPES = ("box", "sphere", "cylinder")
-SERVO_MODELS = ("velocity", "torque")  # locomo.sim.servos implements each
+# locomo.sim.servos implements each; the default, every dataset before session 11, is also
+# the value locomo.reads leaves out of the stages' dataset ids
+DEFAULT_SERVO_MODEL = "velocity"
+SERVO_MODELS = (DEFAULT_SERVO_MODEL, "torque")
 SERVO_CENTRE = 2048
 SERVO_UNITS_PER_TURN = 4096
 CONF_ROBOT_DIR = Path(__file__).resolve().parents[2] / "conf" / "robot"
@@ -158,7 +161,7 @@ class RobotSpec:
     # or "torque", the DC-motor law of a Dynamixel MX-28 (torque = stall x (duty - speed /
     # no-load speed), duty from the position error) evaluated every physics step. The default
     # is left out of the stages' dataset ids (locomo.reads), so older ids stay valid.
-    servo_model: str = "velocity"
+    servo_model: str = DEFAULT_SERVO_MODEL
 
     # A robot config's name is a registered robot (its package's ROBOT: postures, page library),
     # checked at start (locomo.config.validate) rather than when the first world is built.
