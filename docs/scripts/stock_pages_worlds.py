@@ -6,10 +6,11 @@ Plays as `python -m locomo.motions.play FILE --page ... --from ...` does (its `p
 Prints one markdown row per sequence; quoted in docs/motions.md. --servo-model picks the robot
 config's servo model (locomo.sim.servos: `velocity`, the default, or `torque`, the MX-28 law).
 --own plays the project's own get-ups (`get_up_prone`, `get_up_supine` of the `darwin_op`
-page library) instead of the stock pages.
+page library) instead of the stock pages. --override adds a config override to every world (e.g.
+`env.physics.time_step_s=0.0005`: the physics step, docs/paper2.md's step study).
 
     python docs/scripts/stock_pages_worlds.py [--sequence f_up ...] [--servo-model torque]
-        [--own] [--workers 2]
+        [--own] [--override KEY=VALUE ...] [--workers 2]
 """
 
 from __future__ import annotations
@@ -68,12 +69,13 @@ def stock_library(setup: Setup, source: str = str(STOCK_MOTION_FILE)) -> PageLib
         return load_library(source, setup.robot, setup.robot.control_dt_s)
 
 
-def stands(job: tuple[str, str, str]) -> tuple[str, str, bool, float | None]:
-    """(sequence, world, ended standing, time to stand s) of one run with that servo model."""
-    sequence, world, servo_model = job
+def stands(job: tuple[str, str, str, tuple[str, ...]]) -> tuple[str, str, bool, float | None]:
+    """(sequence, world, ended standing, time to stand s) of one run with that servo model
+    and those extra config overrides."""
+    sequence, world, servo_model, overrides = job
     own = sequence in OWN_SEQUENCES
     pages, posture = (OWN_SEQUENCES if own else STOCK_SEQUENCES)[sequence]
-    setup = setup_of(world, [f"robot.servo_model={servo_model}"])
+    setup = setup_of(world, [f"robot.servo_model={servo_model}", *overrides])
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
     library = stock_library(setup, OWN_LIBRARY) if own else stock_library(setup)
     _, result = play_and_judge(setup, library, run)
@@ -98,10 +100,12 @@ def main() -> None:
     parser.add_argument("--sequence", action="append", choices=[*STOCK_SEQUENCES, *OWN_SEQUENCES])
     parser.add_argument("--servo-model", choices=SERVO_MODELS, default="velocity")
     parser.add_argument("--own", action="store_true", help="the project's own get-ups")
+    parser.add_argument("--override", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     sequences = args.sequence or list(OWN_SEQUENCES if args.own else STOCK_SEQUENCES)
-    jobs = [(s, w, args.servo_model) for s in sequences for w in world_names()]
+    jobs = [(s, w, args.servo_model, tuple(args.override)) for s in sequences
+            for w in world_names()]
     with ProcessPoolExecutor(args.workers) as pool:
         results = list(pool.map(stands, jobs))
     print("| pages | nominal | evaluation worlds standing | fresh worlds standing |")
