@@ -12,6 +12,7 @@ import weakref
 import numpy as np
 import pybullet as p
 import pytest
+from blowing_up import BlowingUp
 from unguided_tasks import unguided_task
 
 import locomo.episodes as episodes
@@ -19,28 +20,14 @@ import locomo.search.simulator as simulator
 from locomo.episodes import seated_posture, world_for
 from locomo.motions.standup import leg_pitch_indices, with_held
 from locomo.parallel import worker_pool
-from locomo.sim import World
 from locomo.stages.search import SearchTask, _acceptance
 
-BLOW_UP_TICK = 40  # of a 0.4 s segment's 100 ticks, or of a replay's
+BLOW_UP_TICK = BlowingUp.blow_up_tick  # of a 0.4 s segment's 100 ticks, or of a replay's
 DURATION_S = 0.4
 
 Segment = tuple[simulator.SearchState | None, dict[str, float], bool, np.ndarray]
 
 
-class BlowingUp(World):
-    """A world whose base velocity turns NaN before the physics of tick BLOW_UP_TICK after
-    `ticks` is set to 0 (None: never)."""
-
-    ticks: int | None = None
-
-    def step_physics(self) -> None:
-        if self.ticks is not None:
-            self.ticks += 1
-        if self.ticks == BLOW_UP_TICK:
-            p.resetBaseVelocity(self.body, [math.nan] * 3, [0.0] * 3,
-                                physicsClientId=self.client_id)
-        super().step_physics()
 
 
 @pytest.fixture
@@ -103,14 +90,28 @@ def unremembered(sim: simulator.WorldSegments) -> set[int]:
             - set(world._postures.values()))
 
 
+def leaning(task: SearchTask, start: np.ndarray, lean: np.ndarray
+            ) -> tuple[simulator.WorldSegments, simulator.SearchState]:
+    """A search of `task` and the state its first segment (start to lean) reaches."""
+    sim = segments(task)
+    leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+    return sim, leaned
+
+
+def release_all(sim: simulator.WorldSegments, *states: simulator.SearchState) -> None:
+    """Release the states the search holds: then none of them is left in its world."""
+    for state in states:
+        sim.release(state)
+    assert not unremembered(sim) and not sim.memo.held
+
+
 def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_fresh_one(
         task: SearchTask) -> None:
     start, lean, further, _ = postures(task)
     reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
-        sim = segments(task)
+        sim, leaned = leaning(task, start, lean)
         old = sim.world
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
         old.ticks = 0
         blown = sim.segment(sim.root()[0], start, further, DURATION_S)
         assert blown[0] is None and blown[2]  # lost, nothing saved
@@ -122,17 +123,15 @@ def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_f
         assert sim.cost.states_rebuilt == 1
         assert_same(after, reference)
         assert unremembered(sim) == {leaned.state_id}
-        sim.release(leaned)
-        assert not unremembered(sim) and not sim.memo.held
+        release_all(sim, leaned)
 
 
 def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task: SearchTask) -> None:
     start, lean, further, _ = postures(task)
     reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
-        sim = segments(task)
+        sim, leaned = leaning(task, start, lean)
         old = sim.world
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
         old.ticks = 0
         paid = []
         assert not sim.accept([(0.0, start), (DURATION_S, lean), (2.0, further)],
@@ -141,32 +140,27 @@ def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task: SearchTask
         fresh = world_for(task.robot, task.env, task.seed)
         assert fresh is not old and sim.world is fresh and sim.cost.worlds_left == 1
         assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
-        sim.release(leaned)
-        assert not unremembered(sim) and not sim.memo.held
+        release_all(sim, leaned)
 
 
 def test_a_chain_of_two_segments_is_simulated_again_from_the_root(task: SearchTask) -> None:
     start, lean, further, furthest = postures(task)
     reference = from_the_root(task, (start, lean, further, furthest))
     with worker_pool(1):
-        sim = segments(task)
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        sim, leaned = leaning(task, start, lean)
         leaned_further, _, _, _ = sim.segment(leaned, lean, further, DURATION_S)
         blow_up(sim, task)
         assert_same(sim.segment(leaned_further, further, furthest, DURATION_S), reference)
         assert sim.cost.states_rebuilt == 2  # both steps, the root being the fresh world's
         assert unremembered(sim) == {leaned.state_id, leaned_further.state_id}
-        sim.release(leaned_further)
-        sim.release(leaned)
-        assert not unremembered(sim) and not sim.memo.held
+        release_all(sim, leaned_further, leaned)
 
 
 def test_a_second_blow_up_moves_the_states_again(task: SearchTask) -> None:
     start, lean, further, _ = postures(task)
     reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
-        sim = segments(task)
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        sim, leaned = leaning(task, start, lean)
         blow_up(sim, task)
         assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
         second = sim.world
@@ -174,15 +168,13 @@ def test_a_second_blow_up_moves_the_states_again(task: SearchTask) -> None:
         assert sim.world is not second and sim.cost.worlds_left == 2
         assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
         assert sim.cost.states_rebuilt == 2 and leaned.world is sim.world
-        sim.release(leaned)
-        assert not unremembered(sim) and not sim.memo.held
+        release_all(sim, leaned)
 
 
 def test_a_segment_from_a_state_simulated_again_is_remembered(task: SearchTask) -> None:
     start, lean, further, _ = postures(task)
     with worker_pool(1):
-        sim = segments(task)
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        sim, leaned = leaning(task, start, lean)
         blow_up(sim, task)
         first = sim.segment(leaned, lean, further, DURATION_S)
         remembered = sim.cost.segments_remembered
@@ -194,8 +186,7 @@ def test_states_simulated_again_and_never_released_go_with_the_memo(task: Search
     """A found path's states are never released: the memo frees those simulated again."""
     start, lean, further, _ = postures(task)
     with worker_pool(1):
-        sim = segments(task)
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        sim, leaned = leaning(task, start, lean)
         blow_up(sim, task)
         sim.segment(leaned, lean, further, DURATION_S)
         fresh, rebuilt = sim.world, leaned.state_id
@@ -228,8 +219,7 @@ def test_the_worlds_a_search_left_are_freed(task: SearchTask) -> None:
 def test_a_state_that_does_not_come_out_the_same_again_is_an_error(task: SearchTask) -> None:
     start, lean, further, _ = postures(task)
     with worker_pool(1):
-        sim = segments(task)
-        leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+        sim, leaned = leaning(task, start, lean)
         blow_up(sim, task)
         leaned.q_end_rad[0] = np.nextafter(leaned.q_end_rad[0], math.inf)  # one bit off
         with pytest.raises(RuntimeError, match=r"a 0.4 s segment simulated again in a fresh "

@@ -12,6 +12,7 @@ from collections.abc import Iterator
 import numpy as np
 import pybullet as p
 import pytest
+from blowing_up import BlowingUp
 
 import locomo.episodes as episodes
 from benchmarks.training import training_tasks
@@ -46,19 +47,10 @@ def keyframes_of(task: StandupTask) -> list[tuple[float, np.ndarray]]:
     return [(t, np.array(q)) for t, q in task.keyframes]
 
 
-class BlowingUpLate(World):
-    """A world whose base velocity turns NaN before the physics of tick BLOW_UP_TICK after
-    `ticks` is set to 0."""
+class BlowingUpLate(BlowingUp):
+    """BlowingUp at BLOW_UP_TICK: after the stop, in the same chunk."""
 
-    ticks: int | None = None
-
-    def step_physics(self) -> None:
-        if self.ticks is not None:
-            self.ticks += 1
-            if self.ticks == BLOW_UP_TICK:
-                p.resetBaseVelocity(self.body, [math.nan] * 3, [0.0] * 3,
-                                    physicsClientId=self.client_id)
-        super().step_physics()
+    blow_up_tick = BLOW_UP_TICK
 
 
 @pytest.fixture(scope="module")

@@ -5,34 +5,20 @@ no further than their chunk, and leave the world as fresh for the next episode).
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 
 import numpy as np
-import pybullet as p
 import pytest
+from blowing_up import BlowingUp
 
 from benchmarks.training import training_tasks
 from locomo.episodes import DEFERRED_CHUNK_TICKS, play_deferred, run_standup
 from locomo.motions.playback import Recording, play
 from locomo.sim import World
 
-BLOW_UP_TICK = 40  # the tick whose physics is made non-finite (well inside the deferred ticks)
+BLOW_UP_TICK = BlowingUp.blow_up_tick  # well inside the deferred ticks
 
 
-class BlowingUp(World):
-    """A world whose base velocity turns NaN before the physics of tick BLOW_UP_TICK after
-    `ticks` is set to 0 (None: never, e.g. while its postures settle)."""
-
-    ticks: int | None = None
-
-    def step_physics(self) -> None:
-        if self.ticks is not None:
-            self.ticks += 1
-        if self.ticks == BLOW_UP_TICK:
-            p.resetBaseVelocity(self.body, [math.nan] * 3, [0.0] * 3,
-                                physicsClientId=self.client_id)
-        super().step_physics()
 
 
 def assert_same(a: Recording, b: Recording) -> None:

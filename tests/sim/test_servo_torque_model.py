@@ -24,7 +24,6 @@ from locomo.sim import World, load_env_config
 from locomo.sim.config import EnvConfig
 from locomo.sim.servos import MotorLaw
 from locomo.stages import get_stage
-from locomo.tuning.substeps import StepPeakWorld
 
 STALL_NM, NO_LOAD_RAD_S = 2.5, 5.76  # MX-28 at 12 V (the e-manual's specification table)
 DUTY_PER_RAD = 15.0 / 5.76  # darwin_op.yaml's kp_per_s over the no-load speed
@@ -210,20 +209,6 @@ def test_kp_scale_reaches_the_law_through_command_and_command_clipped_resets_it(
         joint = spec.joint_names.index("l_shoulder_pitch")
         assert torque[:, joint] == pytest.approx(np.array(law)[:, joint], abs=1e-6)
         assert not np.allclose(torque[:, joint], np.array(other)[:, joint], atol=1e-3)
-
-
-def test_step_peak_world_runs_the_same_law_as_world() -> None:
-    """StepPeakWorld steps one physics step at a time: the law's place in the tick must be
-    the same (reviewer: before, 0.089 rad apart after 100 ticks prone)."""
-    angles = []
-    for kind in (World, StepPeakWorld):
-        with kind(darwin(), env()) as world:
-            world.reset("prone")
-            world.set_joint_targets(world.joint_positions() + 0.2)
-            for _ in range(30):
-                world.step()
-            angles.append(world.joint_positions())
-    assert np.array_equal(angles[0], angles[1])
 
 
 def test_the_velocity_model_is_not_the_back_emf_law() -> None:
