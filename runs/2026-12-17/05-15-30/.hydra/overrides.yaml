@@ -1,0 +1,3 @@
+- +experiment=standup
+- workers=1
+- pipeline=[generate,slice,learn]

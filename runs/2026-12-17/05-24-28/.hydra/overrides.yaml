@@ -1,0 +1,2 @@
+- +experiment=standup
+- lake.root=/etc/hostname/lake

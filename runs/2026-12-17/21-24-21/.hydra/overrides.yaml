@@ -1,0 +1,2 @@
+- +experiment=standup
+- motion.duration_ms=2002

@@ -1,0 +1,3 @@
+- env.chair_height_mm=110
+- +experiment=chair_height
+- lake.root=/tmp/lake_sw

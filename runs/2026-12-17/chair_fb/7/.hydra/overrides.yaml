@@ -1,0 +1,3 @@
+- env.chair_height_mm=150
+- +experiment=chair_height
+- lake.root=/tmp/lake_sw

@@ -1,0 +1,2 @@
+- +experiment=paper1
+- lake.root=/tmp/lake_cold_tl

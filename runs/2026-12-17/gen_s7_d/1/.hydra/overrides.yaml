@@ -1,0 +1,3 @@
+- env.chair_height_mm=100
+- env.slope_deg=15
+- +experiment=generalisation

@@ -1,0 +1,3 @@
+- env.chair_height_mm=140
+- env.slope_deg=7.5
+- +experiment=generalisation

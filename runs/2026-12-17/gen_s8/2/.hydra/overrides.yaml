@@ -1,0 +1,3 @@
+- env.chair_height_mm=80
+- env.slope_deg=0
+- +experiment=generalisation

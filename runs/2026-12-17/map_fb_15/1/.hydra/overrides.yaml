@@ -1,0 +1,4 @@
+- env.chair_height_mm=140
+- env.slope_deg=15
+- +experiment=generalisation
+- lake.root=/tmp/lake_map

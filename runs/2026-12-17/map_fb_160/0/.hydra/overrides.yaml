@@ -1,0 +1,4 @@
+- env.chair_height_mm=160
+- env.slope_deg=0
+- +experiment=generalisation
+- lake.root=/tmp/lake_map

@@ -1,0 +1,4 @@
+- env.chair_height_mm=110
+- env.slope_deg=-5
+- +experiment=generalisation
+- lake.root=/tmp/lake_map

@@ -1,0 +1,2 @@
+- +experiment=paper2
+- workers=2

@@ -1,0 +1,3 @@
+- +experiment=paper2
+- workers=2
+- lake.root=/tmp/lake_p2s10b

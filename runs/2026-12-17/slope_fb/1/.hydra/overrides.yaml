@@ -1,0 +1,3 @@
+- env.slope_deg=-10
+- +experiment=slope
+- lake.root=/tmp/lake_sw

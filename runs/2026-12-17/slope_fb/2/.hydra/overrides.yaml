@@ -1,0 +1,3 @@
+- env.slope_deg=-5
+- +experiment=slope
+- lake.root=/tmp/lake_sw
