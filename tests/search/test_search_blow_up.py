@@ -90,11 +90,14 @@ def unremembered(sim: simulator.WorldSegments) -> set[int]:
             - set(world._postures.values()))
 
 
-def leaning(task: SearchTask, start: np.ndarray, lean: np.ndarray
+def leaning(task: SearchTask, start: np.ndarray, lean: np.ndarray, armed: bool = False
             ) -> tuple[simulator.WorldSegments, simulator.SearchState]:
-    """A search of `task` and the state its first segment (start to lean) reaches."""
+    """A search of `task` and the state its first segment (start to lean) reaches; `armed`:
+    its world then blows up BLOW_UP_TICK ticks into what it simulates next."""
     sim = segments(task)
     leaned, _, _, _ = sim.segment(sim.root()[0], start, lean, DURATION_S)
+    if armed:
+        sim.world.ticks = 0
     return sim, leaned
 
 
@@ -110,9 +113,8 @@ def test_a_segment_that_blows_up_retires_the_world_and_the_search_goes_on_in_a_f
     start, lean, further, _ = postures(task)
     reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
-        sim, leaned = leaning(task, start, lean)
+        sim, leaned = leaning(task, start, lean, armed=True)
         old = sim.world
-        old.ticks = 0
         blown = sim.segment(sim.root()[0], start, further, DURATION_S)
         assert blown[0] is None and blown[2]  # lost, nothing saved
         assert old.instability is not None
@@ -130,9 +132,8 @@ def test_a_search_whose_nominal_replay_blew_up_leaves_its_world(task: SearchTask
     start, lean, further, _ = postures(task)
     reference = from_the_root(task, (start, lean, further))
     with worker_pool(1):
-        sim, leaned = leaning(task, start, lean)
+        sim, leaned = leaning(task, start, lean, armed=True)
         old = sim.world
-        old.ticks = 0
         paid = []
         assert not sim.accept([(0.0, start), (DURATION_S, lean), (2.0, further)],
                               lambda: paid.append(1))
