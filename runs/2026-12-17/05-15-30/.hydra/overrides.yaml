@@ -1,3 +1,0 @@
-- +experiment=standup
-- workers=1
-- pipeline=[generate,slice,learn]

@@ -1,2 +1,0 @@
-- +experiment=standup
-- lake.root=/proc/locomo

@@ -1,2 +1,0 @@
-- +experiment=standup
-- lake.root=/sys/locomo

@@ -1,2 +1,0 @@
-- +experiment=standup
-- motion.duration_ms=2002

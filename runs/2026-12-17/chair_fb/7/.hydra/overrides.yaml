@@ -1,3 +1,0 @@
-- env.chair_height_mm=150
-- +experiment=chair_height
-- lake.root=/tmp/lake_sw

@@ -1,4 +1,0 @@
-- env.chair_height_mm=80
-- env.slope_deg=-15
-- +experiment=generalisation
-- search.retarget_slope=upright_trunk

@@ -1,4 +1,0 @@
-- env.chair_height_mm=100
-- env.slope_deg=-7.5
-- +experiment=generalisation
-- search.retarget_slope=upright_trunk

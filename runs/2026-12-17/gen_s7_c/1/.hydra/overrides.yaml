@@ -1,3 +1,0 @@
-- env.chair_height_mm=80
-- env.slope_deg=7.5
-- +experiment=generalisation

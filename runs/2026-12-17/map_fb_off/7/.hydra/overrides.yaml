@@ -1,4 +1,0 @@
-- env.chair_height_mm=130
-- env.slope_deg=0
-- +experiment=generalisation
-- lake.root=/tmp/lake_map

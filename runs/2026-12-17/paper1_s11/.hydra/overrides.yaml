@@ -1,2 +1,0 @@
-- +experiment=paper1
-- lake.root=/tmp/lake_s11

@@ -1,1 +1,0 @@
-- +experiment=paper1

@@ -1,2 +1,0 @@
-- +experiment=paper2
-- workers=2

@@ -1,3 +1,0 @@
-- +experiment=paper2
-- workers=2
-- lake.root=/tmp/lake_p2s11

@@ -1,3 +1,0 @@
-- env.slope_deg=10
-- +experiment=slope
-- lake.root=/tmp/lake_sw

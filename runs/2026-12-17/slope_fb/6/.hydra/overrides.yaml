@@ -1,3 +1,0 @@
-- env.slope_deg=15
-- +experiment=slope
-- lake.root=/tmp/lake_sw
