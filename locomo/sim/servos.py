@@ -98,8 +98,7 @@ class ServoBank:
         so this runs once per placement. The torque model sets its motors before every physics
         step instead (`drive`), starting now, with a control tick starting."""
         if self.per_step:
-            self.duty_per_rad = self.motor.duty_per_rad
-            self._substep = 0
+            self._start_tick(None)
             self.drive()
             self._substep = 0
             return
@@ -123,9 +122,7 @@ class ServoBank:
         """
         self.targets = self.clipped(targets)
         if self.per_step:
-            self.duty_per_rad = (self.motor.duty_per_rad if kp_scale is None
-                                 else self.motor.duty_per_rad * kp_scale)
-            self._substep = 0
+            self._start_tick(kp_scale)
             return
         gains = self._kp if kp_scale is None else (np.asarray(self._kp) * kp_scale).tolist()
         self._send(self.targets.tolist(), gains)
@@ -142,10 +139,17 @@ class ServoBank:
         tolist(): a trajectory clipped and listed at once costs no numpy call per tick."""
         self.targets = targets
         if self.per_step:
-            self.duty_per_rad = self.motor.duty_per_rad
-            self._substep = 0
+            self._start_tick(None)
             return
         self._send(as_list, self._kp)
+
+    def _start_tick(self, kp_scale: np.ndarray | None) -> None:
+        """The torque model after a command or placement: this command's P gain (kp_scale on
+        the law's duty per radian; None = the spec's), and its next physics step starts a
+        control tick."""
+        self.duty_per_rad = (self.motor.duty_per_rad if kp_scale is None
+                             else self.motor.duty_per_rad * kp_scale)
+        self._substep = 0
 
     def drive(self) -> None:
         """The torque model's motors for the next physics step, from the joints' state now.
