@@ -15,7 +15,9 @@ from locomo.robots.spec import DEFAULT_SERVO_MODEL
 # Keys added to a config group after datasets were made with it, and the value every older
 # dataset was made with: at that value the key is left out of the reads, so those datasets keep
 # their ids; any other value changes the id, as it changes the output.
-ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {"robot": {"servo_model": DEFAULT_SERVO_MODEL}}
+ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
+    "robot": {"servo_model": DEFAULT_SERVO_MODEL},
+    "motion": {"recovery": {"max_attempts": 5, "forward_page": "f up", "backward_page": "b up"}}}
 
 
 def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:

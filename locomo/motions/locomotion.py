@@ -16,6 +16,7 @@ from typing import Any, ClassVar
 
 from locomo.motions.cpg import LOCKED_OSCILLATORS, CpgWalkParams, check_walk
 from locomo.motions.pages import ZMP_ACTIONS, Page, PageLibrary, page_library_from_mapping
+from locomo.motions.recovery import RecoveryConfig
 from locomo.ranges import OneOf, Range, Rule, check
 from locomo.robots.roles import hop_knees
 from locomo.robots.spec import RobotSpec
@@ -130,6 +131,8 @@ class LocomotionConfig:
     basics: dict[str, PageRunConfig] = field(default_factory=dict)
     fall: FallConfig = field(default_factory=FallConfig)
     snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
+    # Robotis' get-up loop (StatusCheck), played only where asked for (the play CLI's --recover).
+    recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     # Hop flight: every floor contact gone for at least this long (contact jitter is shorter).
     min_flight_s: float = 0.016
     # The evaluation perturbations every mode and basic also runs in (Table I robust); None:

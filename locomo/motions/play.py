@@ -2,7 +2,7 @@
 
     python -m locomo.motions.play FILE_OR_LIBRARY --page NAME [--page NAME ...]
         [--from standing|prone|supine] [--perturbation NAME] [OVERRIDE ...] [--json]
-        [--rrd FILE] [--strict]
+        [--rrd FILE] [--strict] [--recover [N]]
 
 FILE_OR_LIBRARY is a Robotis motion file (`*.bin`, imported with the model's servo table and
 joint limits: bad pages become blank pages and the played pages' targets beyond the limits are
@@ -14,6 +14,13 @@ NAME` of the experiment's suite (`conf/perturbations/default.yaml`, either set, 
 locomo.sim.perturb applies it); then the last targets are held for `--hold-s`. Each page's
 Robotis P gains scale the servos' kp_per_s (pages.kp_scale) and its `accel` ramps are played as
 Action::Process plays them (robotis_action).
+
+`--recover [N]` then runs Robotis' get-up loop (locomo.motions.recovery: the demo's
+StatusCheck with MotionManager's fall flag from the trunk accelerometer): while the flag says
+FORWARD / BACKWARD it plays `motion.recovery.forward_page` / `backward_page` (`f up`, `b up`;
+other names for other libraries), at most N (`motion.recovery.max_attempts`) times; `attempts`
+lists them (page, start, flag before, flag and trunk up axis after). Without it nothing of that
+runs (the fall flag is kept but never read).
 
 The outcome is judged as the locomote stage judges its basic runs (mode_metrics.mode_summary):
 `ended_standing` and `time_to_stand_s` (from the start), and `fell`: going down after having
@@ -28,7 +35,7 @@ import math
 import sys
 import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -44,6 +51,7 @@ from locomo.motions.pages import (
     kp_scale,
     load_page_library,
 )
+from locomo.motions.recovery import FallFlag, RecoveryConfig
 from locomo.motions.robotis_bin import (
     MotionFileError,
     ServoMapping,
@@ -83,6 +91,8 @@ class Played:
 
     columns: dict[str, np.ndarray]
     chain: list[str]
+    # Robotis' get-up loop's attempts (recover), empty when it was off or not needed.
+    attempts: list[dict[str, Any]] = field(default_factory=list)
 
 
 def model_servos(robot: RobotSpec) -> tuple[list[ServoMapping], dict[str, tuple[float, float]]]:
@@ -118,9 +128,11 @@ TickReader = Callable[[World, float, FloorContact], None]
 
 
 def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
-         hold_s: float, on_tick: TickReader | None = None) -> Played:
+         hold_s: float, on_tick: TickReader | None = None,
+         recovery: RecoveryConfig | None = None) -> Played:
     """Reset to the posture, play each page's chain in turn (one manager tick per control
-    tick, the servos at the page's P gains), then hold the last targets for hold_s.
+    tick, the servos at the page's P gains), then, given `recovery`, Robotis' get-up loop
+    (recover), then hold the last targets for hold_s.
     on_tick(world, t_s, floor) runs after each traced tick with the floor contact the trace
     used (a diagnosis reading what the trace does not keep, e.g. the servo torques). A tick's
     `step` is the manager's step before tick(): the step whose targets that tick commands
@@ -128,35 +140,70 @@ def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
     names = world.robot.joint_names
     trace = Trace(names)
     world.reset(posture)
-    manager = MotionManager(library, world.control_dt_s)
-    q_cmd = dict(zip(names, world.joint_positions().tolist(), strict=True))
+    ticker = _Ticker(world, MotionManager(library, world.control_dt_s), trace, on_tick,
+                     dict(zip(names, world.joint_positions().tolist(), strict=True)))
     for page in pages:
-        manager.start(page)
-        while True:
-            segment, step = manager.page or "", manager.step_index
-            targets = manager.tick(q_cmd)
-            if targets is None:
-                break
-            q_cmd = targets
-            _tick(world, manager, trace, q_cmd, segment, step, on_tick)
+        ticker.chain(page)
+    attempts = [] if recovery is None else recover(ticker, recovery)
     for _ in range(round(hold_s / world.control_dt_s)):
-        _tick(world, manager, trace, q_cmd, "hold", 0, on_tick)
+        ticker.tick("hold", 0)
     chain = [segment for segment in dict.fromkeys(trace.columns["segment"]) if segment != "hold"]
-    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, chain)
+    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, chain, attempts)
 
 
-def _tick(world: World, manager: MotionManager, trace: Trace, q_cmd: dict[str, float],
-          segment: str, step: int, on_tick: TickReader | None) -> None:
-    names = world.robot.joint_names
-    gains = manager.p_gains
-    world.servos.command(np.array([q_cmd[j] for j in names]),
-                         np.array([kp_scale(gains[j]) for j in names]))
-    values = world.step()
-    floor = floor_contact(world)
-    inside, margin = support_check(values, floor)
-    trace.add(world, values, q_cmd, segment, step, -1, inside, margin, floor)
-    if on_tick is not None:
-        on_tick(world, values.t_s, floor)
+class _Ticker:
+    """Plays chains tick by tick on the world from the last commanded targets, traces each
+    tick and keeps Robotis' fall flag (MotionStatus::FALLEN, recovery.FallFlag) up to date
+    from the trunk IMU's forward specific force, as MotionManager::Process does every tick."""
+
+    def __init__(self, world: World, manager: MotionManager, trace: Trace,
+                 on_tick: TickReader | None, q_cmd: dict[str, float]) -> None:
+        self.world, self.manager, self.trace, self.on_tick = world, manager, trace, on_tick
+        self.q_cmd = q_cmd
+        self.flag = FallFlag()
+
+    def chain(self, page: str) -> None:
+        """Play the page's next-chain to its end."""
+        self.manager.start(page)
+        while True:
+            segment, step = self.manager.page or "", self.manager.step_index
+            targets = self.manager.tick(self.q_cmd)
+            if targets is None:
+                return
+            self.q_cmd = targets
+            self.tick(segment, step)
+
+    def tick(self, segment: str, step: int) -> None:
+        """Command the targets at the manager's P gains, step the world and trace the tick."""
+        world, names = self.world, self.world.robot.joint_names
+        gains = self.manager.p_gains
+        world.servos.command(np.array([self.q_cmd[j] for j in names]),
+                             np.array([kp_scale(gains[j]) for j in names]))
+        values = world.step()
+        self.flag.update(values.acc_x_mps2)
+        floor = floor_contact(world)
+        inside, margin = support_check(values, floor)
+        self.trace.add(world, values, self.q_cmd, segment, step, -1, inside, margin, floor)
+        if self.on_tick is not None:
+            self.on_tick(world, values.t_s, floor)
+
+
+def recover(ticker: _Ticker, recovery: RecoveryConfig) -> list[dict[str, Any]]:
+    """StatusCheck::Check's loop: while the fall flag is FORWARD / BACKWARD at the end of a
+    chain, play the get-up it names, at most recovery.max_attempts times. One record per
+    attempt: the page, its start (s), the flag before it, and after it the flag and the
+    trunk's up axis z."""
+    attempts: list[dict[str, Any]] = []
+    while len(attempts) < recovery.max_attempts:
+        page = recovery.page_for(ticker.flag.state)
+        if page is None:
+            break
+        before, start_s = ticker.flag.name, ticker.world.t_s
+        ticker.chain(page)
+        attempts.append({"page": page, "start_s": start_s, "flag_before": before,
+                         "flag_after": ticker.flag.name,
+                         "trunk_up_z_after": float(ticker.trace.columns["trunk_up_z"][-1])})
+    return attempts
 
 
 def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: float,
@@ -165,17 +212,19 @@ def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: 
                            standing_com_z_m, motion.min_flight_s, knees=knees)
     return {"pages": list(run.pages), "from": run.start_posture, "played": played.chain,
             "duration_s": float(played.columns["t_s"][-1]),
-            **{key: summary[key] for key in REPORTED}}
+            **{key: summary[key] for key in REPORTED}, "attempts": played.attempts}
 
 
 def play_and_judge(setup: Setup, library: PageLibrary, run: PageRunConfig,
-                   on_tick: TickReader | None = None
+                   on_tick: TickReader | None = None, recover: bool = False
                    ) -> tuple[Played, dict[str, Any]]:
     """Play the run's pages in a fresh world of the setup and judge it (outcome), as the CLI
-    does: the standing COM height is measured in that world first."""
+    does: the standing COM height is measured in that world first. `recover`: then Robotis'
+    get-up loop with the setup's motion.recovery (its pages must be in the library)."""
     with World(setup.robot, setup.env, seed=setup.seed) as world:
         standing_com_z_m = world.reset("standing").com_z_m
-        played = play(world, library, run.pages, run.start_posture, run.hold_s, on_tick)
+        played = play(world, library, run.pages, run.start_posture, run.hold_s, on_tick,
+                      setup.motion.recovery if recover else None)
         result = outcome(played, run, setup.motion, world.control_dt_s, standing_com_z_m,
                          hop_knees(setup.robot))
     return played, result
@@ -213,6 +262,10 @@ def parser() -> argparse.ArgumentParser:
                      help="seconds the last targets are held before judging (default %(default)s)")
     cli.add_argument("--perturbation", metavar="NAME",
                      help="play in this perturbation of the suite, e.g. friction_75pct")
+    cli.add_argument("--recover", nargs="?", const="", metavar="N",
+                     help="then Robotis' get-up loop: while the fall flag says fallen, play "
+                          "motion.recovery's forward/backward page, at most N times "
+                          "(motion.recovery.max_attempts; default its config value)")
     cli.add_argument("--strict", action="store_true",
                      help="refuse a motion file with targets beyond the joint limits")
     cli.add_argument("--json", action="store_true", help="print one JSON object")
@@ -264,19 +317,35 @@ def _check_pages(library: PageLibrary, pages: Sequence[str]) -> None:
             raise PlayInputError(f"{library.source}: no page {page!r} (have {shown}, ...)")
 
 
+def _check_recovery_pages(library: PageLibrary, recovery: RecoveryConfig) -> None:
+    for key in ("forward_page", "backward_page"):
+        page = getattr(recovery, key)
+        if page not in library:
+            raise PlayInputError(f"motion.recovery.{key}: no page {page!r} in {library.source}")
+
+
 def _run(args: argparse.Namespace) -> dict[str, Any]:
     if not (math.isfinite(args.hold_s) and args.hold_s >= 0.0):
         raise PlayInputError(f"--hold-s: {args.hold_s} must be a time >= 0")
     library_path(args.library)  # before the slow composition
-    setup = compose_setup(args.overrides, args.perturbation)
+    overrides = list(args.overrides)
+    if args.recover is not None and "=" in args.recover:  # an override after a bare --recover
+        overrides.append(args.recover)
+        args.recover = ""
+    if args.recover:  # N is the config key's value, checked where the key is (validate)
+        overrides.append(f"motion.recovery.max_attempts={args.recover}")
+    setup = compose_setup(overrides, args.perturbation)
     robot, env = setup.robot, setup.env
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         library = load_library(args.library, robot, robot.control_dt_s, args.strict)
+    recovery = setup.motion.recovery
     _check_pages(library, args.page)
+    if args.recover is not None:
+        _check_recovery_pages(library, recovery)
     notes = [str(w.message) for w in caught]
     run = PageRunConfig(pages=list(args.page), start_posture=args.posture, hold_s=args.hold_s)
-    played, result = play_and_judge(setup, library, run)
+    played, result = play_and_judge(setup, library, run, recover=args.recover is not None)
     result["perturbation"] = args.perturbation
     _, limits = model_servos(robot)
     clipped = [v for v in limit_violations(library, limits) if v.page in played.chain]
@@ -302,6 +371,9 @@ def _print(result: dict[str, Any], as_json: bool) -> None:
     stand = result["time_to_stand_s"]
     verdict = "ended standing" if result["ended_standing"] else "did not end standing"
     when = f" (standing after {stand:.2f} s)" if stand is not None else ""
+    for n, attempt in enumerate(result["attempts"], 1):
+        print(f"get-up {n}: fall flag {attempt['flag_before']} at {attempt['start_s']:.2f} s "
+              f"-> '{attempt['page']}' -> {attempt['flag_after']}")
     print(f"{' -> '.join(result['played'])} from {result['from']}: {verdict}{when}, "
           f"{'fell' if result['fell'] else 'no fall'}; final trunk up axis z "
           f"{result['final_trunk_up_z']:.2f}, COM at {result['final_com_height_fraction']:.0%} "
