@@ -127,3 +127,14 @@ def test_the_reader_takes_margin_and_feet_force_from_the_traced_floor_contact() 
     assert tick.feet_force_n == 5.5  # the hand's (link 3) 9 N is not the feet's
     assert tick.com_margin_m == pytest.approx(0.1)
     assert tick.torque_fraction.tolist() == [1.0, 0.25]
+
+
+def test_an_attempts_row_lists_each_get_up_with_its_fall_flags() -> None:
+    import stock_pages_worlds as pages
+
+    attempts = [{"page": "f up", "start_s": 3.32, "flag_before": "FORWARD",
+                 "flag_after": "STANDUP", "trunk_up_z_after": 0.97}]
+    assert pages.attempts_row(("f_up", "torque_90pct", True, 6.02, attempts)) == \
+        "| f_up | torque_90pct | yes | 6.02 s | 1 | FORWARD at 3.32 s -> 'f up' -> STANDUP |"
+    assert pages.attempts_row(("b_up", "nominal", False, None, [])) == \
+        "| b_up | nominal | NO | - | 0 | none |"

@@ -190,11 +190,12 @@ class _Ticker:
 
 def recover(ticker: _Ticker, recovery: RecoveryConfig) -> list[dict[str, Any]]:
     """StatusCheck::Check's loop: while the fall flag is FORWARD / BACKWARD at the end of a
-    chain, play the get-up it names, at most recovery.max_attempts times. One record per
-    attempt: the page, its start (s), the flag before it, and after it the flag and the
-    trunk's up axis z."""
+    chain, play the get-up it names, at most recovery.max_attempts times, none once the
+    physics has blown up. One record per attempt: the page, its start (s), the flag before it,
+    and after it the flag and the trunk's up axis z."""
     attempts: list[dict[str, Any]] = []
-    while len(attempts) < recovery.max_attempts:
+    # A blown-up world has no posture left to get up from (the run is judged blown up).
+    while len(attempts) < recovery.max_attempts and ticker.world.instability is None:
         page = recovery.page_for(ticker.flag.state)
         if page is None:
             break

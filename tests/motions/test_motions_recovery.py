@@ -5,12 +5,13 @@ play CLI's opt-in --recover."""
 from __future__ import annotations
 
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from locomo.motions.play import STOCK_MOTION_FILE as STOCK
-from locomo.motions.play import main
+from locomo.motions.play import main, recover
 from locomo.motions.recovery import (
     ACCEL_WINDOW_SIZE,
     BACKWARD,
@@ -18,6 +19,7 @@ from locomo.motions.recovery import (
     STANDARD_GRAVITY_MPS2,
     STANDUP,
     FallFlag,
+    RecoveryConfig,
     fall_state,
     fb_accel_reading,
 )
@@ -108,3 +110,37 @@ def test_stock_f_up_with_robotis_recovery_stands_at_90pct_torque(
     assert (first["page"], first["flag_before"]) == ("f up", "FORWARD")
     assert result["attempts"][-1]["flag_after"] == "STANDUP"
     assert result["time_to_stand_s"] > first["start_s"]
+
+
+class _FakeTicker:
+    """What recover() reads of play's ticker: the flag, the world's clock and blow-up, the
+    trace; each chain sets the flag to the next of `after`."""
+
+    def __init__(self, state: int, after: list[int], instability: str | None = None) -> None:
+        self.flag = FallFlag()
+        self.flag.state = state
+        self.after, self.played = after, []
+        self.world = SimpleNamespace(t_s=1.0, instability=instability)
+        self.trace = SimpleNamespace(columns={"trunk_up_z": [0.0]})
+
+    def chain(self, page: str) -> None:
+        self.played.append(page)
+        self.flag.state = self.after.pop(0)
+        self.world.t_s += 3.0
+
+
+@pytest.mark.parametrize(("state", "after", "instability", "pages"), [
+    (FORWARD, [FORWARD, FORWARD, FORWARD], None, ["f up", "f up"]),  # bounded by max_attempts
+    (BACKWARD, [FORWARD, STANDUP], None, ["b up", "f up"]),  # each chosen by the flag
+    (STANDUP, [], None, []),
+    (FORWARD, [STANDUP], "NaN in the state", []),  # a blown-up world gets no get-up
+])
+def test_the_loop_plays_the_get_up_the_flag_names_until_standup_or_the_bound(
+        state: int, after: list[int], instability: str | None, pages: list[str]) -> None:
+    ticker = _FakeTicker(state, after, instability)
+    attempts = recover(ticker, RecoveryConfig(max_attempts=2))  # type: ignore[arg-type]
+    assert ticker.played == pages == [a["page"] for a in attempts]
+    assert [a["start_s"] for a in attempts] == [1.0 + 3.0 * n for n in range(len(pages))]
+    if state == BACKWARD:
+        assert [(a["flag_before"], a["flag_after"]) for a in attempts] == \
+            [("BACKWARD", "FORWARD"), ("FORWARD", "STANDUP")]
