@@ -144,3 +144,15 @@ def test_the_loop_plays_the_get_up_the_flag_names_until_standup_or_the_bound(
     if state == BACKWARD:
         assert [(a["flag_before"], a["flag_after"]) for a in attempts] == \
             [("BACKWARD", "FORWARD"), ("FORWARD", "STANDUP")]
+
+
+def test_motion_recovery_at_its_default_leaves_the_locomote_reads_as_before() -> None:
+    """motion.recovery was added after locomote datasets were made: at its default it is left
+    out of the reads (their ids stay); any other value is in them."""
+    from locomo.config import compose_config
+    from locomo.reads import config_part
+
+    cfg = compose_config(["+experiment=paper2"])
+    assert "recovery" not in config_part(cfg, "motion")["motion"]
+    changed = compose_config(["+experiment=paper2", "motion.recovery.max_attempts=3"])
+    assert config_part(changed, "motion")["motion"]["recovery"]["max_attempts"] == 3
