@@ -30,6 +30,7 @@ the robot's own readings when a get-up starts; the model's ring starts full of i
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass
 from typing import ClassVar
@@ -71,10 +72,15 @@ class FallFlag:
         self.state = STANDUP
 
     def update(self, acc_forward_mps2: float) -> int:
-        reading = fb_accel_reading(acc_forward_mps2)
-        if not self._window:  # see the module docstring: the ring is full before a get-up
-            self._window.extend([reading] * ACCEL_WINDOW_SIZE)
-        self._window.append(reading)
+        # A non-finite value (blown-up physics) is a failed read: like a bulk read with an
+        # error (MotionManager.cpp line 244) it leaves the ring as it is.
+        if math.isfinite(acc_forward_mps2):
+            reading = fb_accel_reading(acc_forward_mps2)
+            if not self._window:  # see the module docstring: the ring is full before a get-up
+                self._window.extend([reading] * ACCEL_WINDOW_SIZE)
+            self._window.append(reading)
+        if not self._window:
+            return self.state
         # Integer division as in C: the readings are >= 0.
         self.state = fall_state(sum(self._window) // ACCEL_WINDOW_SIZE)
         return self.state

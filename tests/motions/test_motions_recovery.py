@@ -156,3 +156,10 @@ def test_motion_recovery_at_its_default_leaves_the_locomote_reads_as_before() ->
     assert "recovery" not in config_part(cfg, "motion")["motion"]
     changed = compose_config(["+experiment=paper2", "motion.recovery.max_attempts=3"])
     assert config_part(changed, "motion")["motion"]["recovery"]["max_attempts"] == 3
+
+
+def test_a_non_finite_reading_is_a_failed_read_that_leaves_the_flag() -> None:
+    flag = FallFlag()
+    assert flag.update(float("nan")) == STANDUP  # nothing read yet
+    flag.update(-G)
+    assert [flag.update(v) for v in (float("nan"), float("inf"))] == [FORWARD, FORWARD]
