@@ -15,17 +15,20 @@ from locomo.robots.spec import DEFAULT_SERVO_MODEL
 # Keys added to a config group after datasets were made with it, and the value every older
 # dataset was made with: at that value the key is left out of the reads, so those datasets keep
 # their ids; any other value changes the id, as it changes the output.
-ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
-    "robot": {"servo_model": DEFAULT_SERVO_MODEL},
-    "motion": {"recovery": {"max_attempts": 5, "forward_page": "f up", "backward_page": "b up"}}}
+ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {"robot": {"servo_model": DEFAULT_SERVO_MODEL}}
+# Keys of a config group that no stage reads, at any value: left out of every stage's reads,
+# so they never change a dataset id. motion.recovery is the play CLI's get-up loop
+# (locomo.motions.play --recover); no stage plays it.
+NOT_READ_BY_STAGES: dict[str, frozenset[str]] = {"motion": frozenset({"recovery"})}
 
 
 def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:
     """The named top-level config entries as plain values (a stage's `reads`)."""
-    return {key: _without_added_defaults(key, OmegaConf.to_container(cfg[key], resolve=True))
+    return {key: _read_part(key, OmegaConf.to_container(cfg[key], resolve=True))
             if isinstance(cfg[key], DictConfig) else cfg[key] for key in keys}
 
 
-def _without_added_defaults(key: str, part: Any) -> Any:
-    added = ADDED_AT_DEFAULT.get(key, {})
-    return {k: v for k, v in part.items() if k not in added or v != added[k]}
+def _read_part(key: str, part: Any) -> Any:
+    added, unread = ADDED_AT_DEFAULT.get(key, {}), NOT_READ_BY_STAGES.get(key, frozenset())
+    return {k: v for k, v in part.items()
+            if k not in unread and (k not in added or v != added[k])}

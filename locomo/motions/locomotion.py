@@ -131,7 +131,8 @@ class LocomotionConfig:
     basics: dict[str, PageRunConfig] = field(default_factory=dict)
     fall: FallConfig = field(default_factory=FallConfig)
     snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
-    # Robotis' get-up loop (StatusCheck), played only where asked for (the play CLI's --recover).
+    # Robotis' get-up loop (StatusCheck), played only where asked for (the play CLI's
+    # --recover); no stage reads it, so it is in no dataset id (reads.NOT_READ_BY_STAGES).
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     # Hop flight: every floor contact gone for at least this long (contact jitter is shorter).
     min_flight_s: float = 0.016

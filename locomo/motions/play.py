@@ -2,7 +2,7 @@
 
     python -m locomo.motions.play FILE_OR_LIBRARY --page NAME [--page NAME ...]
         [--from standing|prone|supine] [--perturbation NAME] [OVERRIDE ...] [--json]
-        [--rrd FILE] [--strict] [--recover [N]]
+        [--rrd FILE] [--strict] [--recover [--max-attempts N]]
 
 FILE_OR_LIBRARY is a Robotis motion file (`*.bin`, imported with the model's servo table and
 joint limits: bad pages become blank pages and the played pages' targets beyond the limits are
@@ -15,12 +15,16 @@ locomo.sim.perturb applies it); then the last targets are held for `--hold-s`. E
 Robotis P gains scale the servos' kp_per_s (pages.kp_scale) and its `accel` ramps are played as
 Action::Process plays them (robotis_action).
 
-`--recover [N]` then runs Robotis' get-up loop (locomo.motions.recovery: the demo's
+`--recover` then runs Robotis' get-up loop (locomo.motions.recovery: the demo's
 StatusCheck with MotionManager's fall flag from the trunk accelerometer): while the flag says
-FORWARD / BACKWARD it plays `motion.recovery.forward_page` / `backward_page` (`f up`, `b up`;
-other names for other libraries), at most N (`motion.recovery.max_attempts`) times; `attempts`
-lists them (page, start, flag before, flag and trunk up axis after). Without it nothing of that
-runs (the fall flag is kept but never read).
+FORWARD / BACKWARD at the end of a chain it plays `motion.recovery.forward_page` /
+`backward_page` (`f up`, `b up`; other names for other libraries), at most N
+(`--max-attempts N`, i.e. `motion.recovery.max_attempts`) times, each after
+`motion.recovery.gap_s` of holding the last targets (default 0); `attempts` lists them (page,
+start, flag before, flag and trunk up axis after). The flag is read only at a chain's end, not
+during the final hold (Robotis reads it on every main-loop iteration). Without `--recover`
+nothing of that runs (the fall flag is kept but never read), and `--max-attempts` or a
+`motion.recovery.*` override is refused.
 
 The outcome is judged as the locomote stage judges its basic runs (mode_metrics.mode_summary):
 `ended_standing` and `time_to_stand_s` (from the start), and `fell`: going down after having
@@ -37,7 +41,7 @@ import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from omegaconf import OmegaConf
@@ -79,6 +83,9 @@ EXPERIMENT = "+experiment=paper2"
 REPORTED = ("ended_standing", "fell", "time_to_stand_s", "blown_up", "down_on_way_back",
             "final_trunk_up_z", "final_trunk_front_z", "final_com_height_fraction",
             "peak_upright_height_fraction")
+
+
+RECOVERY_KEY = "motion.recovery"  # the get-up loop's config (RecoveryConfig)
 
 
 class PlayInputError(ValueError):
@@ -132,7 +139,7 @@ def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
          recovery: RecoveryConfig | None = None) -> Played:
     """Reset to the posture, play each page's chain in turn (one manager tick per control
     tick, the servos at the page's P gains), then, given `recovery`, Robotis' get-up loop
-    (recover), then hold the last targets for hold_s.
+    (get_up_loop), then hold the last targets for hold_s.
     on_tick(world, t_s, floor) runs after each traced tick with the floor contact the trace
     used (a diagnosis reading what the trace does not keep, e.g. the servo torques). A tick's
     `step` is the manager's step before tick(): the step whose targets that tick commands
@@ -144,11 +151,9 @@ def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
                      dict(zip(names, world.joint_positions().tolist(), strict=True)))
     for page in pages:
         ticker.chain(page)
-    attempts = [] if recovery is None else recover(ticker, recovery)
-    for _ in range(round(hold_s / world.control_dt_s)):
-        ticker.tick("hold", 0)
-    chain = [segment for segment in dict.fromkeys(trace.columns["segment"]) if segment != "hold"]
-    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, chain, attempts)
+    attempts = [] if recovery is None else get_up_loop(ticker, recovery)
+    ticker.hold(hold_s)
+    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, ticker.played, attempts)
 
 
 class _Ticker:
@@ -161,17 +166,40 @@ class _Ticker:
         self.world, self.manager, self.trace, self.on_tick = world, manager, trace, on_tick
         self.q_cmd = q_cmd
         self.flag = FallFlag()
+        # The pages each chain went through, chain after chain (a get-up played twice is
+        # listed twice).
+        self.played: list[str] = []
+
+    @property
+    def t_s(self) -> float:
+        return self.world.t_s
+
+    @property
+    def blown_up(self) -> bool:
+        return self.world.instability is not None
+
+    @property
+    def trunk_up_z(self) -> float:
+        return float(self.trace.columns["trunk_up_z"][-1])
 
     def chain(self, page: str) -> None:
         """Play the page's next-chain to its end."""
         self.manager.start(page)
+        pages: dict[str, None] = {}
         while True:
             segment, step = self.manager.page or "", self.manager.step_index
             targets = self.manager.tick(self.q_cmd)
             if targets is None:
-                return
+                break
             self.q_cmd = targets
+            pages[segment] = None
             self.tick(segment, step)
+        self.played.extend(pages)
+
+    def hold(self, duration_s: float) -> None:
+        """Hold the last targets for duration_s (traced as `hold`)."""
+        for _ in range(round(duration_s / self.world.control_dt_s)):
+            self.tick("hold", 0)
 
     def tick(self, segment: str, step: int) -> None:
         """Command the targets at the manager's P gains, step the world and trace the tick."""
@@ -188,23 +216,55 @@ class _Ticker:
             self.on_tick(world, values.t_s, floor)
 
 
-def recover(ticker: _Ticker, recovery: RecoveryConfig) -> list[dict[str, Any]]:
+class GetUpPlayer(Protocol):
+    """What Robotis' get-up loop needs of a player (play's ticker): the fall flag, the clock,
+    whether the physics has blown up, the trunk's up axis z at the last tick, and playing a
+    page's chain or holding the last targets."""
+
+    @property
+    def flag(self) -> FallFlag: ...
+
+    @property
+    def t_s(self) -> float: ...
+
+    @property
+    def blown_up(self) -> bool: ...
+
+    @property
+    def trunk_up_z(self) -> float: ...
+
+    def chain(self, page: str) -> None: ...
+
+    def hold(self, duration_s: float) -> None: ...
+
+
+def get_up_loop(player: GetUpPlayer, recovery: RecoveryConfig) -> list[dict[str, Any]]:
     """StatusCheck::Check's loop: while the fall flag is FORWARD / BACKWARD at the end of a
-    chain, play the get-up it names, at most recovery.max_attempts times, none once the
-    physics has blown up. One record per attempt: the page, its start (s), the flag before it,
-    and after it the flag and the trunk's up axis z."""
+    chain, hold the last targets for recovery.gap_s, read the flag again and play the get-up it
+    names; at most recovery.max_attempts times, none once the physics has blown up. One record
+    per attempt: the page, its start (s), the flag before it, and after it the flag and the
+    trunk's up axis z."""
     attempts: list[dict[str, Any]] = []
     # A blown-up world has no posture left to get up from (the run is judged blown up).
-    while len(attempts) < recovery.max_attempts and ticker.world.instability is None:
-        page = recovery.page_for(ticker.flag.state)
-        if page is None:
+    while len(attempts) < recovery.max_attempts and not player.blown_up:
+        if recovery.page_for(player.flag.state) is None:
             break
-        before, start_s = ticker.flag.name, ticker.world.t_s
-        ticker.chain(page)
+        player.hold(recovery.gap_s)  # the demo's main loop between two Check calls
+        page = recovery.page_for(player.flag.state)
+        if page is None or player.blown_up:
+            break
+        before, start_s = player.flag.name, player.t_s
+        player.chain(page)
         attempts.append({"page": page, "start_s": start_s, "flag_before": before,
-                         "flag_after": ticker.flag.name,
-                         "trunk_up_z_after": float(ticker.trace.columns["trunk_up_z"][-1])})
+                         "flag_after": player.flag.name,
+                         "trunk_up_z_after": player.trunk_up_z})
     return attempts
+
+
+def describe_attempt(attempt: dict[str, Any]) -> str:
+    """One get-up of get_up_loop: flag before at its start -> page -> flag after."""
+    return (f"{attempt['flag_before']} at {attempt['start_s']:.2f} s -> '{attempt['page']}' "
+            f"-> {attempt['flag_after']}")
 
 
 def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: float,
@@ -217,15 +277,15 @@ def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: 
 
 
 def play_and_judge(setup: Setup, library: PageLibrary, run: PageRunConfig,
-                   on_tick: TickReader | None = None, recover: bool = False
+                   on_tick: TickReader | None = None, with_recovery: bool = False
                    ) -> tuple[Played, dict[str, Any]]:
     """Play the run's pages in a fresh world of the setup and judge it (outcome), as the CLI
-    does: the standing COM height is measured in that world first. `recover`: then Robotis'
-    get-up loop with the setup's motion.recovery (its pages must be in the library)."""
+    does: the standing COM height is measured in that world first. `with_recovery`: then
+    Robotis' get-up loop with the setup's motion.recovery (its pages must be in the library)."""
     with World(setup.robot, setup.env, seed=setup.seed) as world:
         standing_com_z_m = world.reset("standing").com_z_m
         played = play(world, library, run.pages, run.start_posture, run.hold_s, on_tick,
-                      setup.motion.recovery if recover else None)
+                      setup.motion.recovery if with_recovery else None)
         result = outcome(played, run, setup.motion, world.control_dt_s, standing_com_z_m,
                          hop_knees(setup.robot))
     return played, result
@@ -263,10 +323,12 @@ def parser() -> argparse.ArgumentParser:
                      help="seconds the last targets are held before judging (default %(default)s)")
     cli.add_argument("--perturbation", metavar="NAME",
                      help="play in this perturbation of the suite, e.g. friction_75pct")
-    cli.add_argument("--recover", nargs="?", const="", metavar="N",
+    cli.add_argument("--recover", action="store_true",
                      help="then Robotis' get-up loop: while the fall flag says fallen, play "
-                          "motion.recovery's forward/backward page, at most N times "
-                          "(motion.recovery.max_attempts; default its config value)")
+                          "motion.recovery's forward/backward page")
+    cli.add_argument("--max-attempts", metavar="N",
+                     help="with --recover: at most N get-ups (motion.recovery.max_attempts; "
+                          "default its config value)")
     cli.add_argument("--strict", action="store_true",
                      help="refuse a motion file with targets beyond the joint limits")
     cli.add_argument("--json", action="store_true", help="print one JSON object")
@@ -325,16 +387,29 @@ def _check_recovery_pages(library: PageLibrary, recovery: RecoveryConfig) -> Non
             raise PlayInputError(f"motion.recovery.{key}: no page {page!r} in {library.source}")
 
 
+def _recovery_overrides(args: argparse.Namespace) -> list[str]:
+    """--max-attempts as its config override; without --recover, neither it nor a
+    motion.recovery override is allowed (the loop would not run, so they would do nothing)."""
+    if not args.recover:
+        for override in args.overrides:
+            if override.lstrip("+~").startswith(RECOVERY_KEY):
+                raise PlayInputError(f"{override}: {RECOVERY_KEY} is used only with --recover")
+        if args.max_attempts is not None:
+            raise PlayInputError("--max-attempts: used only with --recover")
+        return []
+    if args.max_attempts is None:
+        return []
+    # The range is the config key's, checked where the key is (validate).
+    if not args.max_attempts.strip().lstrip("+-").isdigit():
+        raise PlayInputError(f"--max-attempts: {args.max_attempts!r} must be an integer")
+    return [f"{RECOVERY_KEY}.max_attempts={args.max_attempts.strip()}"]
+
+
 def _run(args: argparse.Namespace) -> dict[str, Any]:
     if not (math.isfinite(args.hold_s) and args.hold_s >= 0.0):
         raise PlayInputError(f"--hold-s: {args.hold_s} must be a time >= 0")
     library_path(args.library)  # before the slow composition
-    overrides = list(args.overrides)
-    if args.recover is not None and "=" in args.recover:  # an override after a bare --recover
-        overrides.append(args.recover)
-        args.recover = ""
-    if args.recover:  # N is the config key's value, checked where the key is (validate)
-        overrides.append(f"motion.recovery.max_attempts={args.recover}")
+    overrides = [*args.overrides, *_recovery_overrides(args)]
     setup = compose_setup(overrides, args.perturbation)
     robot, env = setup.robot, setup.env
     with warnings.catch_warnings(record=True) as caught:
@@ -342,11 +417,11 @@ def _run(args: argparse.Namespace) -> dict[str, Any]:
         library = load_library(args.library, robot, robot.control_dt_s, args.strict)
     recovery = setup.motion.recovery
     _check_pages(library, args.page)
-    if args.recover is not None:
+    if args.recover:
         _check_recovery_pages(library, recovery)
     notes = [str(w.message) for w in caught]
     run = PageRunConfig(pages=list(args.page), start_posture=args.posture, hold_s=args.hold_s)
-    played, result = play_and_judge(setup, library, run, recover=args.recover is not None)
+    played, result = play_and_judge(setup, library, run, with_recovery=args.recover)
     result["perturbation"] = args.perturbation
     _, limits = model_servos(robot)
     clipped = [v for v in limit_violations(library, limits) if v.page in played.chain]
@@ -373,8 +448,7 @@ def _print(result: dict[str, Any], as_json: bool) -> None:
     verdict = "ended standing" if result["ended_standing"] else "did not end standing"
     when = f" (standing after {stand:.2f} s)" if stand is not None else ""
     for n, attempt in enumerate(result["attempts"], 1):
-        print(f"get-up {n}: fall flag {attempt['flag_before']} at {attempt['start_s']:.2f} s "
-              f"-> '{attempt['page']}' -> {attempt['flag_after']}")
+        print(f"get-up {n}: fall flag {describe_attempt(attempt)}")
     print(f"{' -> '.join(result['played'])} from {result['from']}: {verdict}{when}, "
           f"{'fell' if result['fell'] else 'no fall'}; final trunk up axis z "
           f"{result['final_trunk_up_z']:.2f}, COM at {result['final_com_height_fraction']:.0%} "

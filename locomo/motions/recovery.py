@@ -21,8 +21,10 @@ Sources: github.com/darwinop-ens/darwin-op at commit fe301d0 (a copy of ROBOTIS'
   FALLEN != STANDUP it plays page 10 (`f up`) if FORWARD, 11 (`b up`) if BACKWARD, and waits
   for it to end; `Linux/project/demo/main.cpp` calls `Check` at the top of every main-loop
   iteration (lines 145-147), so a get-up that ends fallen is followed by another one chosen by
-  the flag, without end. Here the flag is read at the tick the chain ends (the real loop reads
-  it again a camera frame later) and the attempts are bounded, so that a run ends.
+  the flag, without end. Here the flag is read at the tick a chain ends, or `gap_s` of holding
+  the last targets later (the real loop reads it again after the rest of a main-loop
+  iteration, a camera frame, with the walking module's stance commanded meanwhile), only at
+  chain ends (not during the final hold), and the attempts are bounded, so that a run ends.
 
 One deviation: Robotis' ring starts as {512, 0, ..., 0} at power-up and has long been full of
 the robot's own readings when a get-up starts; the model's ring starts full of its first reading.
@@ -94,15 +96,23 @@ class FallFlag:
 class RecoveryConfig:
     """StatusCheck's get-up loop (`motion.recovery`): while the fall flag is FORWARD or
     BACKWARD after the played pages, play `forward_page` or `backward_page` (Robotis' pages 10
-    and 11), at most `max_attempts` times. Robotis loops without a bound; the bound only lets a
-    simulated run end, so it is set well above the attempts any measured run used (docs/
-    motions.md). Off unless asked for (the play CLI's --recover)."""
+    and 11), `gap_s` after the previous chain ended, at most `max_attempts` times. Robotis
+    loops without a bound; the bound only lets a simulated run end, so it is set well above
+    the attempts any measured run used (docs/motions.md). Off unless asked for (the play CLI's
+    --recover); no stage reads it."""
 
     max_attempts: int = 5
     forward_page: str = "f up"
     backward_page: str = "b up"
+    # Held (the last targets) between a chain ending fallen and the next read of the flag. On
+    # the robot that is the rest of the demo's main-loop iteration: StatusCheck returns, the
+    # walking module takes the body back, and Check runs again after a camera capture (30 fps,
+    # Linux/build/LinuxCamera.cpp lines 140-141: about 33 ms or more). The model has no walking
+    # module's stance to hold, so the default is none; docs/motions.md measures 0.1 and 0.5 s.
+    gap_s: float = 0.0
 
-    RANGES: ClassVar[dict[str, Rule]] = {"max_attempts": Range(1, 100)}
+    RANGES: ClassVar[dict[str, Rule]] = {"max_attempts": Range(1, 100),
+                                         "gap_s": Range(0.0, 5.0, unit="s")}
 
     def page_for(self, state: int) -> str | None:
         """The get-up for a fall state; None when standing."""
