@@ -70,11 +70,14 @@ def test_the_stock_page_worlds_are_nominal_the_evaluation_set_and_the_fresh_worl
 def test_a_row_counts_each_world_set_and_names_the_failures() -> None:
     import stock_pages_worlds as pages
 
-    results = [("f_up", "nominal", True, 2.696), ("f_up", "torque_90pct", False, None),
-               ("f_up", "mass_105pct", True, 2.7), ("f_up", "fresh torque_85pct", False, None),
-               ("b_up", "nominal", False, None)]
-    assert pages.row("f_up", results) == \
-        "| f_up | yes (2.70 s) | 1/2 (not: torque_90pct) | 0/1 (not: torque_85pct) |"
+    results = [pages.Result("f_up", "nominal", True, False, 2.696, []),
+               pages.Result("f_up", "torque_90pct", False, False, None, []),
+               pages.Result("f_up", "mass_105pct", True, False, 2.7, []),
+               pages.Result("f_up", "fresh torque_85pct", False, False, None, []),
+               pages.Result("b_up", "nominal", False, False, None, [])]
+    assert pages.row("f_up", results) == (
+        "| f_up | yes (2.70 s) | 1/2 (not: torque_90pct) | 1/2 (not: torque_90pct) "
+        "| 0/1 (not: torque_85pct) | 0/1 (not: torque_85pct) |")
 
 
 def test_the_feet_flight_is_their_first_unloaded_tick_and_their_next_loaded_one() -> None:
@@ -134,7 +137,23 @@ def test_an_attempts_row_lists_each_get_up_with_its_fall_flags() -> None:
 
     attempts = [{"page": "f up", "start_s": 3.32, "flag_before": "FORWARD",
                  "flag_after": "STANDUP", "trunk_up_z_after": 0.97}]
-    assert pages.attempts_row(("f_up", "torque_90pct", True, 6.02, attempts)) == \
-        "| f_up | torque_90pct | yes | 6.02 s | 1 | FORWARD at 3.32 s -> 'f up' -> STANDUP |"
-    assert pages.attempts_row(("b_up", "nominal", False, None, [])) == \
-        "| b_up | nominal | NO | - | 0 | none |"
+    assert pages.attempts_row(pages.Result("f_up", "torque_90pct", True, True, 6.02,
+                                           attempts)) == \
+        "| f_up | torque_90pct | yes | yes | 6.02 s | 1 | FORWARD at 3.32 s -> 'f up' -> STANDUP |"
+    assert pages.attempts_row(pages.Result("b_up", "nominal", False, False, None, [])) == \
+        "| b_up | nominal | NO | no | - | 0 | none |"
+
+
+def test_a_row_counts_a_world_that_fell_on_the_way_as_ended_standing_but_not_stood() -> None:
+    """The report's robust rule (stood = ended standing and did not fall) beside the looser
+    ended standing."""
+    import stock_pages_worlds as pages
+
+    results = [pages.Result("f_up", "nominal", True, False, 2.7, []),
+               pages.Result("f_up", "torque_90pct", True, True, 6.02, []),
+               pages.Result("f_up", "mass_105pct", True, False, 2.7, []),
+               pages.Result("f_up", "fresh torque_85pct", False, False, None, []),
+               pages.Result("f_up", "fresh mass_108pct", True, False, 2.7, [])]
+    assert pages.row("f_up", results) == (
+        "| f_up | yes (2.70 s) | 2/2 | 1/2 (not: torque_90pct) | 1/2 (not: torque_85pct) "
+        "| 1/2 (not: torque_85pct) |")

@@ -3,17 +3,23 @@
 the 8 held-out worlds of docs/scripts/fresh_worlds.py (values and seeds the suite never uses).
 Plays as `python -m locomo.motions.play FILE --page ... --from ...` does (its `play` and
 `outcome`; the CLI reaches the evaluation worlds with --perturbation, not the fresh ones).
-Prints one markdown row per sequence; quoted in docs/motions.md. --servo-model picks the robot
+Prints one markdown row per sequence: the worlds it ended standing in, and those it ended
+standing in without a fall (the report's robust rule, locomo.report.paper2._robust_basic: a
+rise that stood, fell and got up again ended standing, but fell); quoted in docs/motions.md.
+--servo-model picks the robot
 config's servo model (locomo.sim.servos: `velocity`, the default, or `torque`, the MX-28 law).
 --own plays the project's own get-ups (`get_up_prone`, `get_up_supine` of the `darwin_op`
 page library) instead of the stock pages. --override adds a config override to every world (e.g.
 `env.physics.time_step_s=0.0005`: the physics step, docs/paper2.md's step study). --recover
 plays as `play ... --recover` does: Robotis' get-up loop after the pages (locomo.motions.recovery,
 motion.recovery: `f up` / `b up`, with --own `get_up_prone` / `get_up_supine`), and then also
-prints one row per world with its attempts (fall flag before -> page -> flag after).
+prints one row per world with its attempts (fall flag before -> page -> flag after); --gap-s S
+holds the last targets S seconds before each get-up (motion.recovery.gap_s). --world NAME
+plays only that world of world_names() (repeat for several; then only the per-world rows).
 
     python docs/scripts/stock_pages_worlds.py [--sequence f_up ...] [--servo-model torque]
-        [--own] [--override KEY=VALUE ...] [--recover] [--workers 2]
+        [--own] [--override KEY=VALUE ...] [--recover [--gap-s S]] [--world NAME ...]
+        [--workers 2]
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ import warnings
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from locomo.config import compose_config
 from locomo.motions.locomotion import PageRunConfig
@@ -34,6 +40,7 @@ from locomo.motions.play import (
     STOCK_SEQUENCES,
     Setup,
     compose_setup,
+    describe_attempt,
     load_library,
     play_and_judge,
 )
@@ -50,7 +57,22 @@ OWN_SEQUENCES: dict[str, tuple[tuple[str, ...], str]] = {
 # The own library's get-ups in Robotis' loop (the stock names are motion.recovery's defaults).
 OWN_RECOVERY = ("motion.recovery.forward_page=get_up_prone",
                 "motion.recovery.backward_page=get_up_supine")
-Result = tuple[str, str, bool, float | None, list[dict[str, Any]]]
+
+
+class Result(NamedTuple):
+    """One sequence in one world, judged as the play CLI judges it."""
+
+    sequence: str
+    world: str
+    ended_standing: bool
+    fell: bool
+    time_to_stand_s: float | None
+    attempts: list[dict[str, Any]]
+
+    @property
+    def stood(self) -> bool:
+        """Ended standing without a fall (locomo.report.paper2._robust_basic's rule)."""
+        return self.ended_standing and not self.fell
 
 
 def world_names() -> list[str]:
@@ -78,40 +100,45 @@ def stock_library(setup: Setup, source: str = str(STOCK_MOTION_FILE)) -> PageLib
 
 
 def stands(job: tuple[str, str, str, tuple[str, ...], bool]) -> Result:
-    """(sequence, world, ended standing, time to stand s, get-up attempts) of one run with that
-    servo model and those extra config overrides, with Robotis' get-up loop if asked."""
-    sequence, world, servo_model, overrides, recover = job
+    """The Result of one run with that servo model and those extra config overrides, with
+    Robotis' get-up loop if asked."""
+    sequence, world, servo_model, overrides, with_recovery = job
     own = sequence in OWN_SEQUENCES
     pages, posture = (OWN_SEQUENCES if own else STOCK_SEQUENCES)[sequence]
     setup = setup_of(world, [f"robot.servo_model={servo_model}", *overrides,
                              *(OWN_RECOVERY if own else ())])
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
     library = stock_library(setup, OWN_LIBRARY) if own else stock_library(setup)
-    _, result = play_and_judge(setup, library, run, recover=recover)
-    return (sequence, world, bool(result["ended_standing"]), result["time_to_stand_s"],
-            result["attempts"])
+    _, result = play_and_judge(setup, library, run, with_recovery=with_recovery)
+    return Result(sequence, world, bool(result["ended_standing"]), bool(result["fell"]),
+                  result["time_to_stand_s"], result["attempts"])
 
 
 def attempts_row(result: Result) -> str:
-    """| sequence | world | standing | time to stand | attempts: flag -> page -> flag, ... |"""
-    sequence, world, standing, stand_s, attempts = result
-    steps = "; ".join(f"{a['flag_before']} at {a['start_s']:.2f} s -> '{a['page']}' -> "
-                      f"{a['flag_after']}" for a in attempts) or "none"
-    when = f"{stand_s:.2f} s" if stand_s is not None else "-"
-    return (f"| {sequence} | {world} | {'yes' if standing else 'NO'} | {when} | {len(attempts)} "
-            f"| {steps} |")
+    """| sequence | world | standing | fell | time to stand | get-ups | flag -> page -> flag |"""
+    steps = "; ".join(describe_attempt(a) for a in result.attempts) or "none"
+    when = f"{result.time_to_stand_s:.2f} s" if result.time_to_stand_s is not None else "-"
+    return (f"| {result.sequence} | {result.world} | {'yes' if result.ended_standing else 'NO'} "
+            f"| {'yes' if result.fell else 'no'} | {when} | {len(result.attempts)} | {steps} |")
+
+
+def _count(group: Sequence[Result], ok: str) -> str:
+    """n/N of the group with `ok` true, naming the others."""
+    failed = [r.world.removeprefix("fresh ") for r in group if not getattr(r, ok)]
+    return f"{len(group) - len(failed)}/{len(group)}" + (
+        f" (not: {', '.join(failed)})" if failed else "")
 
 
 def row(sequence: str, results: Sequence[Result]) -> str:
-    """| sequence | nominal | evaluation n/8 (failing) | fresh n/8 (failing) |"""
-    mine = [r for r in results if r[0] == sequence]
-    nominal = next(r for r in mine if r[1] == "nominal")
-    cells = [f"yes ({nominal[3]:.2f} s)" if nominal[2] else "NO"]
+    """| sequence | nominal | evaluation: ended standing n/8, without a fall n/8 | fresh: the
+    same |, each count naming the worlds it misses."""
+    mine = [r for r in results if r.sequence == sequence]
+    nominal = next(r for r in mine if r.world == "nominal")
+    cells = [(f"yes ({nominal.time_to_stand_s:.2f} s)" if nominal.ended_standing else "NO")
+             + (", fell" if nominal.fell else "")]
     for fresh in (False, True):
-        group = [r for r in mine if r[1] != "nominal" and r[1].startswith("fresh ") == fresh]
-        failed = [r[1].removeprefix("fresh ") for r in group if not r[2]]
-        cells.append(f"{len(group) - len(failed)}/{len(group)}"
-                     + (f" (not: {', '.join(failed)})" if failed else ""))
+        group = [r for r in mine if r.world != "nominal" and r.world.startswith("fresh ") == fresh]
+        cells += [_count(group, "ended_standing"), _count(group, "stood")]
     return f"| {sequence} | " + " | ".join(cells) + " |"
 
 
@@ -122,21 +149,31 @@ def main() -> None:
     parser.add_argument("--own", action="store_true", help="the project's own get-ups")
     parser.add_argument("--override", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--recover", action="store_true", help="Robotis' get-up loop after")
+    parser.add_argument("--gap-s", type=float, metavar="S",
+                        help="with --recover: seconds held before each get-up (default 0)")
+    parser.add_argument("--world", action="append", choices=world_names(),
+                        help="only this world (repeat for several)")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
+    if args.gap_s is not None and not args.recover:
+        parser.error("--gap-s: used only with --recover")
+    overrides = (*args.override,
+                 *(() if args.gap_s is None else (f"motion.recovery.gap_s={args.gap_s}",)))
     sequences = args.sequence or list(OWN_SEQUENCES if args.own else STOCK_SEQUENCES)
-    jobs = [(s, w, args.servo_model, tuple(args.override), args.recover) for s in sequences
-            for w in world_names()]
+    jobs = [(s, w, args.servo_model, overrides, args.recover) for s in sequences
+            for w in args.world or world_names()]
     with ProcessPoolExecutor(args.workers) as pool:
         results = list(pool.map(stands, jobs))
-    print("| pages | nominal | evaluation worlds standing | fresh worlds standing |")
-    print("|---|---|---|---|")
-    for sequence in sequences:
-        print(row(sequence, results))
-    if args.recover:
-        print("\n| pages | world | standing | time to stand | get-ups | fall flag -> get-up -> "
-              "fall flag |")
+    if not args.world:
+        print("| pages | nominal | evaluation: ended standing | evaluation: ended standing "
+              "without a fall | fresh: ended standing | fresh: ended standing without a fall |")
         print("|---|---|---|---|---|---|")
+        for sequence in sequences:
+            print(row(sequence, results))
+    if args.recover or args.world:
+        print("\n| pages | world | ended standing | fell | time to stand | get-ups | fall flag -> "
+              "get-up -> fall flag |")
+        print("|---|---|---|---|---|---|---|")
         for result in results:
             print(attempts_row(result))
 
