@@ -36,6 +36,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -392,7 +393,8 @@ def _recovery_overrides(args: argparse.Namespace) -> list[str]:
     motion.recovery override is allowed (the loop would not run, so they would do nothing)."""
     if not args.recover:
         for override in args.overrides:
-            if override.lstrip("+~").startswith(RECOVERY_KEY):
+            key = override.lstrip("+~").split("=", 1)[0]
+            if key == RECOVERY_KEY or key.startswith(f"{RECOVERY_KEY}."):
                 raise PlayInputError(f"{override}: {RECOVERY_KEY} is used only with --recover")
         if args.max_attempts is not None:
             raise PlayInputError("--max-attempts: used only with --recover")
@@ -400,7 +402,7 @@ def _recovery_overrides(args: argparse.Namespace) -> list[str]:
     if args.max_attempts is None:
         return []
     # The range is the config key's, checked where the key is (validate).
-    if not args.max_attempts.strip().lstrip("+-").isdigit():
+    if not re.fullmatch(r"[+-]?[0-9]+", args.max_attempts.strip()):
         raise PlayInputError(f"--max-attempts: {args.max_attempts!r} must be an integer")
     return [f"{RECOVERY_KEY}.max_attempts={args.max_attempts.strip()}"]
 
