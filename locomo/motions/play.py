@@ -2,7 +2,7 @@
 
     python -m locomo.motions.play FILE_OR_LIBRARY --page NAME [--page NAME ...]
         [--from standing|prone|supine] [--perturbation NAME] [OVERRIDE ...] [--json]
-        [--rrd FILE] [--strict]
+        [--rrd FILE] [--strict] [--recover [--max-attempts N]]
 
 FILE_OR_LIBRARY is a Robotis motion file (`*.bin`, imported with the model's servo table and
 joint limits: bad pages become blank pages and the played pages' targets beyond the limits are
@@ -15,6 +15,17 @@ locomo.sim.perturb applies it); then the last targets are held for `--hold-s`. E
 Robotis P gains scale the servos' kp_per_s (pages.kp_scale) and its `accel` ramps are played as
 Action::Process plays them (robotis_action).
 
+`--recover` then runs Robotis' get-up loop (locomo.motions.recovery: the demo's
+StatusCheck with MotionManager's fall flag from the trunk accelerometer): while the flag says
+FORWARD / BACKWARD at the end of a chain it plays `motion.recovery.forward_page` /
+`backward_page` (`f up`, `b up`; other names for other libraries), at most N
+(`--max-attempts N`, i.e. `motion.recovery.max_attempts`) times, each after
+`motion.recovery.gap_s` of holding the last targets (default 0); `attempts` lists them (page,
+start, flag before, flag and trunk up axis after). The flag is read only at a chain's end, not
+during the final hold (Robotis reads it on every main-loop iteration). Without `--recover`
+nothing of that runs (the fall flag is kept but never read), and `--max-attempts` or a
+`motion.recovery.*` override is refused.
+
 The outcome is judged as the locomote stage judges its basic runs (mode_metrics.mode_summary):
 `ended_standing` and `time_to_stand_s` (from the start), and `fell`: going down after having
 stood, or a physics blow-up. Exit codes: 0 ended standing, 1 not, 2 bad input (one line).
@@ -25,12 +36,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from omegaconf import OmegaConf
@@ -44,6 +56,7 @@ from locomo.motions.pages import (
     kp_scale,
     load_page_library,
 )
+from locomo.motions.recovery import FallFlag, RecoveryConfig
 from locomo.motions.robotis_bin import (
     MotionFileError,
     ServoMapping,
@@ -73,6 +86,9 @@ REPORTED = ("ended_standing", "fell", "time_to_stand_s", "blown_up", "down_on_wa
             "peak_upright_height_fraction")
 
 
+RECOVERY_KEY = "motion.recovery"  # the get-up loop's config (RecoveryConfig)
+
+
 class PlayInputError(ValueError):
     """Bad command-line input (file, page, override); the message is one line."""
 
@@ -83,6 +99,8 @@ class Played:
 
     columns: dict[str, np.ndarray]
     chain: list[str]
+    # Robotis' get-up loop's attempts (recover), empty when it was off or not needed.
+    attempts: list[dict[str, Any]] = field(default_factory=list)
 
 
 def model_servos(robot: RobotSpec) -> tuple[list[ServoMapping], dict[str, tuple[float, float]]]:
@@ -118,9 +136,11 @@ TickReader = Callable[[World, float, FloorContact], None]
 
 
 def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
-         hold_s: float, on_tick: TickReader | None = None) -> Played:
+         hold_s: float, on_tick: TickReader | None = None,
+         recovery: RecoveryConfig | None = None) -> Played:
     """Reset to the posture, play each page's chain in turn (one manager tick per control
-    tick, the servos at the page's P gains), then hold the last targets for hold_s.
+    tick, the servos at the page's P gains), then, given `recovery`, Robotis' get-up loop
+    (get_up_loop), then hold the last targets for hold_s.
     on_tick(world, t_s, floor) runs after each traced tick with the floor contact the trace
     used (a diagnosis reading what the trace does not keep, e.g. the servo torques). A tick's
     `step` is the manager's step before tick(): the step whose targets that tick commands
@@ -128,35 +148,124 @@ def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
     names = world.robot.joint_names
     trace = Trace(names)
     world.reset(posture)
-    manager = MotionManager(library, world.control_dt_s)
-    q_cmd = dict(zip(names, world.joint_positions().tolist(), strict=True))
+    ticker = _Ticker(world, MotionManager(library, world.control_dt_s), trace, on_tick,
+                     dict(zip(names, world.joint_positions().tolist(), strict=True)))
     for page in pages:
-        manager.start(page)
+        ticker.chain(page)
+    attempts = [] if recovery is None else get_up_loop(ticker, recovery)
+    ticker.hold(hold_s)
+    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, ticker.played, attempts)
+
+
+class _Ticker:
+    """Plays chains tick by tick on the world from the last commanded targets, traces each
+    tick and keeps Robotis' fall flag (MotionStatus::FALLEN, recovery.FallFlag) up to date
+    from the trunk IMU's forward specific force, as MotionManager::Process does every tick."""
+
+    def __init__(self, world: World, manager: MotionManager, trace: Trace,
+                 on_tick: TickReader | None, q_cmd: dict[str, float]) -> None:
+        self.world, self.manager, self.trace, self.on_tick = world, manager, trace, on_tick
+        self.q_cmd = q_cmd
+        self.flag = FallFlag()
+        # The pages each chain went through, chain after chain (a get-up played twice is
+        # listed twice).
+        self.played: list[str] = []
+
+    @property
+    def t_s(self) -> float:
+        return self.world.t_s
+
+    @property
+    def blown_up(self) -> bool:
+        return self.world.instability is not None
+
+    @property
+    def trunk_up_z(self) -> float:
+        return float(self.trace.columns["trunk_up_z"][-1])
+
+    def chain(self, page: str) -> None:
+        """Play the page's next-chain to its end."""
+        self.manager.start(page)
+        pages: dict[str, None] = {}
         while True:
-            segment, step = manager.page or "", manager.step_index
-            targets = manager.tick(q_cmd)
+            segment, step = self.manager.page or "", self.manager.step_index
+            targets = self.manager.tick(self.q_cmd)
             if targets is None:
                 break
-            q_cmd = targets
-            _tick(world, manager, trace, q_cmd, segment, step, on_tick)
-    for _ in range(round(hold_s / world.control_dt_s)):
-        _tick(world, manager, trace, q_cmd, "hold", 0, on_tick)
-    chain = [segment for segment in dict.fromkeys(trace.columns["segment"]) if segment != "hold"]
-    return Played({k: np.asarray(v) for k, v in trace.columns.items()}, chain)
+            self.q_cmd = targets
+            pages[segment] = None
+            self.tick(segment, step)
+        self.played.extend(pages)
+
+    def hold(self, duration_s: float) -> None:
+        """Hold the last targets for duration_s (traced as `hold`)."""
+        for _ in range(round(duration_s / self.world.control_dt_s)):
+            self.tick("hold", 0)
+
+    def tick(self, segment: str, step: int) -> None:
+        """Command the targets at the manager's P gains, step the world and trace the tick."""
+        world, names = self.world, self.world.robot.joint_names
+        gains = self.manager.p_gains
+        world.servos.command(np.array([self.q_cmd[j] for j in names]),
+                             np.array([kp_scale(gains[j]) for j in names]))
+        values = world.step()
+        self.flag.update(values.acc_x_mps2)
+        floor = floor_contact(world)
+        inside, margin = support_check(values, floor)
+        self.trace.add(world, values, self.q_cmd, segment, step, -1, inside, margin, floor)
+        if self.on_tick is not None:
+            self.on_tick(world, values.t_s, floor)
 
 
-def _tick(world: World, manager: MotionManager, trace: Trace, q_cmd: dict[str, float],
-          segment: str, step: int, on_tick: TickReader | None) -> None:
-    names = world.robot.joint_names
-    gains = manager.p_gains
-    world.servos.command(np.array([q_cmd[j] for j in names]),
-                         np.array([kp_scale(gains[j]) for j in names]))
-    values = world.step()
-    floor = floor_contact(world)
-    inside, margin = support_check(values, floor)
-    trace.add(world, values, q_cmd, segment, step, -1, inside, margin, floor)
-    if on_tick is not None:
-        on_tick(world, values.t_s, floor)
+class GetUpPlayer(Protocol):
+    """What Robotis' get-up loop needs of a player (play's ticker): the fall flag, the clock,
+    whether the physics has blown up, the trunk's up axis z at the last tick, and playing a
+    page's chain or holding the last targets."""
+
+    @property
+    def flag(self) -> FallFlag: ...
+
+    @property
+    def t_s(self) -> float: ...
+
+    @property
+    def blown_up(self) -> bool: ...
+
+    @property
+    def trunk_up_z(self) -> float: ...
+
+    def chain(self, page: str) -> None: ...
+
+    def hold(self, duration_s: float) -> None: ...
+
+
+def get_up_loop(player: GetUpPlayer, recovery: RecoveryConfig) -> list[dict[str, Any]]:
+    """StatusCheck::Check's loop: while the fall flag is FORWARD / BACKWARD at the end of a
+    chain, hold the last targets for recovery.gap_s, read the flag again and play the get-up it
+    names; at most recovery.max_attempts times, none once the physics has blown up. One record
+    per attempt: the page, its start (s), the flag before it, and after it the flag and the
+    trunk's up axis z."""
+    attempts: list[dict[str, Any]] = []
+    # A blown-up world has no posture left to get up from (the run is judged blown up).
+    while len(attempts) < recovery.max_attempts and not player.blown_up:
+        if recovery.page_for(player.flag.state) is None:
+            break
+        player.hold(recovery.gap_s)  # the demo's main loop between two Check calls
+        page = recovery.page_for(player.flag.state)
+        if page is None or player.blown_up:
+            break
+        before, start_s = player.flag.name, player.t_s
+        player.chain(page)
+        attempts.append({"page": page, "start_s": start_s, "flag_before": before,
+                         "flag_after": player.flag.name,
+                         "trunk_up_z_after": player.trunk_up_z})
+    return attempts
+
+
+def describe_attempt(attempt: dict[str, Any]) -> str:
+    """One get-up of get_up_loop: flag before at its start -> page -> flag after."""
+    return (f"{attempt['flag_before']} at {attempt['start_s']:.2f} s -> '{attempt['page']}' "
+            f"-> {attempt['flag_after']}")
 
 
 def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: float,
@@ -165,17 +274,19 @@ def outcome(played: Played, run: PageRunConfig, motion: LocomotionConfig, dt_s: 
                            standing_com_z_m, motion.min_flight_s, knees=knees)
     return {"pages": list(run.pages), "from": run.start_posture, "played": played.chain,
             "duration_s": float(played.columns["t_s"][-1]),
-            **{key: summary[key] for key in REPORTED}}
+            **{key: summary[key] for key in REPORTED}, "attempts": played.attempts}
 
 
 def play_and_judge(setup: Setup, library: PageLibrary, run: PageRunConfig,
-                   on_tick: TickReader | None = None
+                   on_tick: TickReader | None = None, with_recovery: bool = False
                    ) -> tuple[Played, dict[str, Any]]:
     """Play the run's pages in a fresh world of the setup and judge it (outcome), as the CLI
-    does: the standing COM height is measured in that world first."""
+    does: the standing COM height is measured in that world first. `with_recovery`: then
+    Robotis' get-up loop with the setup's motion.recovery (its pages must be in the library)."""
     with World(setup.robot, setup.env, seed=setup.seed) as world:
         standing_com_z_m = world.reset("standing").com_z_m
-        played = play(world, library, run.pages, run.start_posture, run.hold_s, on_tick)
+        played = play(world, library, run.pages, run.start_posture, run.hold_s, on_tick,
+                      setup.motion.recovery if with_recovery else None)
         result = outcome(played, run, setup.motion, world.control_dt_s, standing_com_z_m,
                          hop_knees(setup.robot))
     return played, result
@@ -213,6 +324,12 @@ def parser() -> argparse.ArgumentParser:
                      help="seconds the last targets are held before judging (default %(default)s)")
     cli.add_argument("--perturbation", metavar="NAME",
                      help="play in this perturbation of the suite, e.g. friction_75pct")
+    cli.add_argument("--recover", action="store_true",
+                     help="then Robotis' get-up loop: while the fall flag says fallen, play "
+                          "motion.recovery's forward/backward page")
+    cli.add_argument("--max-attempts", metavar="N",
+                     help="with --recover: at most N get-ups (motion.recovery.max_attempts; "
+                          "default its config value)")
     cli.add_argument("--strict", action="store_true",
                      help="refuse a motion file with targets beyond the joint limits")
     cli.add_argument("--json", action="store_true", help="print one JSON object")
@@ -264,19 +381,49 @@ def _check_pages(library: PageLibrary, pages: Sequence[str]) -> None:
             raise PlayInputError(f"{library.source}: no page {page!r} (have {shown}, ...)")
 
 
+def _check_recovery_pages(library: PageLibrary, recovery: RecoveryConfig) -> None:
+    for key in ("forward_page", "backward_page"):
+        page = getattr(recovery, key)
+        if page not in library:
+            raise PlayInputError(f"motion.recovery.{key}: no page {page!r} in {library.source}")
+
+
+def _recovery_overrides(args: argparse.Namespace) -> list[str]:
+    """--max-attempts as its config override; without --recover, neither it nor a
+    motion.recovery override is allowed (the loop would not run, so they would do nothing)."""
+    if not args.recover:
+        for override in args.overrides:
+            key = override.lstrip("+~").split("=", 1)[0]
+            if key == RECOVERY_KEY or key.startswith(f"{RECOVERY_KEY}."):
+                raise PlayInputError(f"{override}: {RECOVERY_KEY} is used only with --recover")
+        if args.max_attempts is not None:
+            raise PlayInputError("--max-attempts: used only with --recover")
+        return []
+    if args.max_attempts is None:
+        return []
+    # The range is the config key's, checked where the key is (validate).
+    if not re.fullmatch(r"[+-]?[0-9]+", args.max_attempts.strip()):
+        raise PlayInputError(f"--max-attempts: {args.max_attempts!r} must be an integer")
+    return [f"{RECOVERY_KEY}.max_attempts={args.max_attempts.strip()}"]
+
+
 def _run(args: argparse.Namespace) -> dict[str, Any]:
     if not (math.isfinite(args.hold_s) and args.hold_s >= 0.0):
         raise PlayInputError(f"--hold-s: {args.hold_s} must be a time >= 0")
     library_path(args.library)  # before the slow composition
-    setup = compose_setup(args.overrides, args.perturbation)
+    overrides = [*args.overrides, *_recovery_overrides(args)]
+    setup = compose_setup(overrides, args.perturbation)
     robot, env = setup.robot, setup.env
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         library = load_library(args.library, robot, robot.control_dt_s, args.strict)
+    recovery = setup.motion.recovery
     _check_pages(library, args.page)
+    if args.recover:
+        _check_recovery_pages(library, recovery)
     notes = [str(w.message) for w in caught]
     run = PageRunConfig(pages=list(args.page), start_posture=args.posture, hold_s=args.hold_s)
-    played, result = play_and_judge(setup, library, run)
+    played, result = play_and_judge(setup, library, run, with_recovery=args.recover)
     result["perturbation"] = args.perturbation
     _, limits = model_servos(robot)
     clipped = [v for v in limit_violations(library, limits) if v.page in played.chain]
@@ -302,6 +449,8 @@ def _print(result: dict[str, Any], as_json: bool) -> None:
     stand = result["time_to_stand_s"]
     verdict = "ended standing" if result["ended_standing"] else "did not end standing"
     when = f" (standing after {stand:.2f} s)" if stand is not None else ""
+    for n, attempt in enumerate(result["attempts"], 1):
+        print(f"get-up {n}: fall flag {describe_attempt(attempt)}")
     print(f"{' -> '.join(result['played'])} from {result['from']}: {verdict}{when}, "
           f"{'fell' if result['fell'] else 'no fall'}; final trunk up axis z "
           f"{result['final_trunk_up_z']:.2f}, COM at {result['final_com_height_fraction']:.0%} "
