@@ -124,6 +124,7 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
     from locomo import episodes as ep
     from locomo.motions.standup import fallen
     from locomo.parallel import worker_pool
+    from locomo.sim.measure import touching
     from locomo.sim.stability import instability
 
     task = training_tasks(1)[0]
@@ -164,7 +165,7 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
             "getBaseVelocity": (lambda: p.getBaseVelocity(body, physicsClientId=cid), 1),
             "getContactPoints": (lambda: p.getContactPoints(bodyA=body, physicsClientId=cid), 1),
             "contact values (Meter._contacts, its query included)": (lambda: meter._contacts(
-                p.getContactPoints(bodyA=body, physicsClientId=cid)), 1),
+                touching(p.getContactPoints(bodyA=body, physicsClientId=cid))), 1),
             "stability values (Meter.measure, every query above but the servos)": (measure, 1),
             "values of one reading (Meter.values, the per-tick path; no query)": (one_reading, 1),
             f"values of a {chunk_ticks}-tick chunk, per reading (Meter.values_of, deferred "

@@ -289,7 +289,7 @@ def _chunked_ticks(world: World, commands: np.ndarray,
                 break
         played += len(ticks)
         # The chunk's joint angles in one array, as its values (World.ticks_values)
-        joint_angles = np.array([[state[0] for state in tick[2]] for tick in ticks])
+        joint_angles = np.array([tick[2] for tick in ticks])
         for values, q in zip(world.ticks_values(ticks), joint_angles, strict=True):
             rows.append(tick_row(world, values))
             measured.append(q)

@@ -28,15 +28,18 @@ MIN_HEADING = 0.4  # sum of two unit axes' horizontal parts: below this the feet
 
 
 Vec3 = tuple[float, float, float]
-# One link's getLinkStates answer (COM position, COM orientation, ..., link frame position and
-# orientation at 4 and 5), one getContactPoints point (body and link ids, position, normal
-# force at 9, ...): as pybullet returns them.
-LinkState = tuple[Any, ...]
+Quaternion = tuple[float, float, float, float]
+# One getContactPoints point as pybullet returns it (body and link ids, position, normal force
+# at 9, ...), and what the values read of one that pushes (`touching`): the other body's id,
+# the robot's link, the contact position on the other body (positionOnB), the normal force.
 ContactPoint = tuple[Any, ...]
-# Meter.read's pybullet answers: link states, base position and orientation (xyzw), base linear
-# and angular velocity, contact points.
-Reading = tuple[tuple[LinkState, ...], Vec3, tuple[float, float, float, float], Vec3, Vec3,
-                tuple[ContactPoint, ...]]
+Touch = tuple[int, int, Vec3, float]
+# Meter.read's pybullet answers, only the fields the values read (the same objects as
+# pybullet's): every link's COM position (getLinkStates' first field), base position and
+# orientation (xyzw), base linear and angular velocity, the contact points that push
+# (`touching`), and each foot's link frame (position, orientation; getLinkStates' fields 4, 5).
+Reading = tuple[list[Vec3], Vec3, Quaternion, Vec3, Vec3, list[Touch],
+                tuple[tuple[Vec3, Quaternion], ...]]
 # A reading's trunk link frame: its origin in the world (None: not computed yet, World computes
 # it from the base COM position), the base COM position, rotation matrix and the matrix's rows.
 TrunkFrame = tuple[list[float] | None, Vec3, np.ndarray, list[list[float]]]
@@ -88,13 +91,20 @@ class Meter:
         return self.values(self.read(), t_s)
 
     def read(self) -> Reading:
-        """Every pybullet query `values` needs, of the current physics state, as returned."""
+        """Every pybullet query `values` needs, of the current physics state, and of their
+        answers only the fields `values` reads (the same objects as pybullet's): a link's
+        answer is 28 Python objects, the COM position 4 of them, a contact point's about 27,
+        and deferred ticks (World.advance) keep their readings for a chunk, so the rest is
+        freed at once, while still in the cache, instead of with the chunk
+        (docs/benchmarks.md, "Session 12")."""
         cid, body = self._client, self._body
-        return (p.getLinkStates(body, self._link_ids, computeForwardKinematics=1,
-                                physicsClientId=cid),
+        states = p.getLinkStates(body, self._link_ids, computeForwardKinematics=1,
+                                 physicsClientId=cid)
+        return ([s[0] for s in states],
                 *p.getBasePositionAndOrientation(body, physicsClientId=cid),
                 *p.getBaseVelocity(body, physicsClientId=cid),
-                p.getContactPoints(bodyA=body, physicsClientId=cid))
+                touching(p.getContactPoints(bodyA=body, physicsClientId=cid)),
+                tuple((states[row][4], states[row][5]) for row in self._foot_rows))
 
     def values(self, reading: Reading, t_s: float) -> StabilityValues:
         """Stability values of a `read` at time t_s (advances the finite differences: readings
@@ -102,9 +112,9 @@ class Meter:
         turned into values later (World.advance) with the same result bit for bit. One
         reading's products as `values_of` stacks them, each alone (a stack of one costs
         microseconds more), and its trunk origin left to World (computed when asked)."""
-        states, base_pos, base_orn = reading[:3]
+        coms, base_pos, base_orn = reading[:3]
         # fromiter: the (links, 3) array of COM positions at a third of np.array's cost
-        positions = np.fromiter(chain(base_pos, *[s[0] for s in states]), float,
+        positions = np.fromiter(chain(base_pos, *coms), float,
                                 self._n_positions).reshape(-1, 3)
         rows = quaternion_rows(base_orn)  # entries read as Python floats, products by numpy
         rot = np.array(rows)
@@ -140,7 +150,7 @@ class Meter:
         n = len(readings)
         # fromiter: the (ticks, links, 3) array of COM positions at a third of np.array's cost
         positions = np.fromiter(
-            chain.from_iterable(chain(r[1], *[s[0] for s in r[0]]) for r in readings), float,
+            chain.from_iterable(chain(r[1], *r[0]) for r in readings), float,
             n * self._n_positions).reshape(n, -1, 3)
         all_rows = [quaternion_rows(r[2]) for r in readings]
         rots = np.array(all_rows)
@@ -155,10 +165,10 @@ class Meter:
         """One reading's values but the IMU's, in Python floats (advances the finite
         differences): those before the IMU's, the two IMU vectors in the world frame
         (acceleration plus gravity, angular velocity) and those after."""
-        states, _, _, lin_vel, ang_vel, contacts = reading
+        _, _, _, lin_vel, ang_vel, contacts, feet = reading
         total = self._total_mass
         com = (com_sum[0] / total, com_sum[1] / total, com_sum[2] / total)
-        (ox, oy, oz), yaw = self._feet_frame(states, rows)
+        (ox, oy, oz), yaw = self._feet_frame(feet, rows)
         c, s = math.cos(yaw), math.sin(yaw)
         dx, dy, com_z = com[0] - ox, com[1] - oy, com[2] - oz
         com_x, com_y = c * dx + s * dy, -s * dx + c * dy
@@ -179,14 +189,14 @@ class Meter:
         return convex_hull([(c * (x - ox) + s * (y - oy), -s * (x - ox) + c * (y - oy))
                             for x, y, _ in self.foot_points])
 
-    def _feet_frame(self, states: list, trunk: list[list[float]]
+    def _feet_frame(self, feet: tuple[tuple[Vec3, Quaternion], ...], trunk: list[list[float]]
                     ) -> tuple[tuple[float, float, float], float]:
         """Feet-frame origin (world) and heading. The heading falls back to the trunk's x axis,
         then its z axis (where the head points), while the feet are too steep to define it,
-        e.g. lying on the floor. `trunk`: the trunk's rotation matrix rows."""
+        e.g. lying on the floor. `feet`: each foot's link frame (a reading's last field);
+        `trunk`: the trunk's rotation matrix rows."""
         soles, hx, hy, ax, ay = [], 0.0, 0.0, 0.0, 0.0
-        for row, (sx, sy, sz) in zip(self._foot_rows, self._sole, strict=True):
-            pos, (x, y, z, w) = states[row][4], states[row][5]
+        for (pos, (x, y, z, w)), (sx, sy, sz) in zip(feet, self._sole, strict=True):
             ax, ay = ax + pos[0] / 2, ay + pos[1] / 2
             # First column and last row of the foot's rotation matrix.
             hx, hy = hx + 1 - 2 * (y * y + z * z), hy + 2 * (x * y + z * w)
@@ -225,9 +235,9 @@ class Meter:
         return (0.0, 0.0, self._g) if previous is None else (
             (vx - previous[0]) / dt, (vy - previous[1]) / dt, (vz - previous[2]) / dt + self._g)
 
-    def _contacts(self, contacts: tuple[ContactPoint, ...]) -> tuple[bool | float, ...]:
-        """The contact fields of StabilityValues from the body's contact points (pybullet's
-        getContactPoints), in their order: contact_<part>,
+    def _contacts(self, contacts: list[Touch]) -> tuple[bool | float, ...]:
+        """The contact fields of StabilityValues from the body's contact points that push
+        (`touching` of pybullet's getContactPoints), in their order: contact_<part>,
         force_<part>_n, floor_<part>, pelvis_on_chair, force_pelvis_chair_n, force_floor_n,
         force_chair_n. Also keeps the foot-floor contact points for the support polygon."""
         # Normal forces are summed with math.fsum: pybullet lists contact points in an order
@@ -240,18 +250,15 @@ class Meter:
         pelvis_chair_force: list[float] = []
         foot_points: list[tuple[float, float, float]] = []
         part_of, floor_id, chair_id = self._part.get, self.floor_id, self.chair_id
-        for contact in contacts:
-            normal = contact[9]
-            if normal <= 0.0:
-                continue
-            part = part_of(contact[3], OTHER)
+        for other, link, position, normal in contacts:
+            part = part_of(link, OTHER)
             force[part].append(normal)
-            if contact[2] == floor_id:
+            if other == floor_id:
                 on_floor[part] = True
                 floor_force.append(normal)
                 if part in FOOT:
-                    foot_points.append(contact[6])
-            elif contact[2] == chair_id:
+                    foot_points.append(position)
+            elif other == chair_id:
                 chair_force.append(normal)
                 if part == PELVIS:
                     pelvis_chair_force.append(normal)
@@ -269,3 +276,11 @@ class Meter:
         for contact in [*spec.feet, *spec.hands]:
             table[link_ids[contact.link]] = PARTS.index(contact.part)
         return table
+
+
+def touching(contacts: tuple[ContactPoint, ...]) -> list[Touch]:
+    """Of getContactPoints' points, those that push (a normal force not <= 0: NaN stays, so
+    that a blown-up force reaches the values), each as the fields the contact values read:
+    the other body, the robot's link, the contact position on the other body, the normal
+    force; in pybullet's order."""
+    return [(c[2], c[3], c[6], c[9]) for c in contacts if not c[9] <= 0.0]

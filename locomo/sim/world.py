@@ -38,8 +38,9 @@ POSTURE_NAMES = ("seated", "standing", "prone", "supine")
 FAR_AWAY_M = 1000.0
 # One joint's getJointStates answer: position, velocity, reaction forces, applied torque.
 JointState = tuple[Any, ...]
-# World.advance's tick: its time (s), the meter's reading, the joint states (getJointStates).
-Tick = tuple[float, Reading, tuple[JointState, ...]]
+# World.advance's tick: its time (s), the meter's reading, the joint angles (rad, spec order:
+# getJointStates' first fields, the same floats).
+Tick = tuple[float, Reading, list[float]]
 
 
 def joint_positions_of(joint_states: Sequence[JointState]) -> np.ndarray:
@@ -181,7 +182,8 @@ class World:
         `last`, `instability` and the trunk pose are those of the last tick turned into
         values."""
         t_s = self._tick_physics()
-        return t_s, self.meter.read(), self._joint_states()
+        # Only the angles of the joint states kept: the rest is freed at once (Meter.read)
+        return t_s, self.meter.read(), [state[0] for state in self._joint_states()]
 
     def ticks_values(self, ticks: Sequence[Tick]) -> Iterator[StabilityValues]:
         """The stability values of ticks from `advance`, in order, as `step` returns them;
