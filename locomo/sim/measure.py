@@ -93,7 +93,7 @@ class Meter:
     def read(self) -> Reading:
         """Every pybullet query `values` needs, of the current physics state, and of their
         answers only the fields `values` reads (the same objects as pybullet's): a link's
-        answer is 28 Python objects, the COM position 4 of them, a contact point's about 27,
+        answer is 28 Python objects, the COM position 4 of them, a contact point's 25 (6 kept),
         and deferred ticks (World.advance) keep their readings for a chunk, so the rest is
         freed at once, while still in the cache, instead of with the chunk
         (docs/benchmarks.md, "Session 12")."""

@@ -7,6 +7,7 @@ code before)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 
 import pybullet as p
 import pytest
@@ -19,7 +20,7 @@ TICKS = 100  # seated, hands and feet on chair and floor: contact points on seve
 
 
 @pytest.fixture(scope="module")
-def world() -> World:
+def world() -> Iterator[World]:
     task = training_tasks(1)[0]
     world = World(task.robot, task.env, seed=task.seed)
     world.reset("seated")
