@@ -34,10 +34,11 @@ Quaternion = tuple[float, float, float, float]
 # the robot's link, the contact position on the other body (positionOnB), the normal force.
 ContactPoint = tuple[Any, ...]
 Touch = tuple[int, int, Vec3, float]
-# Meter.read's pybullet answers, only the fields the values read (the same objects as
-# pybullet's): every link's COM position (getLinkStates' first field), base position and
-# orientation (xyzw), base linear and angular velocity, the contact points that push
-# (`touching`), and each foot's link frame (position, orientation; getLinkStates' fields 4, 5).
+# Meter.read's pybullet answers, only the fields the values read (pybullet's own field objects
+# in new, smaller containers): every link's COM position (getLinkStates' first field), base
+# position and orientation (xyzw), base linear and angular velocity, the contact points that
+# push (`touching`), and each foot's link frame (position, orientation; getLinkStates' fields
+# 4, 5).
 Reading = tuple[list[Vec3], Vec3, Quaternion, Vec3, Vec3, list[Touch],
                 tuple[tuple[Vec3, Quaternion], ...]]
 # A reading's trunk link frame: its origin in the world (None: not computed yet, World computes
@@ -92,10 +93,12 @@ class Meter:
 
     def read(self) -> Reading:
         """Every pybullet query `values` needs, of the current physics state, and of their
-        answers only the fields `values` reads (the same objects as pybullet's): a link's
-        answer is 28 Python objects, the COM position 4 of them, a contact point's 25 (6 kept),
-        and deferred ticks (World.advance) keep their readings for a chunk, so the rest is
-        freed at once, while still in the cache, instead of with the chunk
+        answers only the fields `values` reads: pybullet's own field objects (COM and frame
+        tuples, positionOnB tuples, floats) in new, smaller containers (lists, `Touch`
+        4-tuples, (position, orientation) pairs). A link's answer is 28 Python objects, the COM
+        position 4 of them; a contact point's 25 (small ints aside), 5 of them kept, in a new
+        4-tuple. Deferred ticks (World.advance) keep their readings for a chunk, so the rest is
+        freed right after the query instead of at the next chunk's start
         (docs/benchmarks.md, "Session 12")."""
         cid, body = self._client, self._body
         states = p.getLinkStates(body, self._link_ids, computeForwardKinematics=1,
@@ -190,7 +193,7 @@ class Meter:
                             for x, y, _ in self.foot_points])
 
     def _feet_frame(self, feet: tuple[tuple[Vec3, Quaternion], ...], trunk: list[list[float]]
-                    ) -> tuple[tuple[float, float, float], float]:
+                    ) -> tuple[Vec3, float]:
         """Feet-frame origin (world) and heading. The heading falls back to the trunk's x axis,
         then its z axis (where the head points), while the feet are too steep to define it,
         e.g. lying on the floor. `feet`: each foot's link frame (a reading's last field);
