@@ -43,11 +43,6 @@ JointState = tuple[Any, ...]
 Tick = tuple[float, Reading, list[float]]
 
 
-def joint_positions_of(joint_states: Sequence[JointState]) -> np.ndarray:
-    """Joint angles (rad) from pybullet's getJointStates answer."""
-    return np.array([s[0] for s in joint_states])
-
-
 @dataclass(frozen=True)
 class Camera:
     """Orbit camera for `World.render`: target (world; None = the robot's COM), distance, yaw
@@ -183,7 +178,7 @@ class World:
         values."""
         t_s = self._tick_physics()
         # Only the angles of the joint states kept: the rest is freed at once (Meter.read)
-        return t_s, self.meter.read(), [state[0] for state in self._joint_states()]
+        return t_s, self.meter.read(), self._joint_angles()
 
     def ticks_values(self, ticks: Sequence[Tick]) -> Iterator[StabilityValues]:
         """The stability values of ticks from `advance`, in order, as `step` returns them;
@@ -282,7 +277,7 @@ class World:
 
     # ------------------------------------------------------------------ readings
     def joint_positions(self) -> np.ndarray:
-        return joint_positions_of(self._joint_states())
+        return np.array(self._joint_angles())
 
     def joint_velocities(self) -> np.ndarray:
         return np.array([s[1] for s in self._joint_states()])
@@ -414,3 +409,7 @@ class World:
 
     def _joint_states(self) -> tuple[JointState, ...]:
         return p.getJointStates(self.body, self._joint_ids, physicsClientId=self.client_id)
+
+    def _joint_angles(self) -> list[float]:
+        """Joint angles (rad, spec order): getJointStates' first fields, the same floats."""
+        return [state[0] for state in self._joint_states()]
