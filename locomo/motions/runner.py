@@ -44,6 +44,7 @@ class RunWorld(Protocol):
 
 def floor_contacts(world: RunWorld) -> list[Any]:
     """The robot's contact points with the floor that press on it (normal force > 0)."""
+    # > 0 drops a NaN force; measure.touching keeps it, for the blow-up test of world.step's values
     return [c for c in p.getContactPoints(bodyA=world.body, bodyB=world.scene.floor_id,
                                           physicsClientId=world.client_id) if c[9] > 0.0]
 
