@@ -158,14 +158,17 @@ def call_costs(repeats: int = 3000) -> dict[str, float]:
         # reading (1: per call)
         pieces: dict[str, tuple[Callable[[], object], int]] = {
             "servo command (ServoBank.command)": (lambda: world.servos.command(targets), 1),
-            "getLinkStates (all links, forward kinematics)": (lambda: p.getLinkStates(
-                body, meter._link_ids, computeForwardKinematics=1, physicsClientId=cid), 1),
+            "getLinkStates alone (all links, forward kinematics; no field kept)": (
+                lambda: p.getLinkStates(body, meter._link_ids, computeForwardKinematics=1,
+                                        physicsClientId=cid), 1),
             "getBasePositionAndOrientation": (lambda: p.getBasePositionAndOrientation(
                 body, physicsClientId=cid), 1),
             "getBaseVelocity": (lambda: p.getBaseVelocity(body, physicsClientId=cid), 1),
             "getContactPoints": (lambda: p.getContactPoints(bodyA=body, physicsClientId=cid), 1),
-            "contact values (Meter._contacts, its query included)": (lambda: meter._contacts(
-                touching(p.getContactPoints(bodyA=body, physicsClientId=cid))), 1),
+            "contact values (touching + Meter._contacts, its query included)": (
+                lambda: meter._contacts(touching(
+                    p.getContactPoints(bodyA=body, physicsClientId=cid))), 1),
+            "one reading (Meter.read: its queries and the fields it keeps)": (meter.read, 1),
             "stability values (Meter.measure, every query above but the servos)": (measure, 1),
             "values of one reading (Meter.values, the per-tick path; no query)": (one_reading, 1),
             f"values of a {chunk_ticks}-tick chunk, per reading (Meter.values_of, deferred "
