@@ -2,8 +2,8 @@
 (Meter.read, World.advance), so the rest is freed right after the query. These tests pin that
 the kept fields equal pybullet's own fields bit for bit (float.hex: -0.0 and NaN included), in
 pybullet's order, with `touching`'s filter; that a deferred tick holds about 209 objects, not
-pybullet's whole answers (1,109; docs/benchmarks.md, "Session 12"); and that the stored values
-are unchanged is pinned by tests/stages/test_generate_golden_ticks.py (digests of the code
+pybullet's whole answers (1,109; docs/benchmarks.md, "Session 12"). That the stored values are
+unchanged is pinned by tests/stages/test_generate_golden_ticks.py (digests of the code
 before)."""
 
 from __future__ import annotations
