@@ -38,13 +38,9 @@ POSTURE_NAMES = ("seated", "standing", "prone", "supine")
 FAR_AWAY_M = 1000.0
 # One joint's getJointStates answer: position, velocity, reaction forces, applied torque.
 JointState = tuple[Any, ...]
-# World.advance's tick: its time (s), the meter's reading, the joint states (getJointStates).
-Tick = tuple[float, Reading, tuple[JointState, ...]]
-
-
-def joint_positions_of(joint_states: Sequence[JointState]) -> np.ndarray:
-    """Joint angles (rad) from pybullet's getJointStates answer."""
-    return np.array([s[0] for s in joint_states])
+# World.advance's tick: its time (s), the meter's reading, the joint angles (rad, spec order:
+# getJointStates' first fields, the same floats).
+Tick = tuple[float, Reading, list[float]]
 
 
 @dataclass(frozen=True)
@@ -181,7 +177,8 @@ class World:
         `last`, `instability` and the trunk pose are those of the last tick turned into
         values."""
         t_s = self._tick_physics()
-        return t_s, self.meter.read(), self._joint_states()
+        # Only the angles of the joint states kept: the rest is freed at once (Meter.read)
+        return t_s, self.meter.read(), self._joint_angles()
 
     def ticks_values(self, ticks: Sequence[Tick]) -> Iterator[StabilityValues]:
         """The stability values of ticks from `advance`, in order, as `step` returns them;
@@ -280,7 +277,7 @@ class World:
 
     # ------------------------------------------------------------------ readings
     def joint_positions(self) -> np.ndarray:
-        return joint_positions_of(self._joint_states())
+        return np.array(self._joint_angles())
 
     def joint_velocities(self) -> np.ndarray:
         return np.array([s[1] for s in self._joint_states()])
@@ -412,3 +409,7 @@ class World:
 
     def _joint_states(self) -> tuple[JointState, ...]:
         return p.getJointStates(self.body, self._joint_ids, physicsClientId=self.client_id)
+
+    def _joint_angles(self) -> list[float]:
+        """Joint angles (rad, spec order): getJointStates' first fields, the same floats."""
+        return [state[0] for state in self._joint_states()]
