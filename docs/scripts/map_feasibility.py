@@ -1,0 +1,414 @@
+"""Is a generalisation-map miss the search's or the physics'? A cross-entropy optimiser (CEM)
+over the stand-up motion's keyframes, independent of the guideposts and of the training library,
+scored on whole continuous replays by the success test's margins, and judged by the search's own
+robust acceptance (locomo.search.acceptance: the success test and the 15 mm / no-flight nominal
+margins, then every acceptance world). Quoted in docs/paper1.md ("Is the miss the search or the
+physics?").
+
+    python docs/scripts/map_feasibility.py CHAIR_HEIGHT_MM SLOPE_DEG [--iterations N]
+        [--population N] [--elites N] [--sigma-deg D] [--seed S] [--max-replays N] [--out DIR]
+    python docs/scripts/map_feasibility.py 120 0 --iterations 20 --seed 1 --max-replays 500
+    python docs/scripts/map_feasibility.py CHAIR_HEIGHT_MM SLOPE_DEG --lake-motion DATASET_ID
+    python docs/scripts/map_feasibility.py CHAIR_HEIGHT_MM SLOPE_DEG --best-of BEST_JSON
+
+`--lake-motion` runs no optimiser: it plays a lake search dataset's motion (its leg angles at the
+free keyframe times, on this cell's seated start) through the same acceptance and prints its
+score and rise physics, the comparison with what the search found; `--best-of` does the same
+for the best motion of a run (best.json).
+
+The motion is the search's: keyframes at its level times (locomo.stages.search.library_levels_ms:
+every search.step_ms and the library's middle time), the leg pitch joints (hip, knee, ankle, the
+same on both legs) free within the robot's joint limits, every other joint at the seated start
+(the arms held as the library holds them), the last keyframe the standing target. The CEM's
+start mean is the straight line in joint space from seated to standing (no lean, no library).
+Writes history.json (per iteration), best.json (the best motion, its acceptance replays, its
+evaluation-set outcomes and its physics during the rise) under OUT/<cell>_seed<S>/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+from omegaconf import OmegaConf
+
+from locomo.config import compose_config
+from locomo.episodes import (
+    ReplayOutcome,
+    StandupTask,
+    perturbed_task,
+    replay_standup,
+    run_standup,
+    seated_posture,
+    standing_trunk_z,
+)
+from locomo.lake import Lake
+from locomo.motions.standup import StandupSuccessConfig, leg_pitch_indices, with_held
+from locomo.pipeline import config_for_environment, environments
+from locomo.search.acceptance import NominalMargins, RobustAcceptance, observed_replays
+from locomo.search.config import DfsConfig
+from locomo.search.keyframes import keyframes_of as lake_keyframes
+from locomo.sim.perturb import Perturbation
+from locomo.stages.search import acceptance_set, library_levels_ms
+from locomo.standup_library import final_posture
+
+OUT = Path("runs/2026-12-18/map_feasibility")
+# The penalty of a failed replay that no margin measures (e.g. a hand touching at the end): it
+# keeps every failure above every success (score 0).
+FAILED_FLOOR = 0.1
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One environment's stand-up problem as the search poses it."""
+
+    name: str
+    task: StandupTask  # nominal; keyframes and duration replaced per motion
+    acceptance: RobustAcceptance
+    evaluation: dict[str, Perturbation]
+    lake_root: str
+    start_q: np.ndarray
+    target_q: np.ndarray
+    legs: np.ndarray  # (3, 2) joint indices: hip, knee, ankle pitch x left, right
+    lower_rad: np.ndarray  # (3,)
+    upper_rad: np.ndarray
+    times_s: np.ndarray  # free keyframe times (the last level, the target, excluded)
+    duration_s: float  # the motion's (the target's time)
+    friction: float  # the floor's Coulomb coefficient (robot links have 1.0: pybullet multiplies)
+
+
+def cell_for(height_mm: float, slope_deg: float, overrides: list[str] | None = None) -> Cell:
+    """paper1's config in the cell (chair height, slope), as docs/scripts/search_probe.py sets
+    it up, and the search's acceptance of it."""
+    cell = f"+environments.cell={{chair_height_mm:{height_mm},slope_deg:{slope_deg}}}"
+    cfg = compose_config(["+experiment=paper1", cell, *(overrides or [])])
+    scoped = config_for_environment(cfg, environments(cfg)["cell"])
+    robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
+    library = OmegaConf.to_object(scoped.motion)
+    dfs: DfsConfig = OmegaConf.to_object(scoped.search)
+    names = robot.joint_names
+    legs = leg_pitch_indices(robot)
+    limits = [robot.joint(names[j[0]]) for j in legs]
+    levels_ms = library_levels_ms(dfs, library)
+    nominal = StandupTask(robot, env, scoped.seed, (), 0.0, library.success,
+                          standing_trunk_z(robot, env, scoped.seed))
+    acceptance = RobustAcceptance(nominal, library.settle_ms / 1000, acceptance_set(scoped),
+                                  NominalMargins(dfs.accept_max_foot_slip_mm,
+                                                 dfs.accept_both_feet_off_ticks))
+    evaluation = dict(OmegaConf.to_object(scoped.perturbations).evaluation)
+    return Cell(f"chair_{height_mm:g}_slope_{slope_deg:+g}", nominal, acceptance, evaluation,
+                str(cfg.lake.root),
+                with_held(seated_posture(robot, env, scoped.seed), names, library.hold_deg),
+                final_posture(robot, env, library), legs,
+                np.radians([j.lower_deg for j in limits]),
+                np.radians([j.upper_deg for j in limits]),
+                np.array(levels_ms[:-1]) / 1000, levels_ms[-1] / 1000, env.friction)
+
+
+def keyframes_of(cell: Cell, x_rad: np.ndarray) -> list[tuple[float, np.ndarray]]:
+    """The motion of a parameter vector: (n_free, 3) leg pitch angles, clipped to the joint
+    limits as the search clips its candidates, from seated to the standing target."""
+    legs = np.clip(np.asarray(x_rad).reshape(len(cell.times_s), 3), cell.lower_rad,
+                   cell.upper_rad)
+    frames = [(0.0, cell.start_q.copy())]
+    for t_s, angles in zip(cell.times_s, legs, strict=True):
+        q = cell.start_q.copy()
+        for k in range(3):
+            q[cell.legs[k]] = angles[k]
+        frames.append((float(t_s), q))
+    return [*frames, (cell.duration_s, cell.target_q.copy())]
+
+
+def lake_motion(cell: Cell, dataset_id: str) -> np.ndarray:
+    """A lake search dataset's chosen motion as this probe's parameters: its leg pitch angles
+    at the cell's free keyframe times (a motion with other keyframe times is refused)."""
+    dataset = Lake(cell.lake_root).open(dataset_id)
+    if dataset.stage != "search":
+        raise SystemExit(f"--lake-motion: {dataset_id} is a {dataset.stage} dataset, not search")
+    frames = dict(lake_keyframes(dataset.table("motion"), cell.task.robot.joint_names))
+    missing = [t for t in cell.times_s.tolist() if t not in frames]
+    if missing:
+        raise SystemExit(f"--lake-motion: {dataset_id} has no keyframe at {missing} s")
+    return np.stack([frames[t][cell.legs[:, 0]] for t in cell.times_s.tolist()])
+
+
+def start_mean(cell: Cell, rule: str) -> np.ndarray:
+    """The CEM's start mean, from the cell's own seated and standing postures only: `hold`
+    keeps the seated leg angles at every free keyframe (the robot rises in the last segment),
+    `line` puts them on the straight line from seated to standing."""
+    seated, standing = (np.array([q[cell.legs[k, 0]] for k in range(3)])
+                        for q in (cell.start_q, cell.target_q))
+    if rule == "hold":
+        return np.stack([seated] * len(cell.times_s))
+    if rule == "line":
+        return np.stack([seated + (standing - seated) * t / cell.duration_s
+                         for t in cell.times_s])
+    raise ValueError(f"--start: {rule!r} is not one of {START_RULES}")
+
+
+START_RULES = ("hold", "line")
+
+
+def penalty(outcome: ReplayOutcome, test: StandupSuccessConfig, slip_limit_mm: float,
+            max_flight_ticks: int | None, total_ticks: int) -> float:
+    """0 for a replay that passes the success test (and the nominal margins, where given),
+    else how far it failed, from the test's margins: a fall by how early it fell (a rise that
+    falls late is nearer success than one that falls at once), plus the final hip height short
+    of the test's fraction, the final trunk pitch and roll beyond upright, the feet's slip beyond
+    `slip_limit_mm`, the ticks with both feet off beyond `max_flight_ticks`."""
+    m = outcome.margins
+    if not m:  # unstable from its first tick: nothing measured
+        return 5.0
+    score = 0.0
+    if outcome.reason.startswith("fell"):
+        score += 1.0 + 2.0 * (1.0 - outcome.ticks_played / total_ticks)
+    elif outcome.reason == "sim_unstable":
+        score += 4.0
+    score += max(0.0, test.hip_height_fraction - m["hip_height_ratio"]) \
+        / (1 - test.hip_height_fraction)
+    for angle in ("final_trunk_pitch_deg", "final_trunk_roll_deg"):
+        score += max(0.0, abs(m[angle]) - test.upright_deg) / test.upright_deg
+    score += max(0.0, m["max_foot_slip_mm"] - slip_limit_mm) / slip_limit_mm
+    if max_flight_ticks is not None:
+        score += min(1.0, max(0, m["both_feet_off_ticks"] - max_flight_ticks) / 20)
+    passed = outcome.success and m["max_foot_slip_mm"] <= slip_limit_mm \
+        and (max_flight_ticks is None or m["both_feet_off_ticks"] <= max_flight_ticks)
+    return 0.0 if passed else max(score, FAILED_FLOOR)
+
+
+@dataclass
+class Scored:
+    """One candidate's score and what its acceptance replays did."""
+
+    score: float
+    accepted: bool
+    nominal: bool
+    worlds_passed: int  # acceptance worlds passed (in order, stopping at the first failure)
+    outcomes: list[dict[str, Any]]
+
+
+def score(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> Scored:
+    """The search's robust acceptance of the motion (its replays, in order, stopping at the
+    first failure), scored: 0 if accepted; else, with W acceptance worlds and k passed, W - k - 1
+    plus the failing world's penalty (at most 1) if the nominal replay passed, W plus the
+    nominal penalty if not. Lower is better: every nominal pass beats every nominal failure."""
+    seen: list[ReplayOutcome] = []
+    n_worlds = len(cell.acceptance.perturbations)
+    total_ticks = round((cell.duration_s + cell.acceptance.settle_s)
+                        / cell.task.robot.control_dt_s)
+    with observed_replays(lambda _task, outcome: seen.append(outcome)):
+        checks: list[bool] = []
+        for check in cell.acceptance.replays(keyframes):
+            checks.append(check())
+            if not checks[-1]:  # the acceptance's own order: a failed replay ends it
+                break
+    outcomes = [o.as_dict() | {"ticks": o.ticks_played} for o in seen]
+    if all(checks) and len(checks) == n_worlds + 1:
+        return Scored(0.0, True, True, n_worlds, outcomes)
+    margins = cell.acceptance.nominal
+    if not checks[0]:
+        nominal = penalty(seen[0], cell.task.success, margins.max_foot_slip_mm or math.inf,
+                          margins.max_both_feet_off_ticks, total_ticks)
+        return Scored(n_worlds + nominal, False, False, 0, outcomes)
+    passed = len(checks) - 2
+    world = penalty(seen[-1], cell.task.success, cell.task.success.max_foot_slip_mm, None,
+                    total_ticks)
+    return Scored(n_worlds - passed - 1 + min(world, 1.0), False, True, passed, outcomes)
+
+
+def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: float,
+        seed: int, max_replays: int, log: Callable[[str], None], start: str = "hold"
+        ) -> dict[str, Any]:
+    """Cross-entropy search from start_mean(cell, start); stops at the first accepted motion, after
+    `iterations`, or once `max_replays` whole-motion replays are spent."""
+    rng = np.random.default_rng(seed)
+    mean = start_mean(cell, start)
+    sigma = np.full_like(mean, math.radians(sigma_deg))
+    span = (cell.upper_rad - cell.lower_rad)[None, :]
+    best: tuple[float, np.ndarray, Scored] | None = None
+    history, replays, started = [], 0, time.process_time()
+    for iteration in range(iterations):
+        samples = [mean.copy()] + [mean + sigma * rng.standard_normal(mean.shape)
+                                   for _ in range(population - 1)]
+        samples = [np.clip(x, cell.lower_rad, cell.upper_rad) for x in samples]
+        scored = []
+        for x in samples:
+            result = score(cell, keyframes_of(cell, x))
+            replays += len(result.outcomes)
+            scored.append((result.score, x, result))
+            if best is None or result.score < best[0]:
+                best = (result.score, x, result)
+            if result.accepted or replays >= max_replays:
+                break
+        scores = np.array([s for s, _, _ in scored])
+        history.append({"iteration": iteration, "best_score": round(float(best[0]), 4),
+                        "iteration_best": round(float(scores.min()), 4),
+                        "iteration_median": round(float(np.median(scores)), 4),
+                        "nominal_passes": sum(r.nominal for _, _, r in scored),
+                        "sigma_deg_mean": round(math.degrees(float(sigma.mean())), 2),
+                        "replays": replays, "cpu_s": round(time.process_time() - started, 1)})
+        log(json.dumps(history[-1]))
+        if best[2].accepted or replays >= max_replays:
+            break
+        # elitist: the best motion so far competes with this iteration's for the elites
+        pool = [*scored, best] if not any(x is best[1] for _, x, _ in scored) else scored
+        order = np.argsort([s for s, _, _ in pool], kind="stable")[:elites]
+        chosen = np.stack([pool[i][1] for i in order])
+        # smoothed update; sigma kept from collapsing onto the first elites (a floor of 2 % of
+        # each joint's range, about 2.4..3.7 deg)
+        mean = 0.3 * mean + 0.7 * chosen.mean(axis=0)
+        sigma = np.maximum(0.5 * sigma + 0.5 * chosen.std(axis=0), 0.02 * span)
+    assert best is not None
+    return {"history": history, "best_score": best[0], "best_x": best[1], "best": best[2],
+            "replays": replays, "cpu_s": time.process_time() - started}
+
+
+def evaluation_outcomes(cell: Cell, keyframes: list[tuple[float, np.ndarray]]
+                        ) -> dict[str, dict[str, Any]]:
+    """The motion in each world of the evaluation set (report only: nothing is chosen on it)."""
+    motion = replace(cell.task, keyframes=_frozen(keyframes),
+                     duration_s=cell.duration_s + cell.acceptance.settle_s)
+    return {name: replay_standup(replace(perturbed_task(motion, world),
+                                         keyframes=motion.keyframes)).as_dict()
+            for name, world in cell.evaluation.items()}
+
+
+def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[str, Any]:
+    """The nominal replay's physics around the rise: per tick the feet's floor contacts' total
+    tangential (friction) and normal force, their ratio against the floor's friction
+    coefficient, the COM's forward velocity (world x, finite difference), the feet's slip;
+    summarised at seat-off (the last tick the pelvis is on the chair) and over the 300 ms after
+    it."""
+    forces: list[tuple[float, float]] = []
+
+    def on_tick(world: Any, ticks: int) -> None:
+        if ticks == 0:
+            return
+        tangential, normal = np.zeros(3), 0.0
+        feet = set(world.foot_sides)
+        for c in p.getContactPoints(bodyA=world.body, bodyB=world.scene.floor_id,
+                                    physicsClientId=world.client_id):
+            if c[3] in feet:
+                normal += c[9]
+                tangential += c[10] * np.array(c[11]) + c[12] * np.array(c[13])
+        forces.append((float(np.linalg.norm(tangential)), normal))
+
+    task = replace(cell.task, keyframes=_frozen(keyframes),
+                   duration_s=cell.duration_s + cell.acceptance.settle_s)
+    result = run_standup(task, on_tick=on_tick)
+    v, t_s = result.recording.values, result.recording.t_s
+    f = np.array(forces[:len(t_s)])
+    ratio = np.where(f[:, 1] > 1e-6, f[:, 0] / np.maximum(f[:, 1], 1e-6), np.nan)
+    com_vx = np.gradient(v["com_world_x_m"], t_s)
+    slip_mm = 1000 * np.hypot(v["feet_x_m"] - v["feet_x_m"][0], v["feet_y_m"] - v["feet_y_m"][0])
+    # Seat-off: the last tick the chair still bears 5 % of the weight (the seated robot's
+    # floor and chair forces at the start): the pelvis contact alone flickers while leaning.
+    weight_n = float(v["force_floor_n"][0] + v["force_chair_n"][0])
+    on_chair = np.flatnonzero(v["force_chair_n"] > 0.05 * weight_n)
+    seat_off = int(on_chair[-1]) if len(on_chair) else 0
+    dt_s = float(t_s[1] - t_s[0])
+    rise = slice(max(0, seat_off - round(0.1 / dt_s)), seat_off + round(0.3 / dt_s))
+    in_rise = ratio[rise]
+    return {
+        "outcome": result.outcome.reason,
+        "seat_off_ms": round(1000 * float(t_s[seat_off])),
+        "back_on_chair_at_end": bool(v["force_chair_n"][-1] > 0.05 * weight_n),
+        "friction_coefficient": cell.friction,
+        # the rise: 100 ms before the pelvis leaves the seat to 300 ms after
+        "force_ratio_median_rise": _r(np.nanmedian(in_rise)),
+        "force_ratio_max_rise": _r(np.nanmax(in_rise)),
+        "rise_ticks": len(in_rise),
+        "rise_ticks_at_95pct_friction": int(np.sum(in_rise > 0.95 * cell.friction)),
+        "rise_ticks_no_foot_load": int(np.sum(np.isnan(in_rise))),
+        "force_ratio_max_before_seat_off": _r(np.nanmax(ratio[:seat_off + 1])),
+        "com_forward_velocity_at_seat_off_mps": _r(com_vx[seat_off]),
+        "com_forward_velocity_max_before_seat_off_mps": _r(com_vx[:seat_off + 1].max()),
+        "com_x_ahead_of_ankle_at_seat_off_mm": _r(1000 * v["com_x_m"][seat_off]),
+        "trunk_pitch_at_seat_off_deg": _r(math.degrees(v["body_pitch_rad"][seat_off])),
+        "slip_at_seat_off_mm": _r(slip_mm[seat_off]),
+        "slip_end_of_rise_mm": _r(slip_mm[rise][-1]),
+        "slip_max_mm": _r(slip_mm.max()),
+    }
+
+
+def _r(x: float) -> float:
+    return round(float(x), 3)
+
+
+def _frozen(keyframes: list[tuple[float, np.ndarray]]) -> tuple:
+    return tuple((float(t), tuple(q.tolist())) for t, q in keyframes)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("height_mm", type=float)
+    parser.add_argument("slope_deg", type=float)
+    parser.add_argument("--iterations", type=int, default=12)
+    parser.add_argument("--population", type=int, default=16)
+    parser.add_argument("--elites", type=int, default=4)
+    parser.add_argument("--sigma-deg", type=float, default=20.0)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--start", default="hold", choices=START_RULES)
+    parser.add_argument("--max-replays", type=int, default=400)
+    parser.add_argument("--out", type=Path, default=OUT)
+    parser.add_argument("--lake-motion", metavar="DATASET_ID")
+    parser.add_argument("--best-of", type=Path, metavar="BEST_JSON",
+                        help="play the best motion a run wrote (its best_x_rad) instead")
+    args = parser.parse_args()
+    cell = cell_for(args.height_mm, args.slope_deg)
+    if args.lake_motion or args.best_of:
+        x = lake_motion(cell, args.lake_motion) if args.lake_motion \
+            else np.array(json.loads(args.best_of.read_text())["best_x_rad"])
+        keyframes = keyframes_of(cell, x)
+        result = score(cell, keyframes)
+        print(json.dumps({"cell": cell.name, "motion": args.lake_motion or str(args.best_of),
+                          "accepted": result.accepted, "score": round(result.score, 4),
+                          "replays": [(o["reason"], o["margins"].get("max_foot_slip_mm"))
+                                      for o in result.outcomes],
+                          "physics": rise_physics(cell, keyframes)}))
+        return
+    out = args.out / f"{cell.name}_{args.start}_seed{args.seed}"
+    out.mkdir(parents=True, exist_ok=True)
+    lines: list[str] = []
+
+    def log(line: str) -> None:
+        print(line, flush=True)
+        lines.append(line)
+
+    log(f"{cell.name}: keyframes at {cell.times_s.tolist()} s + target at {cell.duration_s} s, "
+        f"{len(cell.acceptance.perturbations)} acceptance worlds, seed {args.seed}")
+    run = cem(cell, args.iterations, args.population, args.elites, args.sigma_deg, args.seed,
+              args.max_replays, log, args.start)
+    keyframes = keyframes_of(cell, run["best_x"])
+    best: dict[str, Any] = {
+        "cell": cell.name, "seed": args.seed, "args": {k: str(v) for k, v in vars(args).items()},
+        "accepted": run["best"].accepted, "best_score": run["best_score"],
+        "nominal_passed": run["best"].nominal, "worlds_passed": run["best"].worlds_passed,
+        "replays": run["replays"], "cpu_s": round(run["cpu_s"], 1),
+        "acceptance_replays": run["best"].outcomes,
+        "keyframes_deg": [[t, *np.degrees(q[cell.legs[:, 0]]).round(2).tolist()]
+                          for t, q in keyframes],
+        "best_x_rad": np.asarray(run["best_x"]).tolist(),  # the free keyframes, exactly
+        "physics": rise_physics(cell, keyframes),
+    }
+    if run["best"].accepted:
+        best["evaluation"] = evaluation_outcomes(cell, keyframes)
+    log(json.dumps({k: best[k] for k in ("accepted", "best_score", "worlds_passed", "replays",
+                                         "cpu_s", "physics")}))
+    if "evaluation" in best:
+        log("evaluation: " + ", ".join(f"{k} {v['reason']}" for k, v in best["evaluation"].items()))
+    (out / "history.json").write_text(json.dumps(run["history"], indent=1))
+    (out / "best.json").write_text(json.dumps(best, indent=1))
+    (out / "log.txt").write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
