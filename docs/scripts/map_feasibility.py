@@ -14,7 +14,8 @@ physics?").
 `--lake-motion` runs no optimiser: it plays a lake search dataset's motion (its leg angles at the
 free keyframe times, on this cell's seated start) through the same acceptance and prints its
 score and rise physics, the comparison with what the search found; `--best-of` does the same
-for the best motion of a run (best.json).
+for the best motion of a run (best.json); `--search-view` adds how the guided search's own rules
+(reachability of standing, training envelope, guideposts) treat that motion.
 
 The motion is the search's: keyframes at its level times (locomo.stages.search.library_levels_ms:
 every search.step_ms and the library's middle time), the leg pitch joints (hip, knee, ankle, the
@@ -317,6 +318,8 @@ def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[
     dt_s = float(t_s[1] - t_s[0])
     rise = slice(max(0, seat_off - round(0.1 / dt_s)), seat_off + round(0.3 / dt_s))
     in_rise = ratio[rise]
+    sliding = np.zeros(len(t_s), dtype=bool)
+    sliding[:seat_off + 1] = ratio[:seat_off + 1] > 0.95 * cell.friction
     return {
         "outcome": result.outcome.reason,
         "seat_off_ms": round(1000 * float(t_s[seat_off])),
@@ -329,6 +332,15 @@ def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[
         "rise_ticks_at_95pct_friction": int(np.sum(in_rise > 0.95 * cell.friction)),
         "rise_ticks_no_foot_load": int(np.sum(np.isnan(in_rise))),
         "force_ratio_max_before_seat_off": _r(np.nanmax(ratio[:seat_off + 1])),
+        # when the feet pull at the friction limit (sliding) before seat-off, and how the slip
+        # grows meanwhile
+        "ticks_at_95pct_friction_before_seat_off": int(np.sum(sliding)),
+        "first_at_95pct_friction_ms": round(1000 * float(t_s[sliding][0])) if sliding.any()
+        else None,
+        "last_at_95pct_friction_before_seat_off_ms": round(1000 * float(t_s[sliding][-1]))
+        if sliding.any() else None,
+        "slip_at_400_800_1200_ms_mm": [_r(slip_mm[min(len(t_s) - 1, round(t / dt_s) - 1)])
+                                       for t in (0.4, 0.8, 1.2)],
         "com_forward_velocity_at_seat_off_mps": _r(com_vx[seat_off]),
         "com_forward_velocity_max_before_seat_off_mps": _r(com_vx[:seat_off + 1].max()),
         "com_x_ahead_of_ankle_at_seat_off_mm": _r(1000 * v["com_x_m"][seat_off]),
@@ -337,6 +349,60 @@ def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[
         "slip_end_of_rise_mm": _r(slip_mm[rise][-1]),
         "slip_max_mm": _r(slip_mm.max()),
     }
+
+
+def search_view(height_mm: float, slope_deg: float, cell: Cell,
+                keyframes: list[tuple[float, np.ndarray]]) -> dict[str, Any]:
+    """How the guided search's own rules (locomo.search.dfs) would treat this motion's
+    keyframes in the cell: at each free keyframe time, the joint speed standing would still
+    need from there against the move set's top speeds (dfs._candidates offers no posture from
+    which standing is out of reach at those speeds), the nominal replay's COM distance from
+    GP_F against the training envelope plus its margin (dfs._stranded), and each guidepost
+    met at its time or not. The training datasets come from the lake (built if missing)."""
+    from locomo.lake import Lake as _Lake
+    from locomo.learn import guideposts_from_records
+    from locomo.pipeline import run_pipeline
+    from locomo.stages import search as stage
+
+    cfg = compose_config(["+experiment=paper1", "+environments.cell={chair_height_mm:"
+                          f"{height_mm},slope_deg:{slope_deg}}}"])
+    scoped = config_for_environment(cfg, environments(cfg)["cell"])
+    training = scoped.copy()
+    OmegaConf.set_readonly(training, False)
+    training.pipeline = ["generate", "slice", "learn"]
+    built = run_pipeline(training, _Lake(cfg.lake.root))
+    inputs = {k: built.single(k).dataset for k in ("generate", "learn")}
+    task = next(t for t in stage.tasks_for(scoped, inputs) if t.label == "all")
+    dfs, hints = task.settings, task.hints
+    grid_speed = dfs.reach * math.radians(dfs.step_deg) / (dfs.step_ms / 1000)
+    top_speed = np.maximum(np.full(3, grid_speed), hints.top_speed())
+    target_com = np.array([c["value"] for c in task.target["conditions"]])
+    envelope = hints.envelope(target_com)
+    played = replace(cell.task, keyframes=_frozen(keyframes),
+                     duration_s=cell.duration_s + cell.acceptance.settle_s)
+    result = run_standup(played)
+    v, t_s = result.recording.values, result.recording.t_s
+    target_legs = cell.target_q[cell.legs[:, 0]]
+    levels = []
+    for t, q in keyframes[1:-1]:
+        k = int(np.argmin(np.abs(t_s - t)))
+        com = np.array([v["com_x_m"][k], v["com_z_m"][k]])
+        needed = np.abs(target_legs - q[cell.legs[:, 0]]) / (cell.duration_s - t)
+        t_ms = round(1000 * t)
+        levels.append({
+            "t_ms": t_ms,
+            "speed_to_standing_deg_s": np.degrees(needed).round(1).tolist(),
+            "standing_reachable": bool(np.all(needed <= top_speed + 1e-9)),
+            "com_from_gp_f_mm": _r(1000 * np.linalg.norm(com - target_com)),
+            "envelope_plus_margin_mm": _r(1000 * (envelope[t_ms] + dfs.envelope_margin_m))
+            if t_ms in envelope else None,
+        })
+    met = {}
+    for g in guideposts_from_records(list(task.guideposts)):
+        k = int(np.argmin(np.abs(t_s - g.t_ms / 1000)))
+        met[g.name] = bool(g.satisfied({"COM_x": v["com_x_m"][k], "COM_z": v["com_z_m"][k]}))
+    return {"top_speed_deg_s": np.degrees(top_speed).round(1).tolist(), "levels": levels,
+            "guideposts_met": met}
 
 
 def _r(x: float) -> float:
@@ -362,6 +428,8 @@ def main() -> None:
     parser.add_argument("--lake-motion", metavar="DATASET_ID")
     parser.add_argument("--best-of", type=Path, metavar="BEST_JSON",
                         help="play the best motion a run wrote (its best_x_rad) instead")
+    parser.add_argument("--search-view", action="store_true",
+                        help="with --lake-motion/--best-of: how the search's rules see it")
     args = parser.parse_args()
     cell = cell_for(args.height_mm, args.slope_deg)
     if args.lake_motion or args.best_of:
@@ -374,6 +442,8 @@ def main() -> None:
                           "replays": [(o["reason"], o["margins"].get("max_foot_slip_mm"))
                                       for o in result.outcomes],
                           "physics": rise_physics(cell, keyframes)}))
+        if args.search_view:
+            print(json.dumps(search_view(args.height_mm, args.slope_deg, cell, keyframes)))
         return
     out = args.out / f"{cell.name}_{args.start}_seed{args.seed}"
     out.mkdir(parents=True, exist_ok=True)
