@@ -179,6 +179,21 @@ def level_times_ms(settings: DfsConfig, duration_ms: int,
     return sorted(levels)
 
 
+def move_set_top_speed(settings: DfsConfig, hints: LibraryMoves | None) -> np.ndarray:
+    """The fastest the search's moves move each leg joint (hip, knee, ankle pitch; rad/s): a
+    grid step of `reach` x step_deg per step_ms, or a library move's, whichever is faster."""
+    grid_speed = settings.reach * math.radians(settings.step_deg) / (settings.step_ms / 1000)
+    top_speed = np.full(3, grid_speed)
+    return top_speed if hints is None else np.maximum(top_speed, hints.top_speed())
+
+
+def standing_reachable(target_legs: np.ndarray, legs: np.ndarray, top_speed: np.ndarray,
+                       left_s: float) -> np.ndarray:
+    """Which leg postures (n, 3) still reach the standing legs (3,) in the `left_s` seconds
+    left at the move set's top joint speeds (move_set_top_speed): the search offers no other."""
+    return np.all(np.abs(target_legs - legs) <= top_speed * left_s + 1e-9, axis=-1)
+
+
 @dataclass
 class _Run:
     """Mutable bookkeeping of one search."""
@@ -224,13 +239,9 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     """
     started = time.perf_counter()
     levels = level_times_ms(settings, duration_ms, hints.keyframe_times_ms if hints else ())
-    grid_speed = settings.reach * math.radians(settings.step_deg) / (settings.step_ms / 1000)
-    top_speed = np.full(3, grid_speed)
+    top_speed = move_set_top_speed(settings, hints)
     target_com = np.asarray(target_com, dtype=float)
-    envelope = {}
-    if hints is not None:
-        top_speed = np.maximum(top_speed, hints.top_speed())
-        envelope = hints.envelope(target_com)
+    envelope = hints.envelope(target_com) if hints is not None else {}
     run = _Run(sim, settings, leg_joints, lower, upper, target_q, levels,
                {g.t_ms: g for g in guideposts}, attribute_columns, hints, target_com,
                top_speed, envelope,
@@ -371,9 +382,8 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
         scores.append(_lookahead(run, t_next) + _detour(run, node))
     legs_next, score = np.concatenate(legs), np.concatenate(scores)
     target = run.target_q[run.joints[:, 0]]
-    # Standing must stay reachable at the move set's top joint speeds (grid steps or library).
-    left_s = (run.level_ms[-1] - t_next) / 1000
-    reachable = np.all(np.abs(target - legs_next) <= run.top_speed * left_s + 1e-9, axis=1)
+    reachable = standing_reachable(target, legs_next, run.top_speed,
+                                   (run.level_ms[-1] - t_next) / 1000)
     legs_next, score = legs_next[reachable], score[reachable]
     score = score + 1e-3 * np.linalg.norm(legs_next - target, axis=1)  # ties: nearer standing
     full = _full(run, node, legs_next)

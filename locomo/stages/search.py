@@ -100,27 +100,51 @@ def run_search(task: SearchTask) -> SearchResult:
     if missing:
         return SearchResult(False, 0, 0, 0.0, skipped=missing)
     robot, env, library, dfs = task.robot, task.env, task.library, task.settings
-    names = robot.joint_names
     world = world_for(robot, env, task.seed)
+    problem = search_problem(task)
     physics = sim = WorldSegments(world, robot, env.slope_deg, library.success,
-                                  _acceptance(task), task.label)
+                                  problem.acceptance, task.label)
     if dfs.check == "kinematic":
         sim = KinematicSegments(physics, LIFT_OFF_M)
-    joints = leg_pitch_indices(robot)
-    limits = [robot.joint(names[j[0]]) for j in joints]
-    lower = np.radians([j.lower_deg for j in limits])
-    upper = np.radians([j.upper_deg for j in limits])
-    start = with_held(seated_posture(robot, env, task.seed), names, library.hold_deg)
-    target = final_posture(robot, env, library)
+    start, target = problem.start_q, problem.target_q
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
     if task.label == BLIND:  # no training knowledge: the standing COM of this environment
         target_com = sim.predict_com(target[None, :])[0, :2]
-    result = search(sim, dfs, start, target, joints, lower, upper, library.duration_ms,
-                    guideposts, attrs, target_com, task.hints)
+    result = search(sim, dfs, start, target, problem.joints, problem.lower_rad,
+                    problem.upper_rad, library.duration_ms, guideposts, attrs, target_com,
+                    task.hints)
     cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
+
+
+@dataclass(frozen=True)
+class SearchProblem:
+    """The stand-up problem a search task poses: from the seated start (arms held as the
+    library holds them) to the standing target, the leg pitch joints free within their limits,
+    a found motion judged by the task's acceptance."""
+
+    start_q: np.ndarray  # full joint vector, rad
+    target_q: np.ndarray
+    joints: np.ndarray  # (3, 2) indices: hip, knee, ankle pitch x left, right
+    lower_rad: np.ndarray  # (3,) the left joints' limits (both legs alike)
+    upper_rad: np.ndarray
+    acceptance: RobustAcceptance
+
+
+def search_problem(task: SearchTask) -> SearchProblem:
+    """The task's start, target, free joints and their limits, and acceptance (run_search's;
+    also docs/scripts/map_feasibility.py's, so that its probe poses the same problem)."""
+    robot, env, library = task.robot, task.env, task.library
+    acceptance = _acceptance(task)
+    names = robot.joint_names
+    joints = leg_pitch_indices(robot)
+    limits = [robot.joint(names[j[0]]) for j in joints]
+    return SearchProblem(with_held(seated_posture(robot, env, task.seed), names, library.hold_deg),
+                         final_posture(robot, env, library), joints,
+                         np.radians([j.lower_deg for j in limits]),
+                         np.radians([j.upper_deg for j in limits]), acceptance)
 
 
 def _acceptance(task: SearchTask) -> RobustAcceptance:
