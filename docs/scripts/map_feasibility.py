@@ -17,13 +17,17 @@ score and rise physics, the comparison with what the search found; `--best-of` d
 for the best motion of a run (best.json); `--search-view` adds how the guided search's own rules
 (reachability of standing, training envelope, guideposts) treat that motion.
 
-The motion is the search's: keyframes at its level times (locomo.stages.search.library_levels_ms:
-every search.step_ms and the library's middle time), the leg pitch joints (hip, knee, ankle, the
-same on both legs) free within the robot's joint limits, every other joint at the seated start
-(the arms held as the library holds them), the last keyframe the standing target. The CEM's
-start mean is the straight line in joint space from seated to standing (no lean, no library).
-Writes history.json (per iteration), best.json (the best motion, its acceptance replays, its
-evaluation-set outcomes and its physics during the rise) under OUT/<cell>_seed<S>/.
+The motion is the search's (locomo.stages.search.search_problem: the same seated start, standing
+target, free joints, joint limits and acceptance): keyframes at the level times of a search with
+library moves (locomo.stages.search.library_levels_ms: every search.step_ms and the library's
+middle time, 1000 ms; the blind search, without library moves, has no 1000 ms level), the leg
+pitch joints (hip, knee, ankle, the same on both legs) free within the robot's joint limits,
+every other joint at the seated start (the arms held as the library holds them), the last
+keyframe the standing target. The CEM's start mean (--start) is `hold` (the seated leg angles at
+every free keyframe) or `line` (the straight line in joint space from seated to standing); no
+lean, no library. Writes history.json (per iteration), best.json (the best motion, its
+acceptance replays, its evaluation-set outcomes and its physics during the rise) and log.txt
+under OUT/<cell>_<start>_seed<S>/ (OUT: runs/2026-12-18/map_feasibility in the repository).
 """
 
 from __future__ import annotations
@@ -33,35 +37,34 @@ import json
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pybullet as p
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import compose_config
 from locomo.episodes import (
     ReplayOutcome,
     StandupTask,
-    perturbed_task,
-    replay_standup,
+    replay_perturbed,
     run_standup,
-    seated_posture,
-    standing_trunk_z,
+    standup_episode,
 )
 from locomo.lake import Lake
-from locomo.motions.standup import StandupSuccessConfig, leg_pitch_indices, with_held
+from locomo.motions.standup import StandupLibraryConfig, StandupSuccessConfig
 from locomo.pipeline import config_for_environment, environments
-from locomo.search.acceptance import NominalMargins, RobustAcceptance, observed_replays
+from locomo.search.acceptance import RobustAcceptance, observed_replays
 from locomo.search.config import DfsConfig
+from locomo.search.dfs import move_set_top_speed, standing_reachable
 from locomo.search.keyframes import keyframes_of as lake_keyframes
 from locomo.sim.perturb import Perturbation
-from locomo.stages.search import acceptance_set, library_levels_ms
-from locomo.standup_library import final_posture
+from locomo.stages.search import SearchTask, acceptance_set, library_levels_ms, search_problem
 
-OUT = Path("runs/2026-12-18/map_feasibility")
+OUT = Path(__file__).resolve().parents[2] / "runs" / "2026-12-18" / "map_feasibility"
+Motion = list[tuple[float, np.ndarray]]  # keyframes: (time s, full joint vector rad)
 # The penalty of a failed replay that no margin measures (e.g. a hand touching at the end): it
 # keeps every failure above every success (score 0).
 FAILED_FLOOR = 0.1
@@ -76,6 +79,8 @@ class Cell:
     acceptance: RobustAcceptance
     evaluation: dict[str, Perturbation]
     lake_root: str
+    scoped: DictConfig  # paper1's config scoped to the cell (for --search-view)
+    library: StandupLibraryConfig
     start_q: np.ndarray
     target_q: np.ndarray
     legs: np.ndarray  # (3, 2) joint indices: hip, knee, ankle pitch x left, right
@@ -88,35 +93,32 @@ class Cell:
 
 def cell_for(height_mm: float, slope_deg: float, overrides: list[str] | None = None) -> Cell:
     """paper1's config in the cell (chair height, slope), as docs/scripts/search_probe.py sets
-    it up, and the search's acceptance of it."""
+    it up, posed as the search stage poses it (search_problem: start, target, joint limits and
+    acceptance, search.robust_acceptance honoured)."""
     cell = f"+environments.cell={{chair_height_mm:{height_mm},slope_deg:{slope_deg}}}"
     cfg = compose_config(["+experiment=paper1", cell, *(overrides or [])])
     scoped = config_for_environment(cfg, environments(cfg)["cell"])
     robot, env = OmegaConf.to_object(scoped.robot), OmegaConf.to_object(scoped.env)
     library = OmegaConf.to_object(scoped.motion)
     dfs: DfsConfig = OmegaConf.to_object(scoped.search)
-    names = robot.joint_names
-    legs = leg_pitch_indices(robot)
-    limits = [robot.joint(names[j[0]]) for j in legs]
+    # no guideposts, no GP_F, no library moves: search_problem reads none of them
+    problem = search_problem(SearchTask("probe", robot, env, library, dfs, scoped.seed, (), {},
+                                        None, acceptance_set(scoped)))
     levels_ms = library_levels_ms(dfs, library)
-    nominal = StandupTask(robot, env, scoped.seed, (), 0.0, library.success,
-                          standing_trunk_z(robot, env, scoped.seed))
-    acceptance = RobustAcceptance(nominal, library.settle_ms / 1000, acceptance_set(scoped),
-                                  NominalMargins(dfs.accept_max_foot_slip_mm,
-                                                 dfs.accept_both_feet_off_ticks))
     evaluation = dict(OmegaConf.to_object(scoped.perturbations).evaluation)
-    return Cell(f"chair_{height_mm:g}_slope_{slope_deg:+g}", nominal, acceptance, evaluation,
-                str(cfg.lake.root),
-                with_held(seated_posture(robot, env, scoped.seed), names, library.hold_deg),
-                final_posture(robot, env, library), legs,
-                np.radians([j.lower_deg for j in limits]),
-                np.radians([j.upper_deg for j in limits]),
-                np.array(levels_ms[:-1]) / 1000, levels_ms[-1] / 1000, env.friction)
+    return Cell(f"chair_{height_mm:g}_slope_{slope_deg:+g}", problem.acceptance.task,
+                problem.acceptance, evaluation, str(cfg.lake.root), scoped, library,
+                problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
+                problem.upper_rad, np.array(levels_ms[:-1]) / 1000, levels_ms[-1] / 1000,
+                env.friction)
 
 
-def keyframes_of(cell: Cell, x_rad: np.ndarray) -> list[tuple[float, np.ndarray]]:
+def keyframes_of(cell: Cell, x_rad: np.ndarray) -> Motion:
     """The motion of a parameter vector: (n_free, 3) leg pitch angles, clipped to the joint
     limits as the search clips its candidates, from seated to the standing target."""
+    if np.shape(x_rad) not in ((len(cell.times_s), 3), (3 * len(cell.times_s),)):
+        raise ValueError(f"motion parameters of shape {np.shape(x_rad)}: {cell.name} needs "
+                         f"({len(cell.times_s)}, 3) leg pitch angles (rad)")
     legs = np.clip(np.asarray(x_rad).reshape(len(cell.times_s), 3), cell.lower_rad,
                    cell.upper_rad)
     frames = [(0.0, cell.start_q.copy())]
@@ -177,7 +179,8 @@ def penalty(outcome: ReplayOutcome, test: StandupSuccessConfig, slip_limit_mm: f
         / (1 - test.hip_height_fraction)
     for angle in ("final_trunk_pitch_deg", "final_trunk_roll_deg"):
         score += max(0.0, abs(m[angle]) - test.upright_deg) / test.upright_deg
-    score += max(0.0, m["max_foot_slip_mm"] - slip_limit_mm) / slip_limit_mm
+    # a 0 mm limit is scaled as 1 mm (no division by zero)
+    score += max(0.0, m["max_foot_slip_mm"] - slip_limit_mm) / max(slip_limit_mm, 1.0)
     if max_flight_ticks is not None:
         score += min(1.0, max(0, m["both_feet_off_ticks"] - max_flight_ticks) / 20)
     passed = outcome.success and m["max_foot_slip_mm"] <= slip_limit_mm \
@@ -196,7 +199,7 @@ class Scored:
     outcomes: list[dict[str, Any]]
 
 
-def score(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> Scored:
+def score(cell: Cell, keyframes: Motion) -> Scored:
     """The search's robust acceptance of the motion (its replays, in order, stopping at the
     first failure), scored: 0 if accepted; else, with W acceptance worlds and k passed, W - k - 1
     plus the failing world's penalty (at most 1) if the nominal replay passed, W plus the
@@ -216,7 +219,9 @@ def score(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> Scored:
         return Scored(0.0, True, True, n_worlds, outcomes)
     margins = cell.acceptance.nominal
     if not checks[0]:
-        nominal = penalty(seen[0], cell.task.success, margins.max_foot_slip_mm or math.inf,
+        slip_limit_mm = math.inf if margins.max_foot_slip_mm is None \
+            else margins.max_foot_slip_mm
+        nominal = penalty(seen[0], cell.task.success, slip_limit_mm,
                           margins.max_both_feet_off_ticks, total_ticks)
         return Scored(n_worlds + nominal, False, False, 0, outcomes)
     passed = len(checks) - 2
@@ -225,22 +230,62 @@ def score(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> Scored:
     return Scored(n_worlds - passed - 1 + min(world, 1.0), False, True, passed, outcomes)
 
 
+@dataclass(frozen=True)
+class CemRun:
+    """What a CEM run did: per-iteration records, its best motion and what it cost."""
+
+    history: list[dict[str, Any]]
+    best_score: float
+    best_x: np.ndarray  # (n_free, 3) leg pitch angles, rad
+    best: Scored
+    replays: int
+    cpu_s: float
+
+
+def iteration_record(iteration: int, scored: list[tuple[float, np.ndarray, Scored]],
+                     best_score: float, sigma: np.ndarray, replays: int, cpu_s: float
+                     ) -> dict[str, Any]:
+    """One iteration's log line: scores, how the candidates' nominal replays ended (the
+    reasons, counted) and the highest final hip height ratio any of them reached."""
+    scores = np.array([s for s, _, _ in scored])
+    nominal = [r.outcomes[0] for _, _, r in scored if r.outcomes]
+    reasons: dict[str, int] = {}
+    for o in nominal:
+        reasons[o["reason"]] = reasons.get(o["reason"], 0) + 1
+    hips = [o["margins"]["hip_height_ratio"] for o in nominal
+            if "hip_height_ratio" in o["margins"]]
+    return {"iteration": iteration, "best_score": round(float(best_score), 4),
+            "iteration_best": round(float(scores.min()), 4),
+            "iteration_median": round(float(np.median(scores)), 4),
+            "nominal_passes": sum(r.nominal for _, _, r in scored),
+            "nominal_reasons": dict(sorted(reasons.items())),
+            "hip_height_ratio_max": _r(max(hips)) if hips else None,
+            "sigma_deg_mean": round(math.degrees(float(sigma.mean())), 2),
+            "replays": replays, "cpu_s": round(cpu_s, 1)}
+
+
 def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: float,
         seed: int, max_replays: int, log: Callable[[str], None], start: str = "hold"
-        ) -> dict[str, Any]:
+        ) -> CemRun:
     """Cross-entropy search from start_mean(cell, start); stops at the first accepted motion, after
     `iterations`, or once `max_replays` whole-motion replays are spent."""
+    if iterations < 1 or max_replays < 1 or population < 2 or not 1 <= elites <= population \
+            or not sigma_deg > 0:
+        raise ValueError(f"cem: iterations {iterations} and max_replays {max_replays} must be "
+                         f">= 1, population {population} >= 2, elites {elites} in 1..population,"
+                         f" sigma_deg {sigma_deg} > 0")
     rng = np.random.default_rng(seed)
     mean = start_mean(cell, start)
     sigma = np.full_like(mean, math.radians(sigma_deg))
     span = (cell.upper_rad - cell.lower_rad)[None, :]
     best: tuple[float, np.ndarray, Scored] | None = None
-    history, replays, started = [], 0, time.process_time()
+    history: list[dict[str, Any]] = []
+    replays, started = 0, time.process_time()
     for iteration in range(iterations):
         samples = [mean.copy()] + [mean + sigma * rng.standard_normal(mean.shape)
                                    for _ in range(population - 1)]
         samples = [np.clip(x, cell.lower_rad, cell.upper_rad) for x in samples]
-        scored = []
+        scored: list[tuple[float, np.ndarray, Scored]] = []
         for x in samples:
             result = score(cell, keyframes_of(cell, x))
             replays += len(result.outcomes)
@@ -249,13 +294,8 @@ def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: fl
                 best = (result.score, x, result)
             if result.accepted or replays >= max_replays:
                 break
-        scores = np.array([s for s, _, _ in scored])
-        history.append({"iteration": iteration, "best_score": round(float(best[0]), 4),
-                        "iteration_best": round(float(scores.min()), 4),
-                        "iteration_median": round(float(np.median(scores)), 4),
-                        "nominal_passes": sum(r.nominal for _, _, r in scored),
-                        "sigma_deg_mean": round(math.degrees(float(sigma.mean())), 2),
-                        "replays": replays, "cpu_s": round(time.process_time() - started, 1)})
+        history.append(iteration_record(iteration, scored, best[0], sigma, replays,
+                                        time.process_time() - started))
         log(json.dumps(history[-1]))
         if best[2].accepted or replays >= max_replays:
             break
@@ -267,27 +307,34 @@ def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: fl
         # each joint's range, about 2.4..3.7 deg)
         mean = 0.3 * mean + 0.7 * chosen.mean(axis=0)
         sigma = np.maximum(0.5 * sigma + 0.5 * chosen.std(axis=0), 0.02 * span)
-    assert best is not None
-    return {"history": history, "best_score": best[0], "best_x": best[1], "best": best[2],
-            "replays": replays, "cpu_s": time.process_time() - started}
+    if best is None:  # unreachable after the checks above: iterations >= 1, population >= 2
+        raise RuntimeError("cem: no candidate was scored")
+    return CemRun(history, best[0], best[1], best[2], replays, time.process_time() - started)
 
 
-def evaluation_outcomes(cell: Cell, keyframes: list[tuple[float, np.ndarray]]
-                        ) -> dict[str, dict[str, Any]]:
-    """The motion in each world of the evaluation set (report only: nothing is chosen on it)."""
-    motion = replace(cell.task, keyframes=_frozen(keyframes),
-                     duration_s=cell.duration_s + cell.acceptance.settle_s)
-    return {name: replay_standup(replace(perturbed_task(motion, world),
-                                         keyframes=motion.keyframes)).as_dict()
+def episode(cell: Cell, keyframes: Motion) -> StandupTask:
+    """The motion's nominal episode as evaluate plays it (standup_episode: the motion, then the
+    library's settle time)."""
+    return standup_episode(cell.task.robot, cell.task.env, cell.task.seed, keyframes,
+                           cell.library)
+
+
+def evaluation_outcomes(cell: Cell, keyframes: Motion) -> dict[str, dict[str, Any]]:
+    """The motion in each world of the evaluation set, replayed as stages/evaluate.py replays
+    it (report only: nothing is chosen on it)."""
+    task = episode(cell, keyframes)
+    return {name: replay_perturbed((task, world)).as_dict()
             for name, world in cell.evaluation.items()}
 
 
-def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[str, Any]:
+def rise_physics(cell: Cell, keyframes: Motion) -> dict[str, Any]:
     """The nominal replay's physics around the rise: per tick the feet's floor contacts' total
     tangential (friction) and normal force, their ratio against the floor's friction
     coefficient, the COM's forward velocity (world x, finite difference), the feet's slip;
-    summarised at seat-off (the last tick the pelvis is on the chair) and over the 300 ms after
-    it."""
+    summarised at seat-off (the last tick the chair bears load) and over the 300 ms after it.
+    A motion whose chair still bears load at its last tick never left the seat (or sat back
+    down): its seat-off and rise fields (RISE_FIELDS) are None, its "before seat-off" fields
+    cover the whole replay."""
     forces: list[tuple[float, float]] = []
 
     def on_tick(world: Any, ticks: int) -> None:
@@ -302,9 +349,7 @@ def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[
                 tangential += c[10] * np.array(c[11]) + c[12] * np.array(c[13])
         forces.append((float(np.linalg.norm(tangential)), normal))
 
-    task = replace(cell.task, keyframes=_frozen(keyframes),
-                   duration_s=cell.duration_s + cell.acceptance.settle_s)
-    result = run_standup(task, on_tick=on_tick)
+    result = run_standup(episode(cell, keyframes), on_tick=on_tick)
     v, t_s = result.recording.values, result.recording.t_s
     f = np.array(forces[:len(t_s)])
     ratio = np.where(f[:, 1] > 1e-6, f[:, 0] / np.maximum(f[:, 1], 1e-6), np.nan)
@@ -314,85 +359,97 @@ def rise_physics(cell: Cell, keyframes: list[tuple[float, np.ndarray]]) -> dict[
     # floor and chair forces at the start): the pelvis contact alone flickers while leaning.
     weight_n = float(v["force_floor_n"][0] + v["force_chair_n"][0])
     on_chair = np.flatnonzero(v["force_chair_n"] > 0.05 * weight_n)
-    seat_off = int(on_chair[-1]) if len(on_chair) else 0
+    seated = bool(len(on_chair) and on_chair[-1] == len(t_s) - 1)  # never rose, or sat back
+    seat_off = len(t_s) - 1 if seated else int(on_chair[-1]) if len(on_chair) else 0
     dt_s = float(t_s[1] - t_s[0])
-    rise = slice(max(0, seat_off - round(0.1 / dt_s)), seat_off + round(0.3 / dt_s))
-    in_rise = ratio[rise]
+    # the feet pulling at the friction limit (sliding) while the chair bears load: before
+    # seat-off, or over the whole replay for a motion that never leaves the seat
     sliding = np.zeros(len(t_s), dtype=bool)
     sliding[:seat_off + 1] = ratio[:seat_off + 1] > 0.95 * cell.friction
-    return {
+    whole = {
         "outcome": result.outcome.reason,
-        "seat_off_ms": round(1000 * float(t_s[seat_off])),
-        "back_on_chair_at_end": bool(v["force_chair_n"][-1] > 0.05 * weight_n),
+        "back_on_chair_at_end": seated,
         "friction_coefficient": cell.friction,
-        # the rise: 100 ms before the pelvis leaves the seat to 300 ms after
-        "force_ratio_median_rise": _r(np.nanmedian(in_rise)),
-        "force_ratio_max_rise": _r(np.nanmax(in_rise)),
-        "rise_ticks": len(in_rise),
-        "rise_ticks_at_95pct_friction": int(np.sum(in_rise > 0.95 * cell.friction)),
-        "rise_ticks_no_foot_load": int(np.sum(np.isnan(in_rise))),
-        "force_ratio_max_before_seat_off": _r(np.nanmax(ratio[:seat_off + 1])),
-        # when the feet pull at the friction limit (sliding) before seat-off, and how the slip
-        # grows meanwhile
+        "force_ratio_max_before_seat_off": _nan_stat(np.nanmax, ratio[:seat_off + 1]),
         "ticks_at_95pct_friction_before_seat_off": int(np.sum(sliding)),
         "first_at_95pct_friction_ms": round(1000 * float(t_s[sliding][0])) if sliding.any()
         else None,
         "last_at_95pct_friction_before_seat_off_ms": round(1000 * float(t_s[sliding][-1]))
         if sliding.any() else None,
+        "com_forward_velocity_max_before_seat_off_mps": _r(com_vx[:seat_off + 1].max()),
         "slip_at_400_800_1200_ms_mm": [_r(slip_mm[min(len(t_s) - 1, round(t / dt_s) - 1)])
                                        for t in (0.4, 0.8, 1.2)],
+        "slip_max_mm": _r(slip_mm.max()),
+    }
+    if seated:
+        return whole | dict.fromkeys(RISE_FIELDS)
+    # the rise: 100 ms before the pelvis leaves the seat to 300 ms after
+    rise = slice(max(0, seat_off - round(0.1 / dt_s)), seat_off + round(0.3 / dt_s))
+    in_rise = ratio[rise]
+    return whole | {
+        "seat_off_ms": round(1000 * float(t_s[seat_off])),
+        "force_ratio_median_rise": _nan_stat(np.nanmedian, in_rise),
+        "force_ratio_max_rise": _nan_stat(np.nanmax, in_rise),
+        "rise_ticks": len(in_rise),
+        "rise_ticks_at_95pct_friction": int(np.sum(in_rise > 0.95 * cell.friction)),
+        "rise_ticks_no_foot_load": int(np.sum(np.isnan(in_rise))),
         "com_forward_velocity_at_seat_off_mps": _r(com_vx[seat_off]),
-        "com_forward_velocity_max_before_seat_off_mps": _r(com_vx[:seat_off + 1].max()),
         "com_x_ahead_of_ankle_at_seat_off_mm": _r(1000 * v["com_x_m"][seat_off]),
         "trunk_pitch_at_seat_off_deg": _r(math.degrees(v["body_pitch_rad"][seat_off])),
         "slip_at_seat_off_mm": _r(slip_mm[seat_off]),
         "slip_end_of_rise_mm": _r(slip_mm[rise][-1]),
-        "slip_max_mm": _r(slip_mm.max()),
     }
 
 
-def search_view(height_mm: float, slope_deg: float, cell: Cell,
-                keyframes: list[tuple[float, np.ndarray]]) -> dict[str, Any]:
+# rise_physics' fields of a motion that leaves the seat (None for one that never does)
+RISE_FIELDS = ("seat_off_ms", "force_ratio_median_rise", "force_ratio_max_rise", "rise_ticks",
+               "rise_ticks_at_95pct_friction", "rise_ticks_no_foot_load",
+               "com_forward_velocity_at_seat_off_mps", "com_x_ahead_of_ankle_at_seat_off_mm",
+               "trunk_pitch_at_seat_off_deg", "slip_at_seat_off_mm", "slip_end_of_rise_mm")
+
+
+def _nan_stat(stat: Callable[[np.ndarray], Any], x: np.ndarray) -> float | None:
+    """stat (np.nanmax, np.nanmedian) of x, None where every value is NaN (no foot load)."""
+    return None if np.all(np.isnan(x)) else _r(stat(x))
+
+
+def search_view(cell: Cell, keyframes: Motion) -> dict[str, Any]:
     """How the guided search's own rules (locomo.search.dfs) would treat this motion's
     keyframes in the cell: at each free keyframe time, the joint speed standing would still
-    need from there against the move set's top speeds (dfs._candidates offers no posture from
-    which standing is out of reach at those speeds), the nominal replay's COM distance from
-    GP_F against the training envelope plus its margin (dfs._stranded), and each guidepost
-    met at its time or not. The training datasets come from the lake (built if missing)."""
-    from locomo.lake import Lake as _Lake
+    need from there against the move set's top speeds (dfs.standing_reachable: the search
+    offers no posture from which standing is out of reach at those speeds), the nominal
+    replay's COM distance from GP_F against the training envelope plus its margin
+    (dfs._stranded), and each guidepost met at its time or not. The training datasets come from
+    the lake (built if missing)."""
     from locomo.learn import guideposts_from_records
     from locomo.pipeline import run_pipeline
     from locomo.stages import search as stage
 
-    cfg = compose_config(["+experiment=paper1", "+environments.cell={chair_height_mm:"
-                          f"{height_mm},slope_deg:{slope_deg}}}"])
-    scoped = config_for_environment(cfg, environments(cfg)["cell"])
-    training = scoped.copy()
+    training = cell.scoped.copy()
     OmegaConf.set_readonly(training, False)
     training.pipeline = ["generate", "slice", "learn"]
-    built = run_pipeline(training, _Lake(cfg.lake.root))
+    built = run_pipeline(training, Lake(cell.lake_root))
     inputs = {k: built.single(k).dataset for k in ("generate", "learn")}
-    task = next(t for t in stage.tasks_for(scoped, inputs) if t.label == "all")
+    task = next(t for t in stage.tasks_for(cell.scoped, inputs) if t.label == "all")
     dfs, hints = task.settings, task.hints
-    grid_speed = dfs.reach * math.radians(dfs.step_deg) / (dfs.step_ms / 1000)
-    top_speed = np.maximum(np.full(3, grid_speed), hints.top_speed())
+    top_speed = move_set_top_speed(dfs, hints)
     target_com = np.array([c["value"] for c in task.target["conditions"]])
-    envelope = hints.envelope(target_com)
-    played = replace(cell.task, keyframes=_frozen(keyframes),
-                     duration_s=cell.duration_s + cell.acceptance.settle_s)
-    result = run_standup(played)
+    envelope = hints.envelope(target_com) if hints is not None else {}
+    result = run_standup(episode(cell, keyframes))
     v, t_s = result.recording.values, result.recording.t_s
     target_legs = cell.target_q[cell.legs[:, 0]]
     levels = []
     for t, q in keyframes[1:-1]:
         k = int(np.argmin(np.abs(t_s - t)))
         com = np.array([v["com_x_m"][k], v["com_z_m"][k]])
-        needed = np.abs(target_legs - q[cell.legs[:, 0]]) / (cell.duration_s - t)
+        legs = q[cell.legs[:, 0]]
+        left_s = cell.duration_s - t
         t_ms = round(1000 * t)
         levels.append({
             "t_ms": t_ms,
-            "speed_to_standing_deg_s": np.degrees(needed).round(1).tolist(),
-            "standing_reachable": bool(np.all(needed <= top_speed + 1e-9)),
+            "speed_to_standing_deg_s": np.degrees(np.abs(target_legs - legs) / left_s)
+            .round(1).tolist(),
+            "standing_reachable": bool(standing_reachable(target_legs, legs, top_speed, left_s)),
             "com_from_gp_f_mm": _r(1000 * np.linalg.norm(com - target_com)),
             "envelope_plus_margin_mm": _r(1000 * (envelope[t_ms] + dfs.envelope_margin_m))
             if t_ms in envelope else None,
@@ -405,15 +462,24 @@ def search_view(height_mm: float, slope_deg: float, cell: Cell,
             "guideposts_met": met}
 
 
-def _r(x: float) -> float:
+def _r(x: float | np.floating) -> float:
     return round(float(x), 3)
 
 
-def _frozen(keyframes: list[tuple[float, np.ndarray]]) -> tuple:
-    return tuple((float(t), tuple(q.tolist())) for t, q in keyframes)
+def best_of(path: Path, cell: Cell) -> np.ndarray:
+    """A run's best motion (best.json's best_x_rad), checked against the cell's keyframes."""
+    try:
+        x = np.array(json.loads(path.read_text())["best_x_rad"], dtype=float)
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise SystemExit(f"--best-of: {path}: no best_x_rad list of numbers ({err})") from err
+    if x.shape != (len(cell.times_s), 3):
+        raise SystemExit(f"--best-of: {path}: best_x_rad has shape {x.shape}, {cell.name} needs "
+                         f"({len(cell.times_s)}, 3) (a keyframe per {cell.times_s.tolist()} s)")
+    return x
 
 
-def main() -> None:
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    """The command line, its bad values refused with a one-line error naming the option."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("height_mm", type=float)
     parser.add_argument("slope_deg", type=float)
@@ -425,25 +491,47 @@ def main() -> None:
     parser.add_argument("--start", default="hold", choices=START_RULES)
     parser.add_argument("--max-replays", type=int, default=400)
     parser.add_argument("--out", type=Path, default=OUT)
-    parser.add_argument("--lake-motion", metavar="DATASET_ID")
-    parser.add_argument("--best-of", type=Path, metavar="BEST_JSON",
+    motion = parser.add_mutually_exclusive_group()
+    motion.add_argument("--lake-motion", metavar="DATASET_ID")
+    motion.add_argument("--best-of", type=Path, metavar="BEST_JSON",
                         help="play the best motion a run wrote (its best_x_rad) instead")
     parser.add_argument("--search-view", action="store_true",
                         help="with --lake-motion/--best-of: how the search's rules see it")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
+    if args.search_view and not (args.lake_motion or args.best_of):
+        parser.error("--search-view needs --lake-motion or --best-of")
+    for name, value, least in (("--iterations", args.iterations, 1),
+                               ("--max-replays", args.max_replays, 1),
+                               ("--population", args.population, 2)):
+        if value < least:
+            parser.error(f"{name} {value}: must be at least {least}")
+    if not 1 <= args.elites <= args.population:
+        parser.error(f"--elites {args.elites}: must be 1..--population ({args.population})")
+    if not args.sigma_deg > 0:
+        parser.error(f"--sigma-deg {args.sigma_deg}: must be > 0")
+    return args
+
+
+def replay_one(cell: Cell, args: argparse.Namespace) -> None:
+    """--lake-motion/--best-of: the motion's acceptance, score and rise physics (and with
+    --search-view the search's rules' view of it), printed."""
+    x = lake_motion(cell, args.lake_motion) if args.lake_motion else best_of(args.best_of, cell)
+    keyframes = keyframes_of(cell, x)
+    result = score(cell, keyframes)
+    print(json.dumps({"cell": cell.name, "motion": args.lake_motion or str(args.best_of),
+                      "accepted": result.accepted, "score": round(result.score, 4),
+                      "replays": [(o["reason"], o["margins"].get("max_foot_slip_mm"))
+                                  for o in result.outcomes],
+                      "physics": rise_physics(cell, keyframes)}))
+    if args.search_view:
+        print(json.dumps(search_view(cell, keyframes)))
+
+
+def main() -> None:
+    args = parse_args()
     cell = cell_for(args.height_mm, args.slope_deg)
     if args.lake_motion or args.best_of:
-        x = lake_motion(cell, args.lake_motion) if args.lake_motion \
-            else np.array(json.loads(args.best_of.read_text())["best_x_rad"])
-        keyframes = keyframes_of(cell, x)
-        result = score(cell, keyframes)
-        print(json.dumps({"cell": cell.name, "motion": args.lake_motion or str(args.best_of),
-                          "accepted": result.accepted, "score": round(result.score, 4),
-                          "replays": [(o["reason"], o["margins"].get("max_foot_slip_mm"))
-                                      for o in result.outcomes],
-                          "physics": rise_physics(cell, keyframes)}))
-        if args.search_view:
-            print(json.dumps(search_view(args.height_mm, args.slope_deg, cell, keyframes)))
+        replay_one(cell, args)
         return
     out = args.out / f"{cell.name}_{args.start}_seed{args.seed}"
     out.mkdir(parents=True, exist_ok=True)
@@ -457,25 +545,25 @@ def main() -> None:
         f"{len(cell.acceptance.perturbations)} acceptance worlds, seed {args.seed}")
     run = cem(cell, args.iterations, args.population, args.elites, args.sigma_deg, args.seed,
               args.max_replays, log, args.start)
-    keyframes = keyframes_of(cell, run["best_x"])
+    keyframes = keyframes_of(cell, run.best_x)
     best: dict[str, Any] = {
         "cell": cell.name, "seed": args.seed, "args": {k: str(v) for k, v in vars(args).items()},
-        "accepted": run["best"].accepted, "best_score": run["best_score"],
-        "nominal_passed": run["best"].nominal, "worlds_passed": run["best"].worlds_passed,
-        "replays": run["replays"], "cpu_s": round(run["cpu_s"], 1),
-        "acceptance_replays": run["best"].outcomes,
+        "accepted": run.best.accepted, "best_score": run.best_score,
+        "nominal_passed": run.best.nominal, "worlds_passed": run.best.worlds_passed,
+        "replays": run.replays, "cpu_s": round(run.cpu_s, 1),
+        "acceptance_replays": run.best.outcomes,
         "keyframes_deg": [[t, *np.degrees(q[cell.legs[:, 0]]).round(2).tolist()]
                           for t, q in keyframes],
-        "best_x_rad": np.asarray(run["best_x"]).tolist(),  # the free keyframes, exactly
+        "best_x_rad": np.asarray(run.best_x).tolist(),  # the free keyframes, exactly
         "physics": rise_physics(cell, keyframes),
     }
-    if run["best"].accepted:
+    if run.best.accepted:
         best["evaluation"] = evaluation_outcomes(cell, keyframes)
     log(json.dumps({k: best[k] for k in ("accepted", "best_score", "worlds_passed", "replays",
                                          "cpu_s", "physics")}))
     if "evaluation" in best:
         log("evaluation: " + ", ".join(f"{k} {v['reason']}" for k, v in best["evaluation"].items()))
-    (out / "history.json").write_text(json.dumps(run["history"], indent=1))
+    (out / "history.json").write_text(json.dumps(run.history, indent=1))
     (out / "best.json").write_text(json.dumps(best, indent=1))
     (out / "log.txt").write_text("\n".join(lines) + "\n")
 
