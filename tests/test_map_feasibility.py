@@ -106,3 +106,17 @@ def test_bad_options_are_refused_by_name(argv: list[str], capsys: pytest.Capture
     with pytest.raises(SystemExit):
         mf.parse_args(["120", "0", *argv])
     assert argv[0] in capsys.readouterr().err
+
+
+def test_an_iteration_logs_how_its_nominal_replays_ended_and_the_highest_hip() -> None:
+    def scored(score: float, reason: str, hip: float) -> tuple[float, np.ndarray, mf.Scored]:
+        outcome = {"success": False, "reason": reason, "margins": MARGINS | {
+            "hip_height_ratio": hip}}
+        return score, np.zeros((5, 3)), mf.Scored(score, False, False, 0, [outcome])
+
+    record = mf.iteration_record(3, [scored(7.5, "slipped", 0.73), scored(6.9, "slipped", 0.77),
+                                     scored(8.0, "fell_backward", 0.6)], 6.5,
+                                 np.full((5, 3), 0.1), 48, 12.34)
+    assert record["nominal_reasons"] == {"fell_backward": 1, "slipped": 2}
+    assert record["hip_height_ratio_max"] == 0.77 and record["iteration_best"] == 6.9
+    assert record["best_score"] == 6.5 and record["replays"] == 48 and record["cpu_s"] == 12.3
