@@ -12,6 +12,8 @@ CHECKS = ("simulate", "kinematic")  # search.check: how nodes are checked
 RETARGETS = ("lower_seat_relative", "seated_relative", "absolute")
 # search.retarget_slope: how library moves are read on a sloped floor (DfsConfig.retarget_slope)
 SLOPE_RETARGETS = ("upright_trunk", "upright_ankles", "trained")
+# search.reachable_speed: the joint speeds at which standing must stay reachable (DfsConfig)
+REACHABLE_SPEEDS = ("move_set", "servo")
 
 
 @dataclass
@@ -67,6 +69,13 @@ class DfsConfig:
     # A node farther from the standing COM than every successful training motion was at that
     # time, by more than this, is pruned: it cannot stand up in the time left.
     envelope_margin_m: float = 0.03
+    # A candidate keyframe is offered only if the standing legs are still reachable from it in
+    # the time left (locomo.search.dfs.reachable_top_speed) at these joint speeds: move_set =
+    # the fastest the search's own moves go (grid and library); servo = the robot's servo
+    # velocity limit per leg joint (max_velocity_rad_s), which admits postures held flexed
+    # until late and a fast final rise (docs/paper1.md, "Is the miss the search or the
+    # physics?"). Added after search schema 12 at move_set (locomo.reads.ADDED_AT_DEFAULT).
+    reachable_speed: str = "move_set"
     # Guidepost subsets searched per environment for the ablation table ("all" = every one).
     ablation: list[str] = field(
         default_factory=lambda: [
@@ -105,6 +114,7 @@ class DfsConfig:
         "skip_after": Range(1, None),
         "out_of_reach_m": Range(0, None, unit="m"),
         "envelope_margin_m": Range(0, None, unit="m"),
+        "reachable_speed": OneOf(REACHABLE_SPEEDS),
         "blind_budget_factor": Range(1, None),
         "accept_max_foot_slip_mm": Range(0, None, unit="mm"),
         "accept_both_feet_off_ticks": Range(0, None),

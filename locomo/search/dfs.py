@@ -187,10 +187,23 @@ def move_set_top_speed(settings: DfsConfig, hints: LibraryMoves | None) -> np.nd
     return top_speed if hints is None else np.maximum(top_speed, hints.top_speed())
 
 
+def reachable_top_speed(settings: DfsConfig, hints: LibraryMoves | None,
+                        servo_rad_s: np.ndarray | None) -> np.ndarray:
+    """The joint speeds (hip, knee, ankle pitch; rad/s) at which standing must stay reachable
+    (settings.reachable_speed): the move set's (move_set_top_speed), or the servos' velocity
+    limits `servo_rad_s` (locomo.stages.search.leg_servo_speed_rad_s), which the final segment
+    to standing may use although no single move of the search goes that fast."""
+    if settings.reachable_speed == "move_set":
+        return move_set_top_speed(settings, hints)
+    if servo_rad_s is None:
+        raise ValueError("search.reachable_speed=servo: the search was given no servo limits")
+    return np.asarray(servo_rad_s, dtype=float)
+
+
 def standing_reachable(target_legs: np.ndarray, legs: np.ndarray, top_speed: np.ndarray,
                        left_s: float) -> np.ndarray:
     """Which leg postures (n, 3) still reach the standing legs (3,) in the `left_s` seconds
-    left at the move set's top joint speeds (move_set_top_speed): the search offers no other."""
+    left at the joint speeds `top_speed` (reachable_top_speed): the search offers no other."""
     return np.all(np.abs(target_legs - legs) <= top_speed * left_s + 1e-9, axis=-1)
 
 
@@ -209,7 +222,7 @@ class _Run:
     attrs: dict[str, str]
     hints: LibraryMoves | None
     target_com: np.ndarray
-    top_speed: np.ndarray  # (3,) rad/s: the fastest the move set moves each leg joint
+    top_speed: np.ndarray  # (3,) rad/s: standing stays reachable at these (reachable_top_speed)
     envelope: dict[int, float]  # t_ms -> farthest a successful motion's COM was from GP_F
     seated_trunk_z_m: float = 0.0
     nodes: int = 0
@@ -230,16 +243,18 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
            target_q: np.ndarray, leg_joints: np.ndarray, lower: np.ndarray, upper: np.ndarray,
            duration_ms: int, guideposts: Sequence[Guidepost],
            attribute_columns: dict[str, str], target_com: np.ndarray,
-           hints: LibraryMoves | None = None) -> SearchResult:
+           hints: LibraryMoves | None = None,
+           servo_rad_s: np.ndarray | None = None) -> SearchResult:
     """Depth-first search from the start posture to target_q in duration_ms.
 
     `target_com` is GP_F (COM_x, COM_z): the subgoal of every level when no guidepost is left
     (the unguided baseline). `hints` are candidate keyframes from the training library: the
-    motion space the guideposts were learned on (see LibraryMoves).
+    motion space the guideposts were learned on (see LibraryMoves). `servo_rad_s` are the leg
+    pitch servos' velocity limits (hip, knee, ankle), needed with search.reachable_speed=servo.
     """
     started = time.perf_counter()
     levels = level_times_ms(settings, duration_ms, hints.keyframe_times_ms if hints else ())
-    top_speed = move_set_top_speed(settings, hints)
+    top_speed = reachable_top_speed(settings, hints, servo_rad_s)
     target_com = np.asarray(target_com, dtype=float)
     envelope = hints.envelope(target_com) if hints is not None else {}
     run = _Run(sim, settings, leg_joints, lower, upper, target_q, levels,

@@ -70,6 +70,9 @@ class SearchTask:
     target: dict  # GP_F record: the COM of the standing target
     hints: LibraryMoves | None = None  # see played_in
     acceptance: tuple[Perturbation, ...] = ()  # the suite's acceptance set (see acceptance.py)
+    # The leg pitch servos' speed limits (hip, knee, ankle; rad/s) where search.reachable_speed
+    # is servo (leg_servo_speed_rad_s), else None.
+    servo_rad_s: np.ndarray | None = None
 
 
 def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
@@ -114,7 +117,7 @@ def run_search(task: SearchTask) -> SearchResult:
         target_com = sim.predict_com(target[None, :])[0, :2]
     result = search(sim, dfs, start, target, problem.joints, problem.lower_rad,
                     problem.upper_rad, library.duration_ms, guideposts, attrs, target_com,
-                    task.hints)
+                    task.hints, task.servo_rad_s)
     cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
 
@@ -294,8 +297,25 @@ def tasks_for(cfg: DictConfig, inputs: Mapping[str, Dataset]) -> list[SearchTask
         else None
     target = inputs["learn"].json("target")
     accept = acceptance_set(cfg)
+    servo = leg_servo_speed_rad_s(robot) if dfs.reachable_speed == "servo" else None
     return [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints,
-                       accept) for label in labels(dfs)]
+                       accept, servo) for label in labels(dfs)]
+
+
+def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
+    """The servo velocity limit of each leg pitch joint (hip, knee, ankle; rad/s), the slower
+    leg's where the two differ: the speeds search.reachable_speed=servo keeps standing
+    reachable at. A limit that is not a finite positive number is refused, naming its key."""
+    indices = leg_pitch_indices(robot)
+    speeds = np.array([[robot.joints[i].servo.max_velocity_rad_s for i in pair]
+                       for pair in indices], dtype=float)
+    bad = ~(np.isfinite(speeds) & (speeds > 0))
+    if bad.any():
+        i = int(indices[bad][0])
+        raise ConfigError(f"robot.joints[{i}].servo.max_velocity_rad_s ({robot.joint_names[i]}):"
+                          f" search.reachable_speed=servo needs a finite limit > 0, got "
+                          f"{robot.joints[i].servo.max_velocity_rad_s!r}")
+    return speeds.min(axis=1)
 
 
 def build(ctx: StageContext, out: DatasetWriter) -> None:
@@ -383,6 +403,13 @@ def check_ablation(cfg: DictConfig) -> None:
                               "'+'-joined guidepost names such as GP_1+GP_3")
 
 
+def check_reachable_speed(cfg: DictConfig) -> None:
+    """With search.reachable_speed=servo every leg pitch servo has a usable speed limit
+    (leg_servo_speed_rad_s), checked before any stage runs."""
+    if OmegaConf.select(cfg, "search.reachable_speed", default=None) == "servo":
+        leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot))
+
+
 def check_levels_on_ticks(cfg: DictConfig) -> None:
     """Every level time of a search with library moves is a control tick: the library's moves
     are looked up in the recorded ticks there (_hints), and a level between two ticks would
@@ -412,7 +439,9 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 # 12: a segment or nominal acceptance replay that blows up moves the search to a fresh world
 #     (results can differ from 11 only where a blow-up happened); timing.json's `cost` gains
 #     worlds_left and states_rebuilt.
+# (12, unchanged: search.reachable_speed, added at move_set, is left out of the reads there,
+#  locomo.reads.ADDED_AT_DEFAULT; servo gives datasets of their own ids.)
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
-              checks=(check_ablation, check_levels_on_ticks),
+              checks=(check_ablation, check_levels_on_ticks, check_reachable_speed),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
