@@ -15,7 +15,11 @@ from __future__ import annotations
 
 import collections
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 import search_probe  # noqa: E402  (the probe's pipeline set-up and watchers)
@@ -27,34 +31,44 @@ USAGE = "usage: reach_admitted.py CHAIR_HEIGHT_MM SLOPE_DEG LABEL [OVERRIDES...]
 Counts = dict[tuple[int, int], list[int]]
 
 
-def watch_children() -> Counts:
-    """Count, per level, the children simulated and kept, and those only the servo rule
-    admits (dfs._simulate_child wrapped, as search_probe does)."""
+@contextmanager
+def watched_children() -> Iterator[Counts]:
+    """Within the block, count per level the children simulated and kept, and those only the
+    servo rule admits (dfs._simulate_child wrapped, as search_probe does; restored after)."""
     counts: Counts = collections.defaultdict(lambda: [0, 0, 0, 0])
     simulate = dfs._simulate_child
 
     def counted(run, node, q, t_next, guidepost):
         child = simulate(run, node, q, t_next, guidepost)
-        legs = q[run.joints[:, 0]][None, :]
-        target = run.target_q[run.joints[:, 0]]
-        left_s = (run.level_ms[-1] - t_next) / 1000
-        servo_only = not dfs.standing_reachable(
-            target, legs, dfs.move_set_top_speed(run.settings, run.hints), left_s)[0]
         row = counts[(node.t_ms, t_next)]
+        only = servo_only(run, q, t_next)
         row[0] += 1
         row[1] += child is not None
-        row[2] += servo_only
-        row[3] += servo_only and child is not None
+        row[2] += only
+        row[3] += only and child is not None
         return child
 
     dfs._simulate_child = counted
-    return counts
+    try:
+        yield counts
+    finally:
+        dfs._simulate_child = simulate
+
+
+def servo_only(run, q: np.ndarray, t_ms: int) -> bool:
+    """Whether standing is out of reach from keyframe q at t_ms at the move set's top speeds:
+    a posture the default rule never offers (the servo rule may)."""
+    target = run.target_q[run.joints[:, 0]]
+    left_s = (run.level_ms[-1] - t_ms) / 1000
+    top_speed = dfs.move_set_top_speed(run.settings, run.hints)
+    return not dfs.standing_reachable(target, q[run.joints[:, 0]][None, :], top_speed,
+                                      left_s)[0]
 
 
 def main(height_mm: str, slope_deg: str, label: str, overrides: list[str]) -> None:
-    counts = watch_children()
     cell = f"+environments.cell={{chair_height_mm:{height_mm},slope_deg:{slope_deg}}}"
-    search_probe.main("cell", label, [cell, *overrides])
+    with watched_children() as counts:
+        search_probe.main("cell", label, [cell, *overrides])
     for (t_from, t_to), (tried, kept, only, only_kept) in sorted(counts.items()):
         print(f"level {t_from}->{t_to} ms: {tried} children simulated, {kept} kept; only the "
               f"servo rule admits {only} of them, {only_kept} kept")
