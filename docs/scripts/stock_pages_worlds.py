@@ -34,6 +34,7 @@ from typing import Any, NamedTuple
 
 from locomo.config import compose_config
 from locomo.motions.locomotion import PageRunConfig
+from locomo.motions.mode_metrics import stood
 from locomo.motions.pages import PageLibrary
 from locomo.motions.play import (
     STOCK_MOTION_FILE,
@@ -71,8 +72,8 @@ class Result(NamedTuple):
 
     @property
     def stood(self) -> bool:
-        """Ended standing without a fall (locomo.report.paper2._robust_basic's rule)."""
-        return self.ended_standing and not self.fell
+        """Ended standing without a fall: the report's rule (mode_metrics.stood)."""
+        return stood(self._asdict())
 
 
 def world_names() -> list[str]:

@@ -274,6 +274,12 @@ def handstand_quality(columns: Columns, posture_ok: np.ndarray, dt_s: float) -> 
             "is_handstand": held_s >= HANDSTAND_MIN_HELD_S}
 
 
+def stood(outcome: Mapping[str, Any]) -> bool:
+    """A basic page run's robust success: it ended standing and did not fall on the way (a run
+    that stood, fell and got up again ended standing, but did not stand robustly)."""
+    return bool(outcome["ended_standing"]) and not outcome["fell"]
+
+
 def mode_label(name: str, mode: Mapping[str, Any]) -> str:
     """What the measurements say the mode is (Table I's name), from its page name: a crawl
     with airborne ticks or force spikes is a bound, a hop without an 8 mm rise in flight a

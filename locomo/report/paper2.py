@@ -15,7 +15,7 @@ import polars as pl
 from omegaconf import DictConfig
 from PIL import Image
 
-from locomo.motions.mode_metrics import CRAWL_MAX_FORCE_BW, HOP_MIN_RISE_M, mode_label
+from locomo.motions.mode_metrics import CRAWL_MAX_FORCE_BW, HOP_MIN_RISE_M, mode_label, stood
 from locomo.report.document import Document, Figure, Heading, Table, Text
 from locomo.report.prerequisites import Prerequisites
 from locomo.report.style import label, new_figure, save
@@ -164,10 +164,10 @@ def _robust_basic(runs: dict[str, dict[str, Any]]) -> dict[str, Any]:
     standing without a fall, and the share that did. Empty without robust runs."""
     if not runs:
         return {}
-    stood = {p: not r["fell"] and r["ended_standing"] for p, r in runs.items()}
-    share = float(np.mean(list(stood.values())))
-    return {"robust": {"perturbations": len(stood), "stood_fraction": share,
-                       "goal_met": share >= ROBUST_GOAL_FRACTION, "per_perturbation": stood}}
+    per = {p: stood(r) for p, r in runs.items()}
+    share = float(np.mean(list(per.values())))
+    return {"robust": {"perturbations": len(per), "stood_fraction": share,
+                       "goal_met": share >= ROBUST_GOAL_FRACTION, "per_perturbation": per}}
 
 
 # Per walk run, the columns of the report's per-run table (metrics.json holds every key).

@@ -17,6 +17,7 @@ from locomo.motions.mode_metrics import (
     longest_true_s,
     mode_summary,
     relock_summary,
+    stood,
     time_to_stand_s,
     walk_summary,
 )
@@ -182,3 +183,13 @@ def test_relock_time_is_from_the_kick_to_the_last_unlocked_tick() -> None:
     assert summary["phase_kick_coupling_peak_rad_s"] == 5.0
     cols["cpg_phase_error_rad"][-1] = 0.1  # unlocked at the end: never re-locked
     assert relock_summary(cols, 50 * DT, DT)["relock_s"] is None
+
+
+@pytest.mark.parametrize(("ended_standing", "fell", "expected"), [
+    (True, False, True),
+    (True, True, False),  # stood, fell and got up again (a get-up loop's second attempt)
+    (False, False, False),
+    (False, True, False),
+])
+def test_stood_means_ended_standing_without_a_fall(ended_standing, fell, expected) -> None:
+    assert stood({"ended_standing": ended_standing, "fell": fell}) is expected
