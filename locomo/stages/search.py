@@ -70,9 +70,6 @@ class SearchTask:
     target: dict  # GP_F record: the COM of the standing target
     hints: LibraryMoves | None = None  # see played_in
     acceptance: tuple[Perturbation, ...] = ()  # the suite's acceptance set (see acceptance.py)
-    # The leg pitch servos' speed limits (hip, knee, ankle; rad/s) where search.reachable_speed
-    # is servo (leg_servo_speed_rad_s), else None.
-    servo_rad_s: np.ndarray | None = None
 
 
 def subset(guideposts: list[Guidepost], label: str) -> list[Guidepost]:
@@ -110,6 +107,7 @@ def run_search(task: SearchTask) -> SearchResult:
     if dfs.check == "kinematic":
         sim = KinematicSegments(physics, LIFT_OFF_M)
     start, target = problem.start_q, problem.target_q
+    servo = leg_servo_speed_rad_s(robot) if dfs.reachable_speed == "servo" else None
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -117,7 +115,7 @@ def run_search(task: SearchTask) -> SearchResult:
         target_com = sim.predict_com(target[None, :])[0, :2]
     result = search(sim, dfs, start, target, problem.joints, problem.lower_rad,
                     problem.upper_rad, library.duration_ms, guideposts, attrs, target_com,
-                    task.hints, task.servo_rad_s)
+                    task.hints, servo)
     cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
 
@@ -297,9 +295,8 @@ def tasks_for(cfg: DictConfig, inputs: Mapping[str, Dataset]) -> list[SearchTask
         else None
     target = inputs["learn"].json("target")
     accept = acceptance_set(cfg)
-    servo = leg_servo_speed_rad_s(robot) if dfs.reachable_speed == "servo" else None
     return [SearchTask(label, robot, env, library, dfs, cfg.seed, records, target, hints,
-                       accept, servo) for label in labels(dfs)]
+                       accept) for label in labels(dfs)]
 
 
 def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
