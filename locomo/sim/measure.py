@@ -229,7 +229,8 @@ class Meter:
         # Elementwise arithmetic in Python floats (the same IEEE operations as numpy's); the
         # products stay numpy's (its BLAS rounds differently from a written-out sum), and both
         # vectors go through one (2, 3) @ (3, 3) product per tick, whose rows equal the two
-        # separate vector products bit for bit (tests/sim/test_meter_products.py).
+        # separate vector products within rounding (bit for bit on some machines, not on an
+        # fma one: tests/sim/test_meter_products.py).
         (rx, ry, rz), (wx, wy, wz) = offset, ang_vel
         vx, vy, vz = velocity = (lin_vel[0] + wy * rz - wz * ry, lin_vel[1] + wz * rx - wx * rz,
                                  lin_vel[2] + wx * ry - wy * rx)

@@ -1,6 +1,10 @@
 """The per-tick meter and record compute in Python floats where the arithmetic is elementwise
 and keep numpy's products: these tests pin that the values stay those of the array code, bit
-for bit (a written-out 3x3 product would not: numpy's BLAS rounds differently)."""
+for bit (a written-out 3x3 product would not: numpy's BLAS rounds differently). The IMU's two
+vector products run as one (2,3)@(3,3) product. On the sessions 10-12 machine its rows were bit
+for bit each vector's own product; on an AMD EPYC with fma (2026-12-18) they differ in the last
+bits (4612 of 5000 random cases), so the meter is pinned to the stacked product and that to
+each alone within rounding."""
 
 from __future__ import annotations
 
@@ -45,17 +49,24 @@ def test_matrix_to_quaternion_equals_the_array_arithmetic_in_both_branches() -> 
         assert matrix_to_quaternion(m.tolist()) == expected
 
 
-def test_two_vector_products_in_one_equal_each_alone() -> None:
+def rounding_close(stacked: np.ndarray, alone: np.ndarray, vector: np.ndarray) -> bool:
+    """Equal up to the rounding of a 3-term dot product of `vector` with a rotation's column
+    (a few ulps of |vector|, the size of every term's sum)."""
+    return bool(np.all(np.abs(stacked - alone) <= 4 * np.spacing(np.linalg.norm(vector))))
+
+
+def test_two_vector_products_in_one_equal_each_alone_within_rounding() -> None:
     rng = np.random.default_rng(3)
     for rot in random_rotations(5000):
         acc, gyro = rng.normal(scale=9.8, size=3), rng.normal(scale=2.0, size=3)
         both = np.array((acc.tolist(), gyro.tolist())) @ rot
-        assert np.array_equal(both[0], acc @ rot) and np.array_equal(both[1], gyro @ rot)
+        assert rounding_close(both[0], acc @ rot, acc)
+        assert rounding_close(both[1], gyro @ rot, gyro)
 
 
 def test_trunk_pose_and_imu_equal_the_array_code_every_tick() -> None:
     """World.trunk_pose is base_pose's origin and its rotation's quaternion; the meter's IMU
-    values are the old array formula's, on the same pybullet readings."""
+    values are the array formula's (both vectors in one product), on the same pybullet readings."""
     with World(get_robot("hoap1").spec, load_env_config("chair")) as world:
         world.reset("seated")
         meter, lean = world.meter, world.servos.targets.copy()
@@ -75,8 +86,12 @@ def test_trunk_pose_and_imu_equal_the_array_code_every_tick() -> None:
             if velocity is not None:  # the first tick's difference is from before the loop
                 acc = (v - velocity) / world.control_dt_s
                 acc[2] += meter._g
-                assert [values.acc_x_mps2, values.acc_y_mps2, values.acc_z_mps2] \
-                    == (acc @ rot).tolist()
-            assert [values.gyro_x_rad_s, values.gyro_y_rad_s, values.gyro_z_rad_s] \
-                == (np.asarray(ang) @ rot).tolist()
+                imu = np.array((acc.tolist(), list(ang))) @ rot
+                assert [values.acc_x_mps2, values.acc_y_mps2, values.acc_z_mps2] == imu[0].tolist()
+                assert [values.gyro_x_rad_s, values.gyro_y_rad_s, values.gyro_z_rad_s] \
+                    == imu[1].tolist()
+                assert rounding_close(imu[0], acc @ rot, acc)
+            assert rounding_close(np.array([values.gyro_x_rad_s, values.gyro_y_rad_s,
+                                            values.gyro_z_rad_s]), np.asarray(ang) @ rot,
+                                  np.asarray(ang))
             velocity = v
