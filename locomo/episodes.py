@@ -198,14 +198,16 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
         return world.instability is not None or (stop_at_fall and has_fallen) \
             or (task.early_stop and certain_ticks is not None)
 
-    if stop_at_fall or on_tick is not None or unstable_from_start:
-        # A decision (or a look) at every tick: each one's values as it is played.
+    if on_tick is not None or unstable_from_start:
+        # A look at every tick: each one's values as it is played.
         recording = play(world, keyframes, task.duration_s, stop_early=certain)
     else:
         # Until early stop can decide, only a blow-up stops an episode, and a blow-up found
-        # after the stepping cuts the record at the same tick: the values wait.
-        recording = play_deferred(world, keyframes, task.duration_s, certain,
-                                  stop_from_s if task.early_stop else None)
+        # after the stepping cuts the record at the same tick: the values wait. A fall decides
+        # from the first tick on (stop_at_fall): chunks of STOP_CHUNK_TICKS from there, the
+        # same record as tick by tick at a third of the Python per tick (benchmarks/search_ab.py).
+        defer_until_s = 0.0 if stop_at_fall else stop_from_s if task.early_stop else None
+        recording = play_deferred(world, keyframes, task.duration_s, certain, defer_until_s)
     cost = world.physics_steps - steps_before, world.physics_cpu_s - cpu_before_s
     if world.instability is not None:
         log.warning("episode ended as %s: %s", SIM_UNSTABLE, world.instability)

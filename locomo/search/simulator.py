@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from locomo.episodes import retire_world, world_for
+from locomo.episodes import play_deferred, retire_world, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import StandupSuccessConfig, fall_reason, fallen, slipped
 from locomo.parallel import resources
@@ -307,8 +307,11 @@ class WorldSegments:
         self.world.restore_state(state.state_id)
         stable_start = self.world.instability is None  # (a root may be unstable as placed)
         watch = LossWatch(self.world, self.test, self.acceptance.nominal, self.feet_start_xy_m)
-        recording = play(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
-                         stop_early=watch)
+        # Any tick may lose the segment: stepped in chunks from the first (play's record bit
+        # for bit, episodes.play_deferred), a lost one steps at most STOP_CHUNK_TICKS - 1
+        # ticks past its end, which nothing reads (the next segment restores a state).
+        recording = play_deferred(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
+                                  watch, 0.0)
         lost_by = watch.broken or self._whole_segment_broken(recording.values, recording.q)
         lost = lost_by is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
@@ -332,6 +335,8 @@ class WorldSegments:
         if stable_start and self.world.instability is not None:
             retire_world(self.world)
             self._leave_world()
+        elif self.world.unread_instability() is not None:
+            self._leave_world()  # play_deferred retired it: a tick past a lost one blew up
         return made, dict(end), lost, result[3].copy()
 
     def _whole_segment_broken(self, values: dict[str, np.ndarray], q: np.ndarray
@@ -369,8 +374,9 @@ class WorldSegments:
             spent_cpu_s = self.acceptance.spent_cpu_s  # the replay's own timer (_timed)
             passed = check()
             self.cost.replay_cpu_s += self.acceptance.spent_cpu_s - spent_cpu_s
-            if self.world.instability is not None:
-                # The nominal replay, in the search's world, blew up (run_standup retired it).
+            if self.world.instability is not None or self.world.unread_instability() is not None:
+                # The nominal replay, in the search's world, blew up, or a tick it stepped past
+                # its fall did (run_standup retired it either way).
                 self._leave_world()
             if not passed:
                 self.memo.accepted[key] = (replays, False)

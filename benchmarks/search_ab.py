@@ -1,0 +1,120 @@
+"""The search stage's CPU cost in two checkouts of locomo, side by side: one paper-1
+environment's searches (all guideposts, the ablation subsets, the library-unguided baseline,
+then the blind one with its budget), run one after another in one process as a pool worker runs
+them, with a digest of every result (success, nodes, depth, keyframes bit for bit, tracked,
+skipped, budget end), so a speed-up is seen to change no result.
+
+    python benchmarks/search_ab.py OLD_CHECKOUT NEW_CHECKOUT ENVIRONMENT [--rounds 3]
+        [--lake DIR]    # the lake holding paper 1's generate/learn datasets (default: NEW's)
+
+Each round runs OLD then NEW, each in a fresh process importing its own `locomo`, and reports
+the process CPU seconds (user + sys: the searches' segments and acceptance replays and the
+rest) of the searches alone (the datasets are read before the clock starts), and NEW/OLD. On a
+loaded machine other processes slow both sides alike but add noise: compare the medians of
+several rounds, with the load average printed beside each. Not part of `python -m benchmarks`:
+it measures code changes, not the code.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def searches_cost(environment: str, lake_root: str) -> dict[str, Any]:
+    """In this process (its `locomo`): the environment's searches as the stage runs them, the
+    blind one last; process CPU seconds and a digest of the results."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from locomo.config import compose_config
+    from locomo.lake import Lake
+    from locomo.pipeline import config_for_environment, environments
+    from locomo.stages import search as stage
+
+    cfg = compose_config(["+experiment=paper1", f"lake.root={lake_root}"])
+    scoped = config_for_environment(cfg, environments(cfg)[environment])
+    lake = Lake(lake_root)
+    inputs = {name: _only(lake, name) for name in ("generate", "learn")}
+    tasks = stage.tasks_for(scoped, inputs)
+    started = os.times()
+    results = {task.label: stage.run_search(task) for task in tasks}
+    order = stage.fallback_order(tasks[0].settings)
+    pick = stage.chosen(results, order)
+    budget = stage.blind_budget(tasks[0].settings,
+                                stage.guided_nodes(results, order, pick), results[pick].success)
+    results[stage.BLIND] = stage.run_search(replace(
+        tasks[0], label=stage.BLIND, settings=replace(tasks[0].settings, node_budget=budget),
+        hints=None))
+    ended = os.times()
+    digest = hashlib.sha256()
+    for label, r in results.items():
+        digest.update(repr((label, r.success, r.nodes_expanded, r.depth, r.tracked, r.skipped,
+                            r.budget_exhausted)).encode())
+        for t, q in r.keyframes:
+            digest.update(np.float64(t).tobytes() + np.asarray(q, dtype=np.float64).tobytes())
+    return {"cpu_s": (ended.user - started.user) + (ended.system - started.system),
+            "nodes": {k: r.nodes_expanded for k, r in results.items()},
+            "digest": digest.hexdigest()[:16]}
+
+
+def _only(lake: Any, stage_name: str) -> Any:
+    """The lake's one dataset of the stage (paper 1's training datasets, pre-built)."""
+    found = lake.find(stage_name)
+    if len(found) != 1:
+        raise SystemExit(f"--lake: {lake.root} holds {len(found)} {stage_name} datasets, "
+                         "expected paper 1's one")
+    return found[0]
+
+
+def measure(checkout: Path, environment: str, lake_root: str) -> dict[str, Any]:
+    """searches_cost in a fresh process importing the checkout's locomo."""
+    code = (f"import json; from benchmarks.search_ab import searches_cost; "
+            f"print(json.dumps(searches_cost({environment!r}, {lake_root!r})))")
+    env = {**os.environ, "PYTHONPATH": str(checkout)}
+    out = subprocess.run([sys.executable, "-c", code], cwd=checkout, env=env, check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old", type=Path)
+    parser.add_argument("new", type=Path)
+    parser.add_argument("environment")
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--lake", default=None)
+    args = parser.parse_args(argv)
+    lake_root = args.lake or str(args.new.resolve() / "data" / "lake")
+    # The old side runs this file from the new checkout (an old one may not have it).
+    here = Path(__file__).resolve()
+    ratios, same = [], True
+    for k in range(args.rounds):
+        row = {}
+        for side, checkout in (("old", args.old), ("new", args.new)):
+            bench = checkout.resolve() / "benchmarks" / "search_ab.py"
+            if not bench.exists():
+                bench.write_text(here.read_text())
+            row[side] = measure(checkout.resolve(), args.environment, lake_root)
+        ratio = row["new"]["cpu_s"] / row["old"]["cpu_s"]
+        ratios.append(ratio)
+        same = same and row["new"]["digest"] == row["old"]["digest"]
+        print(f"round {k + 1}: old {row['old']['cpu_s']:.1f} CPU s, new "
+              f"{row['new']['cpu_s']:.1f} CPU s, new/old {ratio:.3f}, digests "
+              f"{row['old']['digest']} {row['new']['digest']}, nodes "
+              f"{row['new']['nodes']}, load {os.getloadavg()[0]:.2f}", flush=True)
+    ratios.sort()
+    print(f"{args.environment}: median new/old CPU {ratios[len(ratios) // 2]:.3f} over "
+          f"{args.rounds} rounds; results {'identical' if same else 'DIFFER'}")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
