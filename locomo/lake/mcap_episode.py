@@ -12,6 +12,7 @@ import functools
 import hashlib
 import io
 import os
+import struct
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -21,6 +22,8 @@ from typing import IO, Any, TypeVar
 import numpy as np
 from google.protobuf import unknown_fields
 from google.protobuf.message import DecodeError, Message
+from mcap.opcode import Opcode
+from mcap.records import MessageIndex
 from mcap.writer import CompressionType, Writer
 
 import locomo
@@ -225,8 +228,7 @@ class McapEpisodeWriter:
     def _finish(self) -> None:
         self.closed = True
         self._pending.sort(key=lambda item: (item[0], item[1]))
-        for sequence, (log_time, _, channel_id, data) in enumerate(self._pending, start=1):
-            self._writer.add_message(channel_id, log_time, data, log_time, sequence=sequence)
+        add_messages(self._writer, self._pending)
         self._pending = []
         self._writer.finish()
         if self.path is not None:
@@ -288,6 +290,53 @@ class McapEpisodeWriter:
         schema_id = self._writer.register_schema(schema_name, "protobuf", data)
         self._schema_ids[schema_name] = (schema_id, data)
         return schema_id
+
+
+_MESSAGE_HEADER = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, times
+_MESSAGE_FIXED_BYTES = _MESSAGE_HEADER.size - 9  # the record's length counts what follows it
+
+
+def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]]) -> None:
+    """writer.add_message(channel, log time, data, publish time = log time, sequence) for each
+    (log time ns, _, channel, data) of `pending` in order, sequences from 1: the same file bit
+    for bit (tests/lake/test_mcap_bulk.py). The library's add_message costs ~1 us per field
+    written, a Message object and seven stream calls per message: half of an episode's MCAP
+    time, for ~1200 messages of a 3 s HOAP-1 episode (benchmarks/mcap_ab.py). Here each
+    message is one struct.pack and one write into the writer's chunk, with the bookkeeping
+    add_message does (statistics, the chunk's message index and time range, a chunk finished
+    once it outgrows the chunk size). That bookkeeping is the mcap Writer's own private state:
+    a Writer without it (another mcap version) takes its add_message, message by message."""
+    chunk = getattr(writer, "_Writer__chunk_builder", None)
+    stats = getattr(writer, "_Writer__statistics", None)
+    chunk_size = getattr(writer, "_Writer__chunk_size", None)
+    finalize = getattr(writer, "_Writer__finalize_chunk", None)
+    if chunk is None or stats is None or chunk_size is None or finalize is None \
+            or not hasattr(getattr(chunk, "record_writer", None), "_buffer"):
+        for sequence, (log_time, _, channel_id, data) in enumerate(pending, start=1):
+            writer.add_message(channel_id, log_time, data, log_time, sequence=sequence)
+        return
+    pack, opcode, counts = _MESSAGE_HEADER.pack, Opcode.MESSAGE, stats.channel_message_counts
+    for sequence, (log_time, _, channel_id, data) in enumerate(pending, start=1):
+        stats.message_start_time = log_time if stats.message_count == 0 \
+            else min(log_time, stats.message_start_time)
+        stats.message_end_time = max(log_time, stats.message_end_time)
+        counts[channel_id] += 1
+        stats.message_count += 1
+        chunk.message_start_time = log_time if chunk.num_messages == 0 \
+            else min(chunk.message_start_time, log_time)
+        chunk.message_end_time = max(chunk.message_end_time, log_time)
+        buffer = chunk.record_writer._buffer  # a new one after every finished chunk
+        offset = buffer.tell()
+        index = chunk.message_indices.get(channel_id)
+        if index is None:
+            index = chunk.message_indices[channel_id] = MessageIndex(channel_id, [])
+        index.records.append((log_time, offset))
+        chunk.num_messages += 1
+        buffer.write(pack(opcode, _MESSAGE_FIXED_BYTES + len(data), channel_id, sequence,
+                          log_time, log_time))
+        buffer.write(data)
+        if buffer.tell() > chunk_size:
+            finalize()
 
 
 def _stamped(bodies: list[bytes], number: int, log_ns: list[int]) -> list[bytes]:
