@@ -44,7 +44,7 @@ from locomo.lake.mcap_schemas import (
     official_schema,
     stability_schema,
 )
-from locomo.lake.mcap_wire import Layout, encode, length_prefixed, timestamp_field
+from locomo.lake.mcap_wire import Layout, encode, length_prefix, timestamp_field
 
 Method = TypeVar("Method", bound=Callable[..., None])
 METADATA_NAME = "locomo"
@@ -199,10 +199,17 @@ class McapEpisodeWriter:
                                  .message(_TRANSFORM_FIELDS["translation"], translation)
                                  .message(_TRANSFORM_FIELDS["rotation"], rotation)))
         stamp_number, item = _TRANSFORM_FIELDS["timestamp"], _TRANSFORMS_FIELD.number
+        # Every tick's transform of frame k has the same length (a fixed layout) before its
+        # timestamp: each transform is length_prefixed(item, frame[i] + stamp), its prefix
+        # looked up by length instead of built per transform, the message joined once.
+        sizes = [len(frame[0]) for frame in frames] if n else []
         messages = []
         for i, ns in enumerate(log_ns):
             stamp = timestamp_field(stamp_number, ns)
-            messages.append(b"".join(length_prefixed(item, frame[i] + stamp) for frame in frames))
+            parts = []
+            for size, frame in zip(sizes, frames, strict=True):
+                parts += (length_prefix(item, size + len(stamp)), frame[i], stamp)
+            messages.append(b"".join(parts))
         self._add(TF_TOPIC, "foxglove.FrameTransforms", official_schema(FRAME_TRANSFORMS),
                   log_ns, messages)
 
@@ -296,6 +303,19 @@ _MESSAGE_HEADER = struct.Struct("<BQHIQQ")  # opcode, record length, channel, se
 _MESSAGE_FIXED_BYTES = _MESSAGE_HEADER.size - 9  # the record's length counts what follows it
 
 
+class _MessageIndex(MessageIndex):
+    """A chunk's message index record, its (log time, offset) pairs packed at once: the
+    library's MessageIndex.write, bit for bit, without two stream calls per message."""
+
+    def write(self, stream: Any) -> None:
+        stream.start_record(Opcode.MESSAGE_INDEX)
+        stream.write2(self.channel_id)
+        stream.write4(len(self.records) * 16)
+        stream.write(struct.pack(f"<{2 * len(self.records)}Q",
+                                 *(value for record in self.records for value in record)))
+        stream.finish_record()
+
+
 def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]]) -> None:
     """writer.add_message(channel, log time, data, publish time = log time, sequence) for each
     (log time ns, _, channel, data) of `pending` in order, sequences from 1: the same file bit
@@ -329,7 +349,7 @@ def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]])
         offset = buffer.tell()
         index = chunk.message_indices.get(channel_id)
         if index is None:
-            index = chunk.message_indices[channel_id] = MessageIndex(channel_id, [])
+            index = chunk.message_indices[channel_id] = _MessageIndex(channel_id, [])
         index.records.append((log_time, offset))
         chunk.num_messages += 1
         buffer.write(pack(opcode, _MESSAGE_FIXED_BYTES + len(data), channel_id, sequence,

@@ -93,6 +93,13 @@ def length_prefixed(number: int, data: bytes) -> bytes:
     return key(number, _LENGTH) + varint(len(data)) + data
 
 
+@functools.cache
+def length_prefix(number: int, length: int) -> bytes:
+    """What length_prefixed puts before `length` bytes of data (cached: a topic's messages
+    repeat the same few lengths)."""
+    return key(number, _LENGTH) + varint(length)
+
+
 def encode(layout: Layout) -> list[bytes]:
     """The layout's n messages."""
     size = layout.size
