@@ -205,7 +205,8 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
         # Until early stop can decide, only a blow-up stops an episode, and a blow-up found
         # after the stepping cuts the record at the same tick: the values wait. A fall decides
         # from the first tick on (stop_at_fall): chunks of STOP_CHUNK_TICKS from there, the
-        # same record as tick by tick at a third of the Python per tick (benchmarks/search_ab.py).
+        # same record as tick by tick with the values' numpy paid per chunk (the saving:
+        # benchmarks/search_ab.py, docs/benchmarks.md "Session 13").
         defer_until_s = 0.0 if stop_at_fall else stop_from_s if task.early_stop else None
         recording = play_deferred(world, keyframes, task.duration_s, certain, defer_until_s)
     cost = world.physics_steps - steps_before, world.physics_cpu_s - cpu_before_s
