@@ -58,6 +58,7 @@ def test_the_search_cost_counts_the_acceptance_timer() -> None:
 
     segments = SimpleNamespace(memo=_Memo(), cost=SearchCost(), label="all",
                                acceptance=SimpleNamespace(replays=replays, spent_cpu_s=1.0),
-                               world=SimpleNamespace(instability=None))
+                               world=SimpleNamespace(instability=None,
+                                                     unread_instability=lambda: None))
     assert WorldSegments.accept(segments, [(0.0, np.zeros(2))], lambda: None)  # type: ignore[arg-type]
     assert segments.cost.replays == 1 and segments.cost.replay_cpu_s == 0.25

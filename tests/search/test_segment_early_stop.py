@@ -12,7 +12,7 @@ import pytest
 from unguided_tasks import unguided_task
 
 import locomo.search.simulator as simulator
-from locomo.episodes import seated_posture, world_for
+from locomo.episodes import play_deferred, seated_posture, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import fall_reason, leg_pitch_indices, slipped, with_held
 from locomo.parallel import worker_pool
@@ -67,15 +67,16 @@ def whole_segment(sim: simulator.WorldSegments, state: simulator.SearchState,
 
 @pytest.fixture
 def played(monkeypatch) -> list[int]:
-    """The ticks each segment simulated."""
+    """The ticks each segment simulated (recorded: a segment is stepped in chunks,
+    play_deferred, and its record ends at its stop)."""
     ticks = []
 
     def counted(*args, **kwargs):
-        rec = play(*args, **kwargs)
+        rec = play_deferred(*args, **kwargs)
         ticks.append(len(rec.t_s))
         return rec
 
-    monkeypatch.setattr(simulator, "play", counted)
+    monkeypatch.setattr(simulator, "play_deferred", counted)
     return ticks
 
 
