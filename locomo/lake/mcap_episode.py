@@ -319,9 +319,10 @@ class _MessageIndex(MessageIndex):
 def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]]) -> None:
     """writer.add_message(channel, log time, data, publish time = log time, sequence) for each
     (log time ns, _, channel, data) of `pending` in order, sequences from 1: the same file bit
-    for bit (tests/lake/test_mcap_bulk.py). The library's add_message costs ~1 us per field
-    written, a Message object and seven stream calls per message: half of an episode's MCAP
-    time, for ~1200 messages of a 3 s HOAP-1 episode (benchmarks/mcap_ab.py). Here each
+    for bit (tests/lake/test_mcap_bulk.py). The library's add_message builds a Message object
+    and makes seven stream calls per message, for ~1200 messages of a 3 s HOAP-1 episode:
+    this alone took an episode's recording to 0.77 of its CPU time (benchmarks/mcap_ab.py,
+    docs/benchmarks.md "Session 13"). Here each
     message is one struct.pack and one write into the writer's chunk, with the bookkeeping
     add_message does (statistics, the chunk's message index and time range, a chunk finished
     once it outgrows the chunk size). That bookkeeping is the mcap Writer's own private state:
