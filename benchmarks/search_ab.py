@@ -62,6 +62,7 @@ def searches_cost(environment: str, lake_root: str) -> dict[str, Any]:
             digest.update(np.float64(t).tobytes() + np.asarray(q, dtype=np.float64).tobytes())
     return {"cpu_s": (ended.user - started.user) + (ended.system - started.system),
             "nodes": {k: r.nodes_expanded for k, r in results.items()},
+            "remembered": {k: r.cost.get("segments_remembered", 0) for k, r in results.items()},
             "digest": digest.hexdigest()[:16]}
 
 
@@ -109,7 +110,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"round {k + 1}: old {row['old']['cpu_s']:.1f} CPU s, new "
               f"{row['new']['cpu_s']:.1f} CPU s, new/old {ratio:.3f}, digests "
               f"{row['old']['digest']} {row['new']['digest']}, nodes "
-              f"{row['new']['nodes']}, load {os.getloadavg()[0]:.2f}", flush=True)
+              f"{row['new']['nodes']}, segments the memo answered (new) "
+              f"{row['new']['remembered']}, load {os.getloadavg()[0]:.2f}", flush=True)
     ratios.sort()
     print(f"{args.environment}: median new/old CPU {ratios[len(ratios) // 2]:.3f} over "
           f"{args.rounds} rounds; results {'identical' if same else 'DIFFER'}")
