@@ -76,9 +76,11 @@ def _only(lake: Any, stage_name: str) -> Any:
 
 
 def measure(checkout: Path, environment: str, lake_root: str) -> dict[str, Any]:
-    """searches_cost in a fresh process importing the checkout's locomo."""
-    code = (f"import json; from benchmarks.search_ab import searches_cost; "
-            f"print(json.dumps(searches_cost({environment!r}, {lake_root!r})))")
+    """searches_cost in a fresh process importing the checkout's locomo (this file is run
+    from the new checkout: an old one may not have it)."""
+    here = Path(__file__).resolve()
+    code = (f"import json, runpy; cost = runpy.run_path({str(here)!r})['searches_cost']; "
+            f"print(json.dumps(cost({environment!r}, {lake_root!r})))")
     env = {**os.environ, "PYTHONPATH": str(checkout)}
     out = subprocess.run([sys.executable, "-c", code], cwd=checkout, env=env, check=True,
                          capture_output=True, text=True).stdout
@@ -94,16 +96,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--lake", default=None)
     args = parser.parse_args(argv)
     lake_root = args.lake or str(args.new.resolve() / "data" / "lake")
-    # The old side runs this file from the new checkout (an old one may not have it).
-    here = Path(__file__).resolve()
     ratios, same = [], True
     for k in range(args.rounds):
-        row = {}
-        for side, checkout in (("old", args.old), ("new", args.new)):
-            bench = checkout.resolve() / "benchmarks" / "search_ab.py"
-            if not bench.exists():
-                bench.write_text(here.read_text())
-            row[side] = measure(checkout.resolve(), args.environment, lake_root)
+        row = {side: measure(checkout.resolve(), args.environment, lake_root)
+               for side, checkout in (("old", args.old), ("new", args.new))}
         ratio = row["new"]["cpu_s"] / row["old"]["cpu_s"]
         ratios.append(ratio)
         same = same and row["new"]["digest"] == row["old"]["digest"]
