@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import importlib.metadata
 import io
+import logging
 import os
 import struct
 import time
@@ -47,6 +49,7 @@ from locomo.lake.mcap_schemas import (
 from locomo.lake.mcap_wire import Layout, encode, length_prefix, timestamp_field
 
 Method = TypeVar("Method", bound=Callable[..., None])
+log = logging.getLogger(__name__)
 METADATA_NAME = "locomo"
 
 
@@ -299,6 +302,11 @@ class McapEpisodeWriter:
         return schema_id
 
 
+# The mcap versions whose Writer.add_message add_messages reproduces from the Writer's private
+# state (tests/lake/test_mcap_bulk.py): another version may keep the state's names but change
+# what add_message writes, so it takes add_message.
+BULK_TESTED_MCAP_VERSIONS = frozenset({"1.6.0"})
+_MCAP_VERSION = importlib.metadata.version("mcap")
 _MESSAGE_HEADER = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, times
 _MESSAGE_FIXED_BYTES = _MESSAGE_HEADER.size - 9  # the record's length counts what follows it
 
@@ -326,13 +334,16 @@ def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]])
     message is one struct.pack and one write into the writer's chunk, with the bookkeeping
     add_message does (statistics, the chunk's message index and time range, a chunk finished
     once it outgrows the chunk size). That bookkeeping is the mcap Writer's own private state:
-    a Writer without it (another mcap version) takes its add_message, message by message."""
+    an mcap version not in BULK_TESTED_MCAP_VERSIONS, or a Writer without that state (one
+    writing no chunks), takes its add_message, message by message."""
     chunk = getattr(writer, "_Writer__chunk_builder", None)
     stats = getattr(writer, "_Writer__statistics", None)
     chunk_size = getattr(writer, "_Writer__chunk_size", None)
     finalize = getattr(writer, "_Writer__finalize_chunk", None)
-    if chunk is None or stats is None or chunk_size is None or finalize is None \
+    if _MCAP_VERSION not in BULK_TESTED_MCAP_VERSIONS or chunk is None or stats is None \
+            or chunk_size is None or finalize is None \
             or not hasattr(getattr(chunk, "record_writer", None), "_buffer"):
+        _warn_message_by_message()
         for sequence, (log_time, _, channel_id, data) in enumerate(pending, start=1):
             writer.add_message(channel_id, log_time, data, log_time, sequence=sequence)
         return
@@ -358,6 +369,13 @@ def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]])
         buffer.write(data)
         if buffer.tell() > chunk_size:
             finalize()
+
+
+@functools.cache
+def _warn_message_by_message() -> None:
+    """Once per process: the bulk path's saving is lost (docs/benchmarks.md "Session 13")."""
+    log.warning("MCAP messages written one add_message at a time (mcap %s; the bulk path is "
+                "tested with %s)", _MCAP_VERSION, ", ".join(sorted(BULK_TESTED_MCAP_VERSIONS)))
 
 
 def _stamped(bodies: list[bytes], number: int, log_ns: list[int]) -> list[bytes]:
