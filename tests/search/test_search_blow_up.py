@@ -1,7 +1,9 @@
 """A search whose world blows up (in a segment, or in its nominal acceptance replay) retires
 that world and goes on in a fresh one: a state it reached before the blow-up gives, after it,
 what a fresh process's search gives from the same state. The states it simulates again there
-are freed as the search releases them or with the memo, and the worlds it left are freed."""
+are freed as the search releases them or with the memo, and the worlds it left are freed. So
+does a blow-up in a tick stepped past a lost segment's end or a nominal replay's fall (stepped
+in chunks, episodes.play_deferred: never read)."""
 
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ from blowing_up import BlowingUp
 from unguided_tasks import unguided_task
 
 import locomo.episodes as episodes
+import locomo.search.acceptance as acceptance
 import locomo.search.simulator as simulator
 from locomo.episodes import seated_posture, world_for
 from locomo.motions.standup import leg_pitch_indices, with_held
@@ -242,3 +245,104 @@ def test_closing_the_memos_forgets_the_ids_pybullet_reuses(task: SearchTask) -> 
         assert later == freed  # the premise: pybullet reuses the freed id
         sim.release(root)
         sim.world.restore_state(later)  # still saved
+
+
+def past_the_stop(task: SearchTask, run) -> tuple[object, int, int]:
+    """In a fresh search: run(sim, postures)'s result, the ticks it recorded (`recorded`
+    appends them) and the ticks its world stepped, the blow-up off."""
+    recorded: list[int] = []
+    with worker_pool(1):
+        sim = segments(task)
+        settled(sim)
+        steps = sim.world.physics_steps
+        result = run(sim, recorded)
+        stepped = (sim.world.physics_steps - steps) // sim.world.substeps
+    return result, recorded[-1], stepped
+
+
+def settled(sim: simulator.WorldSegments) -> None:
+    """The root and the replays' seated posture placed: nothing steps but what is measured
+    (or armed) next."""
+    sim.root()
+    sim.world.reset("seated")
+
+
+def slipping(task: SearchTask) -> np.ndarray:
+    """A lean backward from the seated start so large that its 0.4 s segment is lost at a
+    slip a few ticks into a chunk (the world steps on to the chunk's end, unread)."""
+    start = postures(task)[0]
+    slip = start.copy()
+    slip[leg_pitch_indices(task.robot)[0]] += math.radians(45)
+    return slip
+
+
+def test_a_blow_up_stepped_past_a_lost_segment_s_end_leaves_the_world(
+        task: SearchTask, monkeypatch: pytest.MonkeyPatch) -> None:
+    start, lean, further, _ = postures(task)
+    slip = slipping(task)
+    reference = from_the_root(task, (start, lean, further))
+    deferred = simulator.play_deferred
+
+    def recording(*args, recorded: list[int] | None = None, **kwargs):
+        rec = deferred(*args, **kwargs)
+        if recorded is not None:
+            recorded.append(len(rec.t_s))
+        return rec
+
+    def lost_segment(sim, recorded):
+        monkeypatch.setattr(simulator, "play_deferred",
+                            lambda *a, **k: recording(*a, recorded=recorded, **k))
+        try:
+            return sim.segment(sim.root()[0], start, slip, DURATION_S)
+        finally:
+            monkeypatch.setattr(simulator, "play_deferred", deferred)
+
+    clean, recorded, stepped = past_the_stop(task, lost_segment)
+    assert clean[2] and recorded < stepped  # lost, stopped inside a chunk
+    with worker_pool(1):
+        sim, leaned = leaning(task, start, lean)
+        settled(sim)
+        old = sim.world
+        old.ticks, old.blow_up_tick = 0, stepped  # the chunk's last tick, never read
+        blown = sim.segment(sim.root()[0], start, slip, DURATION_S)
+        assert_same(blown, clean)  # the record is the one without the blow-up
+        assert old.instability is None
+        assert sim.world is not old and sim.cost.worlds_left == 1
+        assert sim.world is world_for(task.robot, task.env, task.seed)
+        assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
+        assert sim.cost.states_rebuilt == 1
+        release_all(sim, leaned)
+
+
+def test_a_blow_up_stepped_past_a_nominal_replay_s_fall_leaves_the_world(
+        task: SearchTask, monkeypatch: pytest.MonkeyPatch) -> None:
+    start, lean, further, _ = postures(task)
+    slip = slipping(task)
+    falls = [(0.0, start), (DURATION_S, slip), (2.0, slip)]
+    reference = from_the_root(task, (start, lean, further))
+    replay = acceptance.replay_standup
+
+    def nominal(sim, recorded):
+        def counted(*args, **kwargs):
+            outcome = replay(*args, **kwargs)
+            recorded.append(outcome.ticks_played)
+            return outcome
+
+        monkeypatch.setattr(acceptance, "replay_standup", counted)
+        try:
+            return sim.accept(falls, lambda: None)
+        finally:
+            monkeypatch.setattr(acceptance, "replay_standup", replay)
+
+    passed, recorded, stepped = past_the_stop(task, nominal)
+    assert not passed and recorded < stepped  # stopped at its fall, inside a chunk
+    with worker_pool(1):
+        sim, leaned = leaning(task, start, lean)
+        settled(sim)
+        old = sim.world
+        old.ticks, old.blow_up_tick = 0, stepped  # the chunk's last tick, never read
+        assert not sim.accept(falls, lambda: None)
+        assert old.instability is None
+        assert sim.world is not old and sim.cost.worlds_left == 1
+        assert_same(sim.segment(leaned, lean, further, DURATION_S), reference)
+        release_all(sim, leaned)
