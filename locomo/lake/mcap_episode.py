@@ -203,8 +203,8 @@ class McapEpisodeWriter:
                                  .message(_TRANSFORM_FIELDS["rotation"], rotation)))
         stamp_number, item = _TRANSFORM_FIELDS["timestamp"], _TRANSFORMS_FIELD.number
         # Every tick's transform of frame k has the same length (a fixed layout) before its
-        # timestamp: each transform is length_prefixed(item, frame[i] + stamp), its prefix
-        # looked up by length instead of built per transform, the message joined once.
+        # timestamp: each transform is length_prefix(item, its length) + frame[i] + stamp, the
+        # prefix looked up by length instead of built per transform, the message joined once.
         sizes = [len(frame[0]) for frame in frames] if n else []
         messages = []
         for i, ns in enumerate(log_ns):

@@ -88,15 +88,11 @@ def timestamp_field(number: int, ns: int) -> bytes:
     return key(number, _LENGTH) + varint(len(stamp)) + stamp
 
 
-def length_prefixed(number: int, data: bytes) -> bytes:
-    """A length-delimited field (sub-message or string) holding `data`."""
-    return key(number, _LENGTH) + varint(len(data)) + data
-
-
 @functools.cache
 def length_prefix(number: int, length: int) -> bytes:
-    """What length_prefixed puts before `length` bytes of data (cached: a topic's messages
-    repeat the same few lengths)."""
+    """The key and length of a length-delimited field (sub-message or string) of field
+    `number` holding `length` bytes, which follow it (cached: a topic's messages repeat the
+    same few lengths)."""
     return key(number, _LENGTH) + varint(length)
 
 
