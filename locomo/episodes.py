@@ -207,7 +207,8 @@ def run_standup(task: StandupTask, stop_at_fall: bool = False,
         # from the first tick on (stop_at_fall): chunks of STOP_CHUNK_TICKS from there, the
         # same record as tick by tick with the values' numpy paid per chunk (the saving:
         # benchmarks/search_ab.py, docs/benchmarks.md "Session 13").
-        defer_until_s = 0.0 if stop_at_fall else stop_from_s if task.early_stop else None
+        defer_until_s = (STOP_FROM_FIRST_TICK if stop_at_fall
+                         else stop_from_s if task.early_stop else None)
         recording = play_deferred(world, keyframes, task.duration_s, certain, defer_until_s)
     cost = world.physics_steps - steps_before, world.physics_cpu_s - cpu_before_s
     if world.instability is not None:
@@ -262,9 +263,15 @@ def play_deferred(world: World, keyframes: list[tuple[float, np.ndarray]], durat
 DEFERRED_CHUNK_TICKS = 128
 # The same from defer_until_s on, where the stop test may end the episode at any tick (a fall):
 # each chunk pays numpy's products once (Meter.values_of) and an early stop steps at most
-# this many ticks minus one past the record's end (paper 1: 38 of 477 motions fall after
-# 2.0 s). docs/benchmarks.md, "Session 11".
+# this many ticks minus one past the record's end. Chosen for generation (paper 1: 38 of 477
+# motions fall after 2.0 s; docs/benchmarks.md, "Session 11") and reused unchanged for the
+# search's segments and acceptance replays, which nearly all stop early: what it saves there
+# is not resolved (docs/benchmarks.md, "Session 13").
 STOP_CHUNK_TICKS = 8
+# play_deferred's defer_until_s for a stop test that may decide at any tick (a fall, a lost
+# segment): the first tick's time is at or after it, so that tick is one chunk of its own and
+# STOP_CHUNK_TICKS chunks follow.
+STOP_FROM_FIRST_TICK = 0.0
 
 
 def _chunked_ticks(world: World, commands: np.ndarray,

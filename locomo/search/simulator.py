@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from locomo.episodes import play_deferred, retire_world, world_for
+from locomo.episodes import STOP_FROM_FIRST_TICK, play_deferred, retire_world, world_for
 from locomo.motions.playback import play
 from locomo.motions.standup import StandupSuccessConfig, fall_reason, fallen, slipped
 from locomo.parallel import resources
@@ -311,7 +311,7 @@ class WorldSegments:
         # for bit, episodes.play_deferred), a lost one steps at most STOP_CHUNK_TICKS - 1
         # ticks past its end, which nothing reads (the next segment restores a state).
         recording = play_deferred(self.world, [(0.0, q_from), (duration_s, q_to)], duration_s,
-                                  watch, 0.0)
+                                  watch, STOP_FROM_FIRST_TICK)
         lost_by = watch.broken or self._whole_segment_broken(recording.values, recording.q)
         lost = lost_by is not None
         end = {name: float(column[-1]) for name, column in recording.values.items()}
