@@ -7,21 +7,20 @@ skipped, budget end), so a speed-up is seen to change no result.
     python benchmarks/search_ab.py OLD_CHECKOUT NEW_CHECKOUT ENVIRONMENT [--rounds 3]
         [--lake DIR]    # the lake holding paper 1's generate/learn datasets (default: NEW's)
 
-Each round runs OLD then NEW, each in a fresh process importing its own `locomo`, and reports
-the process CPU seconds (user + sys: the searches' segments and acceptance replays and the
-rest) of the searches alone (the datasets are read before the clock starts), and NEW/OLD. On a
-loaded machine other processes slow both sides alike but add noise: compare the medians of
-several rounds, with the load average printed beside each. Not part of `python -m benchmarks`:
-it measures code changes, not the code.
+Each round runs OLD and NEW (OLD first in odd rounds, NEW first in even ones), each in a fresh
+process importing its own `locomo` (checked: benchmarks/ab.py), and reports the process CPU
+seconds (user + sys: the searches' segments and acceptance replays and the rest) of the
+searches alone (the datasets are read before the clock starts), and NEW/OLD. On a loaded
+machine other processes slow both sides alike but add noise: compare several rounds (median,
+mean and range printed), with the load average beside each. Not part of `python -m
+benchmarks`: it measures code changes, not the code.
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
-import json
 import os
-import subprocess
 import sys
 from pathlib import Path
 from typing import Any
@@ -75,19 +74,9 @@ def _only(lake: Any, stage_name: str) -> Any:
     return found[0]
 
 
-def measure(checkout: Path, environment: str, lake_root: str) -> dict[str, Any]:
-    """searches_cost in a fresh process importing the checkout's locomo (this file is run
-    from the new checkout: an old one may not have it)."""
-    here = Path(__file__).resolve()
-    code = (f"import json, runpy; cost = runpy.run_path({str(here)!r})['searches_cost']; "
-            f"print(json.dumps(cost({environment!r}, {lake_root!r})))")
-    env = {**os.environ, "PYTHONPATH": str(checkout)}
-    out = subprocess.run([sys.executable, "-c", code], cwd=checkout, env=env, check=True,
-                         capture_output=True, text=True).stdout
-    return json.loads(out.strip().splitlines()[-1])
-
-
 def main(argv: list[str] | None = None) -> int:
+    from benchmarks.ab import rounds, run_in_checkout, summary  # (not in an old checkout)
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("old", type=Path)
     parser.add_argument("new", type=Path)
@@ -96,21 +85,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--lake", default=None)
     args = parser.parse_args(argv)
     lake_root = args.lake or str(args.new.resolve() / "data" / "lake")
-    ratios, same = [], True
-    for k in range(args.rounds):
-        row = {side: measure(checkout.resolve(), args.environment, lake_root)
-               for side, checkout in (("old", args.old), ("new", args.new))}
-        ratio = row["new"]["cpu_s"] / row["old"]["cpu_s"]
-        ratios.append(ratio)
-        same = same and row["new"]["digest"] == row["old"]["digest"]
-        print(f"round {k + 1}: old {row['old']['cpu_s']:.1f} CPU s, new "
-              f"{row['new']['cpu_s']:.1f} CPU s, new/old {ratio:.3f}, digests "
-              f"{row['old']['digest']} {row['new']['digest']}, nodes "
-              f"{row['new']['nodes']}, segments the memo answered (new) "
-              f"{row['new']['remembered']}, load {os.getloadavg()[0]:.2f}", flush=True)
-    ratios.sort()
-    print(f"{args.environment}: median new/old CPU {ratios[len(ratios) // 2]:.3f} over "
-          f"{args.rounds} rounds; results {'identical' if same else 'DIFFER'}")
+    here = Path(__file__)
+    ratios, same = rounds(
+        args.old, args.new, args.rounds,
+        lambda checkout: run_in_checkout(checkout, here, "searches_cost", args.environment,
+                                         lake_root),
+        lambda side: side["cpu_s"],
+        lambda old, new: (f"old {old['cpu_s']:.1f} CPU s, new {new['cpu_s']:.1f} CPU s, nodes "
+                          f"{new['nodes']}, segments the memo answered (new) "
+                          f"{new['remembered']}"))
+    print(f"{args.environment}: {summary(ratios)}; results "
+          f"{'identical' if same else 'DIFFER'}")
     return 0 if same else 1
 
 
