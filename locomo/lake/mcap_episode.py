@@ -10,8 +10,11 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import importlib.metadata
 import io
+import logging
 import os
+import struct
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -21,6 +24,8 @@ from typing import IO, Any, TypeVar
 import numpy as np
 from google.protobuf import unknown_fields
 from google.protobuf.message import DecodeError, Message
+from mcap.opcode import Opcode
+from mcap.records import MessageIndex
 from mcap.writer import CompressionType, Writer
 
 import locomo
@@ -41,9 +46,10 @@ from locomo.lake.mcap_schemas import (
     official_schema,
     stability_schema,
 )
-from locomo.lake.mcap_wire import Layout, encode, length_prefixed, timestamp_field
+from locomo.lake.mcap_wire import Layout, encode, length_prefix, timestamp_field
 
 Method = TypeVar("Method", bound=Callable[..., None])
+log = logging.getLogger(__name__)
 METADATA_NAME = "locomo"
 
 
@@ -196,10 +202,17 @@ class McapEpisodeWriter:
                                  .message(_TRANSFORM_FIELDS["translation"], translation)
                                  .message(_TRANSFORM_FIELDS["rotation"], rotation)))
         stamp_number, item = _TRANSFORM_FIELDS["timestamp"], _TRANSFORMS_FIELD.number
+        # Every tick's transform of frame k has the same length (a fixed layout) before its
+        # timestamp: each transform is length_prefix(item, its length) + frame[i] + stamp, the
+        # prefix looked up by length instead of built per transform, the message joined once.
+        sizes = [len(frame[0]) for frame in frames] if n else []
         messages = []
         for i, ns in enumerate(log_ns):
             stamp = timestamp_field(stamp_number, ns)
-            messages.append(b"".join(length_prefixed(item, frame[i] + stamp) for frame in frames))
+            parts = []
+            for size, frame in zip(sizes, frames, strict=True):
+                parts += (length_prefix(item, size + len(stamp)), frame[i], stamp)
+            messages.append(b"".join(parts))
         self._add(TF_TOPIC, "foxglove.FrameTransforms", official_schema(FRAME_TRANSFORMS),
                   log_ns, messages)
 
@@ -225,8 +238,7 @@ class McapEpisodeWriter:
     def _finish(self) -> None:
         self.closed = True
         self._pending.sort(key=lambda item: (item[0], item[1]))
-        for sequence, (log_time, _, channel_id, data) in enumerate(self._pending, start=1):
-            self._writer.add_message(channel_id, log_time, data, log_time, sequence=sequence)
+        add_messages(self._writer, self._pending)
         self._pending = []
         self._writer.finish()
         if self.path is not None:
@@ -288,6 +300,82 @@ class McapEpisodeWriter:
         schema_id = self._writer.register_schema(schema_name, "protobuf", data)
         self._schema_ids[schema_name] = (schema_id, data)
         return schema_id
+
+
+# The mcap versions whose Writer.add_message add_messages reproduces from the Writer's private
+# state (tests/lake/test_mcap_bulk.py): another version may keep the state's names but change
+# what add_message writes, so it takes add_message.
+BULK_TESTED_MCAP_VERSIONS = frozenset({"1.6.0"})
+_MCAP_VERSION = importlib.metadata.version("mcap")
+_MESSAGE_HEADER = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, times
+_MESSAGE_FIXED_BYTES = _MESSAGE_HEADER.size - 9  # the record's length counts what follows it
+
+
+class _MessageIndex(MessageIndex):
+    """A chunk's message index record, its (log time, offset) pairs packed at once: the
+    library's MessageIndex.write, bit for bit, without two stream calls per message."""
+
+    def write(self, stream: Any) -> None:
+        stream.start_record(Opcode.MESSAGE_INDEX)
+        stream.write2(self.channel_id)
+        stream.write4(len(self.records) * 16)
+        stream.write(struct.pack(f"<{2 * len(self.records)}Q",
+                                 *(value for record in self.records for value in record)))
+        stream.finish_record()
+
+
+def add_messages(writer: Writer, pending: Sequence[tuple[int, int, int, bytes]]) -> None:
+    """writer.add_message(channel, log time, data, publish time = log time, sequence) for each
+    (log time ns, _, channel, data) of `pending` in order, sequences from 1: the same file bit
+    for bit (tests/lake/test_mcap_bulk.py). The library's add_message builds a Message object
+    and makes seven stream calls per message, for ~1200 messages of a 3 s HOAP-1 episode:
+    this alone took an episode's recording to 0.77 of its CPU time (benchmarks/mcap_ab.py,
+    docs/benchmarks.md "Session 13"). Here each
+    message is one struct.pack and one write into the writer's chunk, with the bookkeeping
+    add_message does (statistics, the chunk's message index and time range, a chunk finished
+    once it outgrows the chunk size). That bookkeeping is the mcap Writer's own private state:
+    an mcap version not in BULK_TESTED_MCAP_VERSIONS, or a Writer without that state (one
+    writing no chunks), takes its add_message, message by message."""
+    chunk = getattr(writer, "_Writer__chunk_builder", None)
+    stats = getattr(writer, "_Writer__statistics", None)
+    chunk_size = getattr(writer, "_Writer__chunk_size", None)
+    finalize = getattr(writer, "_Writer__finalize_chunk", None)
+    if _MCAP_VERSION not in BULK_TESTED_MCAP_VERSIONS or chunk is None or stats is None \
+            or chunk_size is None or finalize is None \
+            or not hasattr(getattr(chunk, "record_writer", None), "_buffer"):
+        _warn_message_by_message()
+        for sequence, (log_time, _, channel_id, data) in enumerate(pending, start=1):
+            writer.add_message(channel_id, log_time, data, log_time, sequence=sequence)
+        return
+    pack, opcode, counts = _MESSAGE_HEADER.pack, Opcode.MESSAGE, stats.channel_message_counts
+    for sequence, (log_time, _, channel_id, data) in enumerate(pending, start=1):
+        stats.message_start_time = log_time if stats.message_count == 0 \
+            else min(log_time, stats.message_start_time)
+        stats.message_end_time = max(log_time, stats.message_end_time)
+        counts[channel_id] += 1
+        stats.message_count += 1
+        chunk.message_start_time = log_time if chunk.num_messages == 0 \
+            else min(chunk.message_start_time, log_time)
+        chunk.message_end_time = max(chunk.message_end_time, log_time)
+        buffer = chunk.record_writer._buffer  # a new one after every finished chunk
+        offset = buffer.tell()
+        index = chunk.message_indices.get(channel_id)
+        if index is None:
+            index = chunk.message_indices[channel_id] = _MessageIndex(channel_id, [])
+        index.records.append((log_time, offset))
+        chunk.num_messages += 1
+        buffer.write(pack(opcode, _MESSAGE_FIXED_BYTES + len(data), channel_id, sequence,
+                          log_time, log_time))
+        buffer.write(data)
+        if buffer.tell() > chunk_size:
+            finalize()
+
+
+@functools.cache
+def _warn_message_by_message() -> None:
+    """Once per process: the bulk path's saving is lost (docs/benchmarks.md "Session 13")."""
+    log.warning("MCAP messages written one add_message at a time (mcap %s; the bulk path is "
+                "tested with %s)", _MCAP_VERSION, ", ".join(sorted(BULK_TESTED_MCAP_VERSIONS)))
 
 
 def _stamped(bodies: list[bytes], number: int, log_ns: list[int]) -> list[bytes]:
