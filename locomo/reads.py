@@ -18,7 +18,8 @@ from locomo.search.config import DfsConfig
 # their ids; any other value changes the id, as it changes the output.
 ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "robot": {"servo_model": DEFAULT_SERVO_MODEL},
-    "search": {"reachable_speed": DfsConfig.reachable_speed},
+    "search": {"reachable_speed": DfsConfig.reachable_speed,
+               "late_rise_share": DfsConfig.late_rise_share},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
 # so they never change a dataset id. motion.recovery is the play CLI's get-up loop

@@ -76,6 +76,14 @@ class DfsConfig:
     # until late and a fast final rise (docs/paper1.md, "Is the miss the search or the
     # physics?"). Added after search schema 12 at move_set (locomo.reads.ADDED_AT_DEFAULT).
     reachable_speed: str = "move_set"
+    # Late rise: this share of node_budget is kept for a second pass from the start, run when
+    # the first has found no motion within the rest: each node's children ordered by how far
+    # the legs move from its keyframe (holding it first), standing reachable at the servos'
+    # velocity limits, so the legs may stay flexed while the seat carries the pelvis and rise
+    # fast in the last segment (locomo.search.dfs, docs/paper1.md "Hold flexed, rise late").
+    # Nodes count as in the first pass. 0 = off; 1 = the late-rise pass alone. Added after
+    # search schema 12 at 0 (locomo.reads.ADDED_AT_DEFAULT).
+    late_rise_share: float = 0.0
     # Guidepost subsets searched per environment for the ablation table ("all" = every one).
     ablation: list[str] = field(
         default_factory=lambda: [
@@ -115,6 +123,7 @@ class DfsConfig:
         "out_of_reach_m": Range(0, None, unit="m"),
         "envelope_margin_m": Range(0, None, unit="m"),
         "reachable_speed": OneOf(REACHABLE_SPEEDS),
+        "late_rise_share": Range(0, 1),
         "blind_budget_factor": Range(1, None),
         "accept_max_foot_slip_mm": Range(0, None, unit="mm"),
         "accept_both_feet_off_ticks": Range(0, None),

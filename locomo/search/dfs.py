@@ -19,6 +19,13 @@ the search; one that skip_after nodes have failed (or the start, which has no al
 skipped for the rest of the search, and the search goes on towards the next one, as paper 1's
 search "recovers the mistracking of guideposts".
 
+Late rise (search.late_rise_share > 0): a search whose first pass has not found a motion within
+its share of the budget searches again from the start with each node's children ordered
+hold-first (by how far their legs move from the node's own keyframe, the zero step first) and
+standing reachable at the servos' speed limits, so that it tries the motions an optimiser
+finds where the first pass fails: the legs held flexed while the seat carries the pelvis and a
+fast rise in the last segment (docs/paper1.md, "Hold flexed, rise late").
+
 The unguided baseline is the same search with no guideposts: children ordered by the distance of
 their COM to the standing COM (GP_F), same moves, pruning, success test, limits and budget.
 """
@@ -133,6 +140,10 @@ class BudgetExhausted(Exception):
     pass
 
 
+class PassSpent(Exception):
+    """The first pass has used its share of the nodes (search.late_rise_share)."""
+
+
 class SubtreeSpent(Exception):
     """The current child of the start has used its share of the nodes (start_children_capped)."""
 
@@ -200,6 +211,12 @@ def reachable_top_speed(settings: DfsConfig, hints: LibraryMoves | None,
     return np.asarray(servo_rad_s, dtype=float)
 
 
+def late_rise_nodes(settings: DfsConfig) -> int:
+    """The nodes the late-rise pass is guaranteed (settings.late_rise_share of node_budget,
+    rounded down); 0 turns it off. The first pass may use the rest."""
+    return int(settings.late_rise_share * settings.node_budget)
+
+
 def standing_reachable(target_legs: np.ndarray, legs: np.ndarray, top_speed: np.ndarray,
                        left_s: float) -> np.ndarray:
     """Which leg postures (n, 3) still reach the standing legs (3,) in the `left_s` seconds
@@ -230,10 +247,14 @@ class _Run:
     misses: dict[str, int] = field(default_factory=dict)  # nodes that failed each guidepost
     start_child_cap: tuple[int, list[tuple[int, int]]] | None = None  # start_children_capped
     subtree_end: int | None = None  # nodes at which the current start child's share ends
+    pass_end: int | None = None  # nodes at which the first pass ends (late_rise_share)
+    hold_first: bool = False  # the late-rise pass: children ordered by how far the legs move
 
     def charge(self) -> None:
         if self.nodes >= self.settings.node_budget:
             raise BudgetExhausted
+        if self.pass_end is not None and self.nodes >= self.pass_end:
+            raise PassSpent
         if self.subtree_end is not None and self.nodes >= self.subtree_end:
             raise SubtreeSpent
         self.nodes += 1
@@ -265,9 +286,22 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     run.seated_trunk_z_m = values["trunk_z_m"]
     run.skipped.extend(_out_of_reach(run))
     root = Node(0, start_q.copy(), state, values, q_measured)
+    late_nodes = late_rise_nodes(settings)
+    if late_nodes:
+        if servo_rad_s is None:
+            raise ValueError("search.late_rise_share > 0: the search was given no servo limits")
+        run.pass_end = settings.node_budget - late_nodes
     found, exhausted = None, False
     try:
-        found = _expand(run, root)
+        try:
+            found = _expand(run, root)
+        except PassSpent:
+            found = None
+        if found is None and late_nodes:
+            # The rest of the budget (at least the share) goes to the late-rise pass.
+            run.pass_end, run.hold_first = None, True
+            run.top_speed = np.asarray(servo_rad_s, dtype=float)
+            found = _expand(run, root)
     except BudgetExhausted:
         exhausted = True
     elapsed = time.perf_counter() - started
@@ -378,7 +412,8 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
     """Keyframe postures one step on, reachable from here, best first: the training library's
     postures at t_next (by the COM each motion is expected to reach), then joint-angle steps
     from here (by the kinematic prediction of their COM, a less trusted guess; last of all
-    while the seat still carries the pelvis). A grid step is step_deg per step_ms of this
+    while the seat still carries the pelvis). In the late-rise pass (run.hold_first) the
+    least leg movement from here comes first. A grid step is step_deg per step_ms of this
     level's duration: the same joint speeds whatever the level times (level_times_ms)."""
     step = math.radians(run.settings.step_deg) * (t_next - node.t_ms) / run.settings.step_ms
     reach = run.settings.reach
@@ -401,9 +436,16 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
                                    (run.level_ms[-1] - t_next) / 1000)
     legs_next, score = legs_next[reachable], score[reachable]
     score = score + 1e-3 * np.linalg.norm(legs_next - target, axis=1)  # ties: nearer standing
+    order = np.argsort(score, kind="stable")
+    if run.hold_first:
+        # Hold flexed, rise late: the least leg movement first (the zero step holds the
+        # keyframe), the usual score among equal moves. Rounded so that float noise in the grid
+        # offsets does not split a ring of equal moves.
+        moved = np.round(np.linalg.norm(legs_next - node.q[run.joints[:, 0]], axis=1), 6)
+        order = np.lexsort((score, moved))
     full = _full(run, node, legs_next)
     seen: list[np.ndarray] = []
-    for i in np.argsort(score, kind="stable"):
+    for i in order:
         if any(np.max(np.abs(legs_next[i] - other)) < DISTINCT_RAD for other in seen):
             continue
         seen.append(legs_next[i])

@@ -107,7 +107,8 @@ def run_search(task: SearchTask) -> SearchResult:
     if dfs.check == "kinematic":
         sim = KinematicSegments(physics, LIFT_OFF_M)
     start, target = problem.start_q, problem.target_q
-    servo = leg_servo_speed_rad_s(robot) if dfs.reachable_speed == "servo" else None
+    servo = leg_servo_speed_rad_s(robot) \
+        if dfs.reachable_speed == "servo" or dfs.late_rise_share > 0 else None
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -401,9 +402,10 @@ def check_ablation(cfg: DictConfig) -> None:
 
 
 def check_reachable_speed(cfg: DictConfig) -> None:
-    """With search.reachable_speed=servo every leg pitch servo has a usable speed limit
-    (leg_servo_speed_rad_s), checked before any stage runs."""
-    if OmegaConf.select(cfg, "search.reachable_speed", default=None) == "servo":
+    """With search.reachable_speed=servo or search.late_rise_share > 0 every leg pitch servo
+    has a usable speed limit (leg_servo_speed_rad_s), checked before any stage runs."""
+    if OmegaConf.select(cfg, "search.reachable_speed", default=None) == "servo" \
+            or (OmegaConf.select(cfg, "search.late_rise_share", default=0) or 0) > 0:
         leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot))
 
 
