@@ -270,6 +270,15 @@ def blind_budget(dfs: DfsConfig, guided: int, guided_success: bool) -> int:
     return max(dfs.node_budget, math.ceil(dfs.blind_budget_factor * guided))
 
 
+def blind_settings(dfs: DfsConfig, node_budget: int) -> DfsConfig:
+    """The blind baseline's search settings: issue 14's blind (the same DFS, its grid children
+    by the planted-feet kinematic distance to the standing COM) at its own budget. The late-rise
+    pass orders children otherwise (hold-first) and keeps standing reachable at the servo
+    limits, so it is not blind's: search.late_rise_share is for the guided and library-unguided
+    searches only."""
+    return replace(dfs, node_budget=node_budget, late_rise_share=0.0)
+
+
 SEARCHES = TableSchema("searches", "one row per search run of this environment", (
     Column("label", pl.String, None, "the run: all, an ablation subset such as GP_1+GP_2, "
                                      "unguided (library, no guideposts) or blind"),
@@ -331,7 +340,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     budgets = {k: dfs.node_budget for k in runs}
     if dfs.run_blind:
         budgets[BLIND] = blind_budget(dfs, guided, results[pick].success)
-        blind = replace(dfs, node_budget=budgets[BLIND])
+        blind = blind_settings(dfs, budgets[BLIND])
         # To the run's workers (with the other environments' searches), or here if none.
         results[BLIND] = parallel_map(run_search, [replace(
             tasks[0], label=BLIND, settings=blind, hints=None)],
