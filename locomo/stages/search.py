@@ -107,8 +107,7 @@ def run_search(task: SearchTask) -> SearchResult:
     if dfs.check == "kinematic":
         sim = KinematicSegments(physics, LIFT_OFF_M)
     start, target = problem.start_q, problem.target_q
-    servo = leg_servo_speed_rad_s(robot) \
-        if dfs.reachable_speed == "servo" or dfs.late_rise_share > 0 else None
+    servo = search_servo_limits(robot, dfs)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -309,10 +308,29 @@ def tasks_for(cfg: DictConfig, inputs: Mapping[str, Dataset]) -> list[SearchTask
                        accept) for label in labels(dfs)]
 
 
-def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
+def search_servo_limits(robot: RobotSpec, dfs: DfsConfig) -> np.ndarray | None:
+    """The leg servo limits the search needs (leg_servo_speed_rad_s), or None where it needs
+    none: search.reachable_speed=servo keeps standing reachable at them, and so does
+    search.late_rise_share > 0 in its late-rise pass."""
+    reason = servo_limits_needed_by(dfs.reachable_speed, dfs.late_rise_share)
+    return leg_servo_speed_rad_s(robot, reason) if reason else None
+
+
+def servo_limits_needed_by(reachable_speed: str | None, late_rise_share: float | None) -> str:
+    """The setting that makes the search need the servo limits ("" where none does)."""
+    if reachable_speed == "servo":
+        return "search.reachable_speed=servo"
+    if (late_rise_share or 0) > 0:
+        return f"search.late_rise_share={late_rise_share:g}"
+    return ""
+
+
+def leg_servo_speed_rad_s(robot: RobotSpec,
+                          needed_by: str = "search.reachable_speed=servo") -> np.ndarray:
     """The servo velocity limit of each leg pitch joint (hip, knee, ankle; rad/s), the slower
-    leg's where the two differ: the speeds search.reachable_speed=servo keeps standing
-    reachable at. A limit that is not a finite positive number is refused, naming its key."""
+    leg's where the two differ: the speeds search.reachable_speed=servo (and the late-rise pass)
+    keep standing reachable at. A limit that is not a finite positive number is refused, naming
+    its key and `needed_by`, the setting that needs it."""
     indices = leg_pitch_indices(robot)
     speeds = np.array([[robot.joints[i].servo.max_velocity_rad_s for i in pair]
                        for pair in indices], dtype=float)
@@ -320,7 +338,7 @@ def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
     if bad.any():
         i = int(indices[bad][0])
         raise ConfigError(f"robot.joints[{i}].servo.max_velocity_rad_s ({robot.joint_names[i]}):"
-                          f" search.reachable_speed=servo needs a finite limit > 0, got "
+                          f" {needed_by} needs a finite limit > 0, got "
                           f"{robot.joints[i].servo.max_velocity_rad_s!r}")
     return speeds.min(axis=1)
 
