@@ -125,6 +125,7 @@ class SearchResult:
     budget_exhausted: bool = False
     acceptance_s: float = 0.0  # of search_s: whole-motion replays (robust acceptance)
     cost: dict[str, float] = field(default_factory=dict)  # what it simulated (SearchCost)
+    late_pass: bool = False  # the motion came from the late-rise pass (search.late_rise_share)
 
 
 LIFT_OFF_M = 0.005  # trunk this much above its seated height: the pelvis has left the seat
@@ -291,7 +292,7 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
         if servo_rad_s is None:
             raise ValueError("search.late_rise_share > 0: the search was given no servo limits")
         run.pass_end = settings.node_budget - late_nodes
-    found, exhausted = None, False
+    found, exhausted, late = None, False, False
     try:
         try:
             found = _expand(run, root)
@@ -302,6 +303,7 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
             run.pass_end, run.hold_first = None, True
             run.top_speed = np.asarray(servo_rad_s, dtype=float)
             found = _expand(run, root)
+            late = found is not None
     except BudgetExhausted:
         exhausted = True
     elapsed = time.perf_counter() - started
@@ -312,7 +314,7 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
     return SearchResult(True, run.nodes, len(path) - 1, elapsed,
                         [(n.t_ms / 1000, n.q) for n in path],
                         [g.name for g in guideposts if g.name in met],
-                        [g.name for g in guideposts if g.name not in met])
+                        [g.name for g in guideposts if g.name not in met], late_pass=late)
 
 
 def _met(run: _Run, path: list[Node]) -> set[str]:

@@ -368,7 +368,11 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     out.write_json("timing", {  # measured: wall times, costs (left out of the determinism check)
         "search_s": {k: round(r.search_s, 3) for k, r in results.items()},
         "acceptance_s": {k: round(r.acceptance_s, 3) for k, r in results.items()},
-        "cost": {k: r.cost for k, r in results.items()}})
+        "cost": {k: r.cost for k, r in results.items()},
+        # Which pass found each motion; only with a late-rise pass, so default datasets keep
+        # their timing.json as it was.
+        **({"late_pass": {k: r.late_pass for k, r in results.items()}}
+           if dfs.late_rise_share > 0 else {})})
     out.write_table("keyframes", pl.concat([keyframes_frame(robot.joint_names, r.keyframes, k)
                                             for k, r in results.items()]),
                     keyframes_schema(robot.joint_names))
