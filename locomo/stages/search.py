@@ -435,9 +435,20 @@ def check_ablation(cfg: DictConfig) -> None:
 def check_reachable_speed(cfg: DictConfig) -> None:
     """With search.reachable_speed=servo or search.late_rise_share > 0 every leg pitch servo
     has a usable speed limit (leg_servo_speed_rad_s), checked before any stage runs."""
-    if OmegaConf.select(cfg, "search.reachable_speed", default=None) == "servo" \
-            or (OmegaConf.select(cfg, "search.late_rise_share", default=0) or 0) > 0:
-        leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot))
+    reason = servo_limits_needed_by(OmegaConf.select(cfg, "search.reachable_speed", default=None),
+                                    OmegaConf.select(cfg, "search.late_rise_share", default=0))
+    if reason:
+        leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot), reason)
+
+
+def check_late_rise_share(cfg: DictConfig) -> None:
+    """A late-rise share too small to buy the second pass one node of search.node_budget would
+    change the dataset ids and search as if it were 0: refused."""
+    share = OmegaConf.select(cfg, "search.late_rise_share", default=0) or 0
+    budget = OmegaConf.select(cfg, "search.node_budget", default=None)
+    if share > 0 and budget is not None and int(share * budget) < 1:
+        raise ConfigError(f"search.late_rise_share={share:g} buys no node of "
+                          f"search.node_budget={budget}: use 0 or at least {1 / budget:g}")
 
 
 def check_levels_on_ticks(cfg: DictConfig) -> None:
@@ -471,7 +482,10 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 #     worlds_left and states_rebuilt.
 # (12, unchanged: search.reachable_speed, added at move_set, is left out of the reads there,
 #  locomo.reads.ADDED_AT_DEFAULT; servo gives datasets of their own ids.)
+# (12, unchanged: search.late_rise_share, added at 0, is left out of the reads there, likewise;
+#  any other share gives datasets of their own ids, and timing.json a `late_pass` per run.)
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
-              checks=(check_ablation, check_levels_on_ticks, check_reachable_speed),
+              checks=(check_ablation, check_levels_on_ticks, check_reachable_speed,
+                      check_late_rise_share),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
