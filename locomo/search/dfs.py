@@ -299,7 +299,10 @@ def search(sim: SegmentSimulator, settings: DfsConfig, start_q: np.ndarray,
         except PassSpent:
             found = None
         if found is None and late_nodes:
-            # The rest of the budget (at least the share) goes to the late-rise pass.
+            # The rest of the budget (at least the share) goes to the late-rise pass. What the
+            # first pass learned of the guideposts carries over: the skipped ones stay skipped
+            # and its misses count towards skip_after (so where the first pass was cut, i.e. S,
+            # shapes the second's skips).
             run.pass_end, run.hold_first = None, True
             run.top_speed = np.asarray(servo_rad_s, dtype=float)
             found = _expand(run, root)
@@ -395,6 +398,12 @@ def _try_children(run: _Run, node: Node, t_next: int,
             if not capped:
                 raise
             run.start_child_cap[1].append((tries, run.nodes))
+        except PassSpent:
+            # The late-rise pass starts again from the root: the cut path's states are not
+            # needed any more (released as the pass unwinds, one per level).
+            if child is not None:
+                run.sim.release(child.state)
+            raise
         finally:
             if capped:
                 run.subtree_end = None
