@@ -447,13 +447,14 @@ def _candidates(run: _Run, node: Node, t_next: int, subgoal: Guidepost | None):
                                    (run.level_ms[-1] - t_next) / 1000)
     legs_next, score = legs_next[reachable], score[reachable]
     score = score + 1e-3 * np.linalg.norm(legs_next - target, axis=1)  # ties: nearer standing
-    order = np.argsort(score, kind="stable")
     if run.hold_first:
         # Hold flexed, rise late: the least leg movement first (the zero step holds the
         # keyframe), the usual score among equal moves. Rounded so that float noise in the grid
         # offsets does not split a ring of equal moves.
         moved = np.round(np.linalg.norm(legs_next - node.q[run.joints[:, 0]], axis=1), 6)
         order = np.lexsort((score, moved))
+    else:
+        order = np.argsort(score, kind="stable")
     full = _full(run, node, legs_next)
     seen: list[np.ndarray] = []
     for i in order:
