@@ -11,15 +11,13 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from locomo.robots.spec import DEFAULT_SERVO_MODEL
-from locomo.search.config import DfsConfig
 
 # Keys added to a config group after datasets were made with it, and the value every older
 # dataset was made with: at that value the key is left out of the reads, so those datasets keep
 # their ids; any other value changes the id, as it changes the output.
 ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "robot": {"servo_model": DEFAULT_SERVO_MODEL},
-    "search": {"reachable_speed": DfsConfig.reachable_speed,
-               "late_rise_share": DfsConfig.late_rise_share},
+    "search": {"reachable_speed": "move_set", "late_rise_share": 0.0},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
 # so they never change a dataset id. motion.recovery is the play CLI's get-up loop
