@@ -18,6 +18,8 @@ USAGE = "usage: map_nodes.py SWEEP_DIR [SWEEP_DIR ...]"
 
 
 def nodes(row: dict, search: str) -> str:
+    """The library-unguided (`unguided_`) or blind (`blind_`) search's nodes, x before them
+    where it failed (the guided column is the cell's own `success` and nodes)."""
     count = row[f"{search}nodes_expanded"]
     return f"{count}" if row[f"{search}success"] else f"x{count}"
 
@@ -33,8 +35,8 @@ def main(sweep_dirs: list[Path]) -> None:
         guided = row["guided_nodes_expanded"] if stood else f"x{row['guided_nodes_expanded']}"
         ratio = "-"
         if stood and row["blind_success"]:
-            ratio = f"{row['blind_nodes_expanded'] / row['guided_nodes_expanded']:.2f}"
-            ratios.append(float(ratio))
+            ratios.append(row["blind_nodes_expanded"] / row["guided_nodes_expanded"])
+            ratio = f"{ratios[-1]:.2f}"
         print(f"| {height:g} mm {slope:+g} | {robust} | {row['search_run'] if stood else '-'} "
               f"| {guided} | {nodes(row, 'unguided_')} | {nodes(row, 'blind_')} | {ratio} |")
     print(f"blind/guided >= 10 in {sum(r >= 10 for r in ratios)} of the {len(ratios)} cells "
