@@ -1,7 +1,8 @@
 """Per cell of a generalisation map (assembled as map_assemble.py does, the last sweep holding a
 cell winning): the robust success rate, the search the motion came from, the guided,
 library-unguided and blind nodes (x: that search failed) and blind/guided where both stood up.
-Quoted in docs/paper1.md ("Hold flexed, rise late").
+Quoted in docs/paper1.md ("Hold flexed, rise late"); the order_map_* sweeps' blind column was
+searched with the late-rise pass (commit dee872a), which is not issue 14's blind.
 
     python docs/scripts/map_nodes.py SWEEP_DIR [SWEEP_DIR ...]
     python docs/scripts/map_nodes.py runs/2026-12-18/order_map_down runs/2026-12-18/order_map_rest
