@@ -107,7 +107,7 @@ def run_search(task: SearchTask) -> SearchResult:
     if dfs.check == "kinematic":
         sim = KinematicSegments(physics, LIFT_OFF_M)
     start, target = problem.start_q, problem.target_q
-    servo = leg_servo_speed_rad_s(robot) if dfs.reachable_speed == "servo" else None
+    servo = search_servo_limits(robot, dfs)
     guideposts = subset(learned, task.label)
     attrs = {a: column_for(a) for a in ("COM_x", "COM_z")}
     target_com = np.array([c["value"] for c in task.target["conditions"]])
@@ -269,6 +269,15 @@ def blind_budget(dfs: DfsConfig, guided: int, guided_success: bool) -> int:
     return max(dfs.node_budget, math.ceil(dfs.blind_budget_factor * guided))
 
 
+def blind_settings(dfs: DfsConfig, node_budget: int) -> DfsConfig:
+    """The blind baseline's search settings: issue 14's blind (the same DFS, its grid children
+    by the planted-feet kinematic distance to the standing COM) at its own budget. The late-rise
+    pass orders children otherwise (hold-first) and keeps standing reachable at the servo
+    limits, so it is not blind's: search.late_rise_share is for the guided and library-unguided
+    searches only."""
+    return replace(dfs, node_budget=node_budget, late_rise_share=0.0)
+
+
 SEARCHES = TableSchema("searches", "one row per search run of this environment", (
     Column("label", pl.String, None, "the run: all, an ablation subset such as GP_1+GP_2, "
                                      "unguided (library, no guideposts) or blind"),
@@ -299,10 +308,29 @@ def tasks_for(cfg: DictConfig, inputs: Mapping[str, Dataset]) -> list[SearchTask
                        accept) for label in labels(dfs)]
 
 
-def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
+def search_servo_limits(robot: RobotSpec, dfs: DfsConfig) -> np.ndarray | None:
+    """The leg servo limits the search needs (leg_servo_speed_rad_s), or None where it needs
+    none: search.reachable_speed=servo keeps standing reachable at them, and so does
+    search.late_rise_share > 0 in its late-rise pass."""
+    reason = servo_limits_needed_by(dfs.reachable_speed, dfs.late_rise_share)
+    return leg_servo_speed_rad_s(robot, reason) if reason else None
+
+
+def servo_limits_needed_by(reachable_speed: str | None, late_rise_share: float | None) -> str:
+    """The setting that makes the search need the servo limits ("" where none does)."""
+    if reachable_speed == "servo":
+        return "search.reachable_speed=servo"
+    if (late_rise_share or 0) > 0:
+        return f"search.late_rise_share={late_rise_share:g}"
+    return ""
+
+
+def leg_servo_speed_rad_s(robot: RobotSpec,
+                          needed_by: str = "search.reachable_speed=servo") -> np.ndarray:
     """The servo velocity limit of each leg pitch joint (hip, knee, ankle; rad/s), the slower
-    leg's where the two differ: the speeds search.reachable_speed=servo keeps standing
-    reachable at. A limit that is not a finite positive number is refused, naming its key."""
+    leg's where the two differ: the speeds search.reachable_speed=servo (and the late-rise pass)
+    keep standing reachable at. A limit that is not a finite positive number is refused, naming
+    its key and `needed_by`, the setting that needs it."""
     indices = leg_pitch_indices(robot)
     speeds = np.array([[robot.joints[i].servo.max_velocity_rad_s for i in pair]
                        for pair in indices], dtype=float)
@@ -310,7 +338,7 @@ def leg_servo_speed_rad_s(robot: RobotSpec) -> np.ndarray:
     if bad.any():
         i = int(indices[bad][0])
         raise ConfigError(f"robot.joints[{i}].servo.max_velocity_rad_s ({robot.joint_names[i]}):"
-                          f" search.reachable_speed=servo needs a finite limit > 0, got "
+                          f" {needed_by} needs a finite limit > 0, got "
                           f"{robot.joints[i].servo.max_velocity_rad_s!r}")
     return speeds.min(axis=1)
 
@@ -330,7 +358,7 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     budgets = {k: dfs.node_budget for k in runs}
     if dfs.run_blind:
         budgets[BLIND] = blind_budget(dfs, guided, results[pick].success)
-        blind = replace(dfs, node_budget=budgets[BLIND])
+        blind = blind_settings(dfs, budgets[BLIND])
         # To the run's workers (with the other environments' searches), or here if none.
         results[BLIND] = parallel_map(run_search, [replace(
             tasks[0], label=BLIND, settings=blind, hints=None)],
@@ -340,7 +368,11 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     out.write_json("timing", {  # measured: wall times, costs (left out of the determinism check)
         "search_s": {k: round(r.search_s, 3) for k, r in results.items()},
         "acceptance_s": {k: round(r.acceptance_s, 3) for k, r in results.items()},
-        "cost": {k: r.cost for k, r in results.items()}})
+        "cost": {k: r.cost for k, r in results.items()},
+        # Which pass found each motion; only with a late-rise pass, so default datasets keep
+        # their timing.json as it was.
+        **({"late_pass": {k: r.late_pass for k, r in results.items()}}
+           if dfs.late_rise_share > 0 else {})})
     out.write_table("keyframes", pl.concat([keyframes_frame(robot.joint_names, r.keyframes, k)
                                             for k, r in results.items()]),
                     keyframes_schema(robot.joint_names))
@@ -401,10 +433,22 @@ def check_ablation(cfg: DictConfig) -> None:
 
 
 def check_reachable_speed(cfg: DictConfig) -> None:
-    """With search.reachable_speed=servo every leg pitch servo has a usable speed limit
-    (leg_servo_speed_rad_s), checked before any stage runs."""
-    if OmegaConf.select(cfg, "search.reachable_speed", default=None) == "servo":
-        leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot))
+    """With search.reachable_speed=servo or search.late_rise_share > 0 every leg pitch servo
+    has a usable speed limit (leg_servo_speed_rad_s), checked before any stage runs."""
+    reason = servo_limits_needed_by(OmegaConf.select(cfg, "search.reachable_speed", default=None),
+                                    OmegaConf.select(cfg, "search.late_rise_share", default=0))
+    if reason:
+        leg_servo_speed_rad_s(OmegaConf.to_object(cfg.robot), reason)
+
+
+def check_late_rise_share(cfg: DictConfig) -> None:
+    """A late-rise share too small to buy the second pass one node of search.node_budget would
+    change the dataset ids and search as if it were 0: refused."""
+    share = OmegaConf.select(cfg, "search.late_rise_share", default=0) or 0
+    budget = OmegaConf.select(cfg, "search.node_budget", default=None)
+    if share > 0 and budget is not None and int(share * budget) < 1:
+        raise ConfigError(f"search.late_rise_share={share:g} buys no node of "
+                          f"search.node_budget={budget}: use 0 or at least {1 / budget:g}")
 
 
 def check_levels_on_ticks(cfg: DictConfig) -> None:
@@ -438,7 +482,10 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 #     worlds_left and states_rebuilt.
 # (12, unchanged: search.reachable_speed, added at move_set, is left out of the reads there,
 #  locomo.reads.ADDED_AT_DEFAULT; servo gives datasets of their own ids.)
+# (12, unchanged: search.late_rise_share, added at 0, is left out of the reads there, likewise;
+#  any other share gives datasets of their own ids, and timing.json a `late_pass` per run.)
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
-              checks=(check_ablation, check_levels_on_ticks, check_reachable_speed),
+              checks=(check_ablation, check_levels_on_ticks, check_reachable_speed,
+                      check_late_rise_share),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
