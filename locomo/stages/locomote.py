@@ -273,6 +273,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # evaluation worlds (summaries.json `robust`; the evaluation set is read); mode summaries carry
 # the steady state and the physical quality figures (issue 15).
 # 7: reads robot.joint_roles (issue 18).
-STAGE = Stage(name="locomote", schema_version=7, inputs=(), reads=reads, build=build,
+# 8: a fall is judged from the first tick the robot stands within Robotis' STANDUP band
+# (mode_metrics.stood_up), not within the stand cone alone: `fell` (and so held_and_stood and
+# the robust basics) changes for runs that rise through 45-50 deg leaning back (issue 15).
+STAGE = Stage(name="locomote", schema_version=8, inputs=(), reads=reads, build=build,
               catalogue_keys=WORLD_KEYS,
               checks=(check_locomotion_motion,))

@@ -97,6 +97,8 @@ def test_losing_the_posture_or_rolling_over_is_a_fall() -> None:
     cols["trunk_front_z"][20:80] = 0.0  # chest horizontal for 0.48 s > lost_posture_s
     assert mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)["fell"]
     cols["trunk_front_z"][:] = -1.0
+    cols["trunk_front_z"][:5] = 0.0  # standing first, as every mode starts
+    cols["cycle"][:5] = -1
     cols["trunk_left_z"][50] = 0.95  # on its side for one tick
     summary = mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)
     assert summary["flipped"] and summary["fell"]
@@ -108,6 +110,7 @@ def test_going_down_after_the_cycles_is_the_way_back_not_a_fall_of_the_mode() ->
     cols["cycle"][:] = -1
     cols["cycle"][10:60] = 0  # ticks 60.. are the way back to standing
     cols["trunk_front_z"][:] = -1.0
+    cols["trunk_front_z"][:10] = 0.0  # standing before the cycles, as every mode starts
     cols["trunk_left_z"][80] = 0.95  # rolls onto its side on the way back
     summary = mode_summary(cols, run, FallConfig(), DT, 0.5, 0.2, 0.016)
     assert not summary["fell"] and summary["down_on_way_back"]
@@ -193,3 +196,40 @@ def test_relock_time_is_from_the_kick_to_the_last_unlocked_tick() -> None:
 ])
 def test_stood_means_ended_standing_without_a_fall(ended_standing, fell, expected) -> None:
     assert stood({"ended_standing": ended_standing, "fell": fell}) is expected
+
+
+def _pitched(cols: dict[str, np.ndarray], back_deg: np.ndarray) -> dict[str, np.ndarray]:
+    """The columns with the trunk pitched `back_deg` (per tick) backwards from upright."""
+    pitch = np.radians(back_deg)
+    return cols | {"trunk_up_z": np.cos(pitch), "trunk_front_z": np.sin(pitch)}
+
+
+def test_rising_from_the_back_through_45_to_50_deg_is_not_a_fall() -> None:
+    """Stock `b up`'s rise (docs/motions.md): the trunk passes 45-50 deg leaning back, within the
+    stand posture's 50 deg cone, while it only rises; the robot never went down."""
+    back_deg = np.r_[np.linspace(90.0, 47.0, 60), np.full(20, 47.0), np.linspace(47.0, 5.0, 40),
+                     np.full(30, 5.0)]
+    cols = _pitched(columns(len(back_deg)), back_deg)
+    summary = mode_summary(cols, PageRunConfig(pages=["b up"], start_posture="supine"),
+                           FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert not summary["flipped"] and not summary["fell"] and summary["ended_standing"]
+
+
+def test_standing_then_tipping_onto_the_back_is_a_fall() -> None:
+    back_deg = np.r_[np.zeros(40), np.linspace(0.0, 90.0, 30), np.full(30, 90.0)]
+    cols = _pitched(columns(len(back_deg)), back_deg)
+    summary = mode_summary(cols, PageRunConfig(pages=["x"]), FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert summary["flipped"] and summary["fell"]
+
+
+def test_a_get_up_that_squats_upright_then_lies_face_down_fell() -> None:
+    """As stock `f up` at 90 % torque: the trunk comes within the stand cone leaning forward in
+    the squat (forward axis below horizontal), then the robot tips over and lies face down."""
+    forward_deg = np.r_[np.linspace(90.0, 40.0, 50), np.linspace(40.0, 90.0, 30), np.full(40, 90.0)]
+    cols = _pitched(columns(len(forward_deg)), -forward_deg)
+    cols["com_world_z_m"] = np.r_[np.linspace(0.06, 0.14, 50), np.linspace(0.14, 0.06, 30),
+                                  np.full(40, 0.06)]
+    cols["com_z_m"] = cols["com_world_z_m"]
+    summary = mode_summary(cols, PageRunConfig(pages=["f up"], start_posture="prone"),
+                           FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert summary["flipped"] and summary["fell"] and not summary["ended_standing"]

@@ -214,7 +214,7 @@ def test_motion_recovery_is_in_no_stage_reads_at_any_value() -> None:
         ["+experiment=paper2", "workers=2", *changes])), {})
         for changes in ((), ("motion.recovery.max_attempts=3", "motion.recovery.gap_s=0.5",
                              "motion.recovery.forward_page=get_up_prone"))}
-    assert set(ids.values()) == {"35839030f32c87523129"}
+    assert set(ids.values()) == {"73999b3fbf6a0b660c72"}
 
 
 def test_a_non_finite_reading_is_a_failed_read_that_leaves_the_flag() -> None:

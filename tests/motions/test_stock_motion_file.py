@@ -110,6 +110,18 @@ def test_b_up_stands_the_model_up_from_lying_face_up(capsys: pytest.CaptureFixtu
     result = json.loads(capsys.readouterr().out)
     assert code == 0 and result["ended_standing"] is True
     assert result["time_to_stand_s"] < 4.5 and result["clipped_targets"] == []
+    # The rise passes 45-50 deg leaning back while the trunk only rises: not a fall.
+    assert result["fell"] is False
+
+
+def test_f_up_tipping_face_down_at_90pct_torque_is_a_fall(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """The fall rule's negative control: at 90 % torque `f up`'s squat brings the trunk within
+    the stand cone, leaning forward, then tips over the toes face down (docs/motions.md)."""
+    code = main([str(STOCK), "--page", "f up", "--from", "prone", "--perturbation",
+                 "torque_90pct", "--json"])
+    result = json.loads(capsys.readouterr().out)
+    assert code == 1 and result["ended_standing"] is False and result["fell"] is True
 
 
 def test_f_up_stands_the_model_up_from_lying_face_down(capsys: pytest.CaptureFixture[str]) -> None:
