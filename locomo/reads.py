@@ -6,10 +6,12 @@ stage package.
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from locomo.motions.recovery import RecoveryConfig
 from locomo.robots.spec import DEFAULT_SERVO_MODEL
 from locomo.search.config import DfsConfig
 
@@ -19,11 +21,13 @@ from locomo.search.config import DfsConfig
 ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "robot": {"servo_model": DEFAULT_SERVO_MODEL},
     "search": {"reachable_speed": DfsConfig.reachable_speed},
+    # locomote schema 8 runs the stock pages (motion.stock), and with them Robotis' get-up loop
+    # (motion.recovery), which no stage read before.
+    "motion": {"stock": {}, "recovery": asdict(RecoveryConfig())},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
-# so they never change a dataset id. motion.recovery is the play CLI's get-up loop
-# (locomo.motions.play --recover); no stage plays it.
-NOT_READ_BY_STAGES: dict[str, frozenset[str]] = {"motion": frozenset({"recovery"})}
+# so they never change a dataset id (none at present).
+NOT_READ_BY_STAGES: dict[str, frozenset[str]] = {}
 
 
 def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:

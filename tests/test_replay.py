@@ -42,6 +42,8 @@ PAPER2_TINY = [
     *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
+    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
+      for r in ("", "_recover")),
     "motion.snapshots.frames=1",
     # Table I robust: the hop also runs in one evaluation world (not all 8: seconds, not a minute)
     "motion.robust_perturbations=[friction_125pct]",

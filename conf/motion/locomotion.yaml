@@ -70,3 +70,20 @@ basics:
   get_up_supine:
     pages: [get_up_supine]
     start_posture: supine
+
+# The real robot's own pages (issue 15 item 5): sequences of the stock DARwIn-OP motion file
+# (../shared/reference/robotis/motion_4096.bin, imported as Robotis loads it), played as
+# Robotis plays them (the slopes' P gains, the ramps) and judged like the basics: single shot,
+# and (`recover`) followed by Robotis' get-up loop, the demo's StatusCheck, which runs on every
+# main-loop iteration (motion.recovery: `f up` / `b up` while the fall flag says fallen).
+# The single shots are locomo.motions.play.STOCK_SEQUENCES (the play CLI's and the docs
+# scripts' names).
+stock:
+  walkready: {pages: [walkready]}
+  sit_down_stand_up: {pages: [sit down, stand up]}
+  f_up: {pages: [f up], start_posture: prone}
+  b_up: {pages: [b up], start_posture: supine}
+  walkready_recover: {pages: [walkready], recover: true}
+  sit_down_stand_up_recover: {pages: [sit down, stand up], recover: true}
+  f_up_recover: {pages: [f up], start_posture: prone, recover: true}
+  b_up_recover: {pages: [b up], start_posture: supine, recover: true}

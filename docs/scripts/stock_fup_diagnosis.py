@@ -33,14 +33,14 @@ import numpy as np
 
 from locomo.config import compose_config
 from locomo.motions.locomotion import PageRunConfig
-from locomo.motions.play import Setup, play_and_judge
+from locomo.motions.play import Setup, play_and_judge, stock_library
 from locomo.motions.runner import FloorContact
 from locomo.motions.zmp import support_margin_m
 from locomo.robots.spec import SERVO_MODELS
 from locomo.sim.world import World
 
 sys.path.insert(0, str(Path(__file__).parent))
-from stock_pages_worlds import setup_of, stock_library, world_names  # noqa: E402
+from stock_pages_worlds import setup_of, world_names  # noqa: E402
 
 PAGE, POSTURE, HOLD_S = "f up", "prone", 1.0
 # Page steps (0-based, as the trace's `step`): the arm throw that lifts the robot onto its
@@ -163,7 +163,7 @@ def diagnose(name: str, setup: Setup) -> Diagnosis:
     """Play f up from prone in the setup's world and diagnose it (see the module's doc)."""
     run = PageRunConfig(pages=[PAGE], start_posture=POSTURE, hold_s=HOLD_S)
     ticks: list[Tick] = []
-    played, result = play_and_judge(setup, stock_library(setup), run, on_tick=_reader(ticks))
+    played, result = play_and_judge(setup, stock_library(setup.robot), run, on_tick=_reader(ticks))
     c = played.columns
     steps = np.where(c["segment"] == PAGE, c["step"], -1)
     summary = summarise(steps, c["t_s"], c["body_pitch_rad"], c["gyro_y_rad_s"], ticks,

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import warnings
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -35,15 +34,14 @@ from typing import Any, NamedTuple
 from locomo.config import compose_config
 from locomo.motions.locomotion import PageRunConfig
 from locomo.motions.mode_metrics import stood
-from locomo.motions.pages import PageLibrary
 from locomo.motions.play import (
     STOCK_MOTION_FILE,
     STOCK_SEQUENCES,
     Setup,
     compose_setup,
     describe_attempt,
-    load_library,
     play_and_judge,
+    stock_library,
 )
 from locomo.robots.spec import SERVO_MODELS
 from locomo.sim.perturb import perturbed
@@ -92,14 +90,6 @@ def setup_of(world: str, overrides: Sequence[str] = ()) -> Setup:
     return Setup(robot, env, base.motion, seed)
 
 
-def stock_library(setup: Setup, source: str = str(STOCK_MOTION_FILE)) -> PageLibrary:
-    """The stock motion file (or another library the play CLI takes) for the setup's robot,
-    as the play CLI loads it."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the import warnings are the CLI's business
-        return load_library(source, setup.robot, setup.robot.control_dt_s)
-
-
 def stands(job: tuple[str, str, str, tuple[str, ...], bool]) -> Result:
     """The Result of one run with that servo model and those extra config overrides, with
     Robotis' get-up loop if asked."""
@@ -109,7 +99,7 @@ def stands(job: tuple[str, str, str, tuple[str, ...], bool]) -> Result:
     setup = setup_of(world, [f"robot.servo_model={servo_model}", *overrides,
                              *(OWN_RECOVERY if own else ())])
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
-    library = stock_library(setup, OWN_LIBRARY) if own else stock_library(setup)
+    library = stock_library(setup.robot, OWN_LIBRARY if own else STOCK_MOTION_FILE)
     _, result = play_and_judge(setup, library, run, with_recovery=with_recovery)
     return Result(sequence, world, bool(result["ended_standing"]), bool(result["fell"]),
                   result["time_to_stand_s"], result["attempts"])

@@ -16,12 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from locomo.motions.locomotion import PageRunConfig
-from locomo.motions.play import STOCK_SEQUENCES, compose_setup, play_and_judge
+from locomo.motions.play import STOCK_SEQUENCES, compose_setup, play_and_judge, stock_library
 from locomo.robots.spec import SERVO_MODELS
 from locomo.sim.world import World
 
 sys.path.insert(0, str(Path(__file__).parent))
-from stock_pages_worlds import HOLD_S, stock_library  # noqa: E402
+from stock_pages_worlds import HOLD_S  # noqa: E402
 
 FALL_AT_S = 0.75
 
@@ -32,7 +32,7 @@ def row(servo_model: str) -> str:
         settled = world.reset("standing")
     pages, posture = STOCK_SEQUENCES["walkready"]
     run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
-    played, result = play_and_judge(setup, stock_library(setup), run)
+    played, result = play_and_judge(setup, stock_library(setup.robot), run)
     t_s = played.columns["t_s"]
     at = int(np.argmin(np.abs(t_s - FALL_AT_S)))
     pitch_deg = math.degrees(played.columns["body_pitch_rad"][at])

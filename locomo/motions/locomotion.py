@@ -4,8 +4,9 @@ to judge it.
 `walk` holds the robot's CPG walking defaults (conf/motion/robot_walk/<robot>.yaml), `pages`
 its page library (conf/motion/pages/<robot>.yaml); either is empty for a robot without one.
 `walk_runs` are walks at one command each, `modes` the alternative locomotion modes of Table I,
-`basics` the other pages (get-ups, sit/stand). The dataclasses are the Hydra schema of the
-group; plain mutable dataclasses, treat as read-only.
+`basics` the other pages (get-ups, sit/stand), `stock` sequences of the real robot's own pages.
+The dataclasses are the Hydra schema of the group; plain mutable dataclasses, treat as
+read-only.
 """
 
 from __future__ import annotations
@@ -90,6 +91,28 @@ class PageRunConfig:
 
 
 @dataclass
+class StockRunConfig:
+    """A sequence of the real robot's own pages (the stock DARwIn-OP motion file,
+    play.STOCK_MOTION_FILE, imported as Robotis loads it) played as the play CLI plays them
+    (each page's next-chain at its Robotis P gains and ramps, from `start_posture`, then the
+    last targets held hold_s), and judged as a basic page run. `recover`: after the pages,
+    Robotis' get-up loop (StatusCheck, motion.recovery), as `play --recover`."""
+
+    pages: list[str] = field(default_factory=list)
+    start_posture: str = "standing"
+    hold_s: float = 1.0
+    recover: bool = False
+
+    RANGES: ClassVar[dict[str, Rule]] = {"start_posture": OneOf(START_POSTURES),
+                                         "hold_s": Range(0, None, unit="s")}
+
+    def page_run(self) -> PageRunConfig:
+        """The run as the measurements (mode_metrics.mode_summary) take it."""
+        return PageRunConfig(pages=list(self.pages), start_posture=self.start_posture,
+                             hold_s=self.hold_s)
+
+
+@dataclass
 class FallConfig:
     """What counts as a fall (flipped or lost posture); angles between trunk axes and gravity."""
 
@@ -131,8 +154,10 @@ class LocomotionConfig:
     basics: dict[str, PageRunConfig] = field(default_factory=dict)
     fall: FallConfig = field(default_factory=FallConfig)
     snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
-    # Robotis' get-up loop (StatusCheck), played only where asked for (the play CLI's
-    # --recover); no stage reads it, so it is in no dataset id (reads.NOT_READ_BY_STAGES).
+    # The stock DARwIn-OP pages (issue 15 item 5), run by locomote like the basics.
+    stock: dict[str, StockRunConfig] = field(default_factory=dict)
+    # Robotis' get-up loop (StatusCheck), played where asked for: the stock runs with
+    # `recover`, the play CLI's --recover.
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     # Hop flight: every floor contact gone for at least this long (contact jitter is shorter).
     min_flight_s: float = 0.016
@@ -203,6 +228,25 @@ def check_locomotion(cfg: LocomotionConfig, robot: RobotSpec) -> None:
         for name, run in getattr(cfg, group).items():
             if library is not None:  # check_robot_has: page runs come with a library
                 _check_run(run, f"motion.{group}.{name}", library)
+    if cfg.stock:
+        _check_stock(cfg, robot)
+
+
+def _check_stock(cfg: LocomotionConfig, robot: RobotSpec) -> None:
+    """The stock runs' pages, and the get-up loop's where a run recovers, are in the stock
+    motion file as imported for the robot."""
+    from locomo.motions.play import stock_library  # play imports this module
+
+    stock = stock_library(robot)
+    for name, run in cfg.stock.items():
+        where = f"motion.stock.{name}"
+        if not run.pages:
+            raise ValueError(f"{where}.pages: needs at least one page")
+        wanted = [*run.pages, *((cfg.recovery.forward_page, cfg.recovery.backward_page)
+                                if run.recover else ())]
+        for page in wanted:
+            if page not in stock:
+                raise ValueError(f"{where}: no page '{page}' in {stock.source}")
 
 
 def _check_walk_extras(walk: WalkRunConfig, where: str) -> None:

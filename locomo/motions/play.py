@@ -34,6 +34,7 @@ stood, or a physics blow-up. Exit codes: 0 ended standing, 1 not, 2 bad input (o
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import re
@@ -45,9 +46,15 @@ from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
+import yaml
 from omegaconf import OmegaConf
 
-from locomo.motions.locomotion import START_POSTURES, LocomotionConfig, PageRunConfig
+from locomo.motions.locomotion import (
+    START_POSTURES,
+    LocomotionConfig,
+    PageRunConfig,
+    StockRunConfig,
+)
 from locomo.motions.mode_metrics import mode_summary
 from locomo.motions.pages import (
     MotionManager,
@@ -75,11 +82,28 @@ PAGES_DIR = Path(__file__).resolve().parents[2] / "conf" / "motion" / "pages"
 # The stock Robotis motion file, in the shared reference folder beside the repository.
 STOCK_MOTION_FILE = (Path(__file__).resolve().parents[3] / "shared" / "reference" / "robotis"
                      / "motion_4096.bin")
+# The key of the stock file's sha256 in the locomote stage's reads (its stock runs play it).
+STOCK_SHA256_KEY = "stock_motion_file_sha256"
+LOCOMOTION_CONFIG = PAGES_DIR.parent / "locomotion.yaml"
+
+
+def stock_file_sha256() -> str:
+    """The stock motion file's sha256 (hex); "missing" without the file."""
+    if not STOCK_MOTION_FILE.is_file():
+        return "missing"
+    return hashlib.sha256(STOCK_MOTION_FILE.read_bytes()).hexdigest()
+
+
+def _stock_sequences() -> dict[str, tuple[tuple[str, ...], str]]:
+    """The single-shot stock runs of paper 2's config (motion.stock without `recover`)."""
+    runs = yaml.safe_load(LOCOMOTION_CONFIG.read_text())["stock"]
+    return {name: (tuple(run.pages), run.start_posture)
+            for name, run in ((n, StockRunConfig(**r)) for n, r in runs.items())
+            if not run.recover}
+
+
 # The stock page sequences issue 15 names: (pages played in order, start posture).
-STOCK_SEQUENCES: dict[str, tuple[tuple[str, ...], str]] = {
-    "walkready": (("walkready",), "standing"),
-    "sit_down_stand_up": (("sit down", "stand up"), "standing"),
-    "f_up": (("f up",), "prone"), "b_up": (("b up",), "supine")}
+STOCK_SEQUENCES: dict[str, tuple[tuple[str, ...], str]] = _stock_sequences()
 EXPERIMENT = "+experiment=paper2"
 REPORTED = ("ended_standing", "fell", "time_to_stand_s", "blown_up", "down_on_way_back",
             "final_trunk_up_z", "final_trunk_front_z", "final_com_height_fraction",
@@ -132,21 +156,31 @@ def load_library(source: str, robot: RobotSpec, control_dt_s: float,
     return load_page_library(path, robot.joint_names)
 
 
+def stock_library(robot: RobotSpec, source: str | Path = STOCK_MOTION_FILE) -> PageLibrary:
+    """The stock motion file (or another library load_library takes) for the robot, as the
+    play CLI loads it, without its import warnings (the CLI prints them; the runs that play
+    it need the pages only)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return load_library(str(source), robot, robot.control_dt_s)
+
+
 TickReader = Callable[[World, float, FloorContact], None]
 
 
 def play(world: World, library: PageLibrary, pages: Sequence[str], posture: str,
          hold_s: float, on_tick: TickReader | None = None,
-         recovery: RecoveryConfig | None = None) -> Played:
+         recovery: RecoveryConfig | None = None, trace: Trace | None = None) -> Played:
     """Reset to the posture, play each page's chain in turn (one manager tick per control
     tick, the servos at the page's P gains), then, given `recovery`, Robotis' get-up loop
-    (get_up_loop), then hold the last targets for hold_s.
+    (get_up_loop), then hold the last targets for hold_s. The ticks go into `trace` (a new
+    one if None; the locomote stage's renders its frames).
     on_tick(world, t_s, floor) runs after each traced tick with the floor contact the trace
     used (a diagnosis reading what the trace does not keep, e.g. the servo torques). A tick's
     `step` is the manager's step before tick(): the step whose targets that tick commands
     (tick() moves to the next step after a step's last tick)."""
     names = world.robot.joint_names
-    trace = Trace(names)
+    trace = Trace(names) if trace is None else trace
     world.reset(posture)
     ticker = _Ticker(world, MotionManager(library, world.control_dt_s), trace, on_tick,
                      dict(zip(names, world.joint_positions().tolist(), strict=True)))

@@ -1,6 +1,6 @@
-"""Paper 2's runs as tasks: one walk, mode or basic of a locomotion config in one world, played
-and measured. The locomote stage runs them in parallel; locomo.replay and locomo.tuning re-run
-single ones, so all three measure a run the same way.
+"""Paper 2's runs as tasks: one walk, mode, basic or stock run of a locomotion config in one
+world, played and measured. The locomote stage runs them in parallel; locomo.replay and
+locomo.tuning re-run single ones, so all three measure a run the same way.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from locomo.motions.cpg import CpgWalker, CpgWalkParams, WalkerBody
 from locomo.motions.locomotion import LocomotionConfig, PageRunConfig, page_library, walk_params
 from locomo.motions.mode_metrics import mode_summary, walk_summary
 from locomo.motions.pages import PageLibrary
+from locomo.motions.play import play, stock_library
 from locomo.motions.runner import Trace, run_pages, run_walk
 from locomo.parallel import resources
 from locomo.robots.roles import hop_knees
@@ -23,7 +24,7 @@ from locomo.sim.config import EnvConfig
 from locomo.sim.perturb import Perturbation, perturbed
 from locomo.sim.world import World
 
-KINDS = ("walk", "mode", "basic")
+KINDS = ("walk", "mode", "basic", "stock")
 
 
 @dataclass(frozen=True)
@@ -39,15 +40,17 @@ class RunTask:
 
 def tasks_for(robot: RobotSpec, env: EnvConfig, motion: LocomotionConfig,
               seed: int) -> list[RunTask]:
-    """Every run of `motion` (walk_runs, modes, basics, in that order) in this world."""
-    names = {"walk": motion.walk_runs, "mode": motion.modes, "basic": motion.basics}
+    """Every run of `motion` (walk_runs, modes, basics, stock, in that order) in this world."""
+    names = {"walk": motion.walk_runs, "mode": motion.modes, "basic": motion.basics,
+             "stock": motion.stock}
     return [RunTask(kind, name, robot, env, motion, seed)
             for kind in KINDS for name in names[kind]]
 
 
 class RobotRuns:
     """What every run of one robot and motion config reads and no run changes: the page
-    library, the walking defaults and the walker's body (joint roles, leg geometry). Each is
+    library, the stock motion file's pages, the walking defaults and the walker's body (joint
+    roles, leg geometry). Each is
     built on first use; `robot_runs` keeps one per robot and config in a process, so a worker
     builds them once, not once per run."""
 
@@ -57,6 +60,11 @@ class RobotRuns:
     @functools.cached_property
     def library(self) -> PageLibrary | None:
         return page_library(self.motion, self.robot.joint_names)
+
+    @functools.cached_property
+    def stock_library(self) -> PageLibrary:
+        """The stock motion file imported for the robot (play.stock_library)."""
+        return stock_library(self.robot)
 
     @functools.cached_property
     def walk_params(self) -> CpgWalkParams:
@@ -100,12 +108,20 @@ def simulate_run(task: RunTask, world: World, trace: Trace) -> dict[str, Any]:
         walk = motion.walk_runs[task.name]
         run_walk(world, pieces.library, pieces.walker(), walk, trace)
         return walk_summary(trace.columns, walk.duration_s, motion.fall, walk.phase_kick_s)
-    run = _page_run(motion, task)
-    run_pages(world, pieces.library, run, trace)
+    if task.kind == "stock":
+        stock = motion.stock[task.name]
+        run = stock.page_run()
+        played = play(world, pieces.stock_library, run.pages, run.start_posture, run.hold_s,
+                      recovery=motion.recovery if stock.recover else None, trace=trace)
+        extra = {"played": played.chain, "attempts": played.attempts}
+    else:
+        run = _page_run(motion, task)
+        run_pages(world, pieces.library, run, trace)
+        extra = {}
     return mode_summary(trace.columns, run, motion.fall, world.control_dt_s,
                         motion.body_length_m, standing_com_z_m, motion.min_flight_s,
                         weight_n(task.robot, task.env),
-                        knees=hop_knees(task.robot))
+                        knees=hop_knees(task.robot)) | extra
 
 
 def weight_n(robot: RobotSpec, env: EnvConfig) -> float:
@@ -118,12 +134,13 @@ def _page_run(motion: LocomotionConfig, task: RunTask) -> PageRunConfig:
     return motion.modes[task.name] if task.kind == "mode" else motion.basics[task.name]
 
 
-ROBUST_KINDS = ("mode", "basic")  # what runs in every evaluation world (walks: nominal only)
+# what runs in every evaluation world (walks: nominal only)
+ROBUST_KINDS = ("mode", "basic", "stock")
 
 
 def robust_tasks(robot: RobotSpec, env: EnvConfig, motion: LocomotionConfig, seed: int,
                  evaluation: dict[str, Perturbation]) -> list[RunTask]:
-    """Every mode and basic in each evaluation world (those `motion.robust_perturbations`
+    """Every mode, basic and stock run in each evaluation world (those `motion.robust_perturbations`
     names, default all), built as locomo.replay builds a perturbed world."""
     names = list(evaluation) if motion.robust_perturbations is None \
         else motion.robust_perturbations

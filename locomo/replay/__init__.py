@@ -4,10 +4,11 @@ world its dataset was made in or a changed one (overrides, a named perturbation)
 - Paper 1 (`search`, `evaluate` datasets): one search run's keyframes (default: the reported
   motion; an evaluate dataset replays its input search dataset's motion) played from seated
   and judged by the stand-up success test, as the evaluate stage does.
-- Paper 2 (`locomote` datasets): one run (walk, mode or basic page; default every run) with its
-  controller re-run closed loop as locomote runs it (the CPG walker with its gyro feedback, the
-  motion manager with its ZMP action), measured by the same functions. Success: the mode held
-  (no fall) and the robot ended standing.
+- Paper 2 (`locomote` datasets): one run (walk, mode, basic page or stock run; default every
+  run) with its controller re-run closed loop as locomote runs it (the CPG walker with its gyro
+  feedback, the motion manager with its ZMP action, Robotis' get-up loop), measured by the same
+  functions; a stock run needs the stock motion file the dataset was made with (its sha256).
+  Success: the mode held (no fall) and the robot ended standing.
 
 The robot, env and seed come from the dataset card's config. Nothing is written into the lake.
 """
@@ -55,6 +56,11 @@ from locomo.episodes import ReplayOutcome, replay_standup, standup_episode  # no
 from locomo.lake import Dataset, Lake  # noqa: E402
 from locomo.motions.locomotion import LocomotionConfig  # noqa: E402
 from locomo.motions.mode_metrics import standing_upright  # noqa: E402
+from locomo.motions.play import (  # noqa: E402
+    STOCK_MOTION_FILE,
+    STOCK_SHA256_KEY,
+    stock_file_sha256,
+)
 from locomo.motions.runner import Trace  # noqa: E402
 from locomo.motions.runs import RunTask, simulate_run, tasks_for  # noqa: E402
 from locomo.motions.standup import StandupLibraryConfig  # noqa: E402
@@ -310,8 +316,18 @@ def locomote_replays(dataset: Dataset, run: str | None, world: ReplayWorld,
                      context: ReplayContext) -> list[Replay]:
     motion: LocomotionConfig = _structured(LocomotionConfig, dataset.config["motion"])
     tasks = pick_runs(tasks_for(world.robot, world.env, motion, world.seed), run, dataset.id)
+    if any(task.kind == "stock" for task in tasks):
+        check_stock_file(dataset)
     return [context.replay(f"{task.kind}_{task.name}", *locomotion_outcome(task))
             for task in tasks]
+
+
+def check_stock_file(dataset: Dataset) -> None:
+    """The stock motion file is the one the dataset's stock runs played (locomote's reads)."""
+    recorded, found = dataset.config.get(STOCK_SHA256_KEY), stock_file_sha256()
+    if recorded != found:
+        raise ReplayError(f"{STOCK_MOTION_FILE}: sha256 {found[:12]}, but dataset {dataset.id} "
+                          f"played one of sha256 {str(recorded)[:12]}")
 
 
 def pick_runs(tasks: list[RunTask], run: str | None, dataset_id: str) -> list[RunTask]:
@@ -363,6 +379,8 @@ def locomotion_margins(kind: str, columns: dict[str, np.ndarray], summary: dict[
                           "lateral_drift_m": round(summary["lateral_drift_m"], 4),
                           "heading_change_deg": round(summary["heading_change_deg"], 3)}
     stand_s = summary["time_to_stand_s"]
+    if "attempts" in summary:  # a stock run: the get-ups Robotis' loop played
+        margins["get_ups"] = len(summary["attempts"])
     return margins | {"cycles": summary["cycles"],
                       "lost_posture_s": round(summary["lost_posture_s"], 3),
                       "time_to_stand_s": None if stand_s is None else round(stand_s, 3),

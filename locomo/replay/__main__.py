@@ -28,7 +28,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("overrides", nargs="*", metavar="KEY=VALUE",
                    help="robot.*, env.*, seed, lake.root (Hydra syntax)")
     p.add_argument("--run", help="paper 1: a search run label (default: the reported motion); "
-                                 "paper 2: a walk, mode or basic run (default: every run)")
+                                 "paper 2: a walk, mode, basic or stock run (default: every "
+                                 "run)")
     p.add_argument("--perturbation", help="a named perturbation of the suite, on top")
     p.add_argument("--json", action="store_true", help="one JSON object per run on stdout")
     return p

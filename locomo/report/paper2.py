@@ -1,6 +1,6 @@
-"""Paper 2 report: Table I beside the paper's, the walking table, the basic pages, the
-motor-position plots of forward and backward crawling (paper Figs. 5 and 7) and a snapshot
-strip per run. Reads only the `locomote` dataset."""
+"""Paper 2 report: Table I beside the paper's, the walking table, the basic pages, the real
+robot's stock pages, the motor-position plots of forward and backward crawling (paper Figs. 5
+and 7) and a snapshot strip per run. Reads only the `locomote` dataset."""
 
 from __future__ import annotations
 
@@ -160,14 +160,41 @@ def robust_of(name: str, runs: dict[str, dict[str, Any]]) -> dict[str, Any]:
 
 
 def _robust_basic(runs: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """A basic page run (get-up, sit and stand) in the evaluation worlds: whether each ended
-    standing without a fall, and the share that did. Empty without robust runs."""
+    """A basic page run (get-up, sit and stand) or stock run in the evaluation worlds: whether
+    each ended standing without a fall (`per_perturbation`, mode_metrics.stood: the robust goal)
+    and whether it ended standing at all, and the shares. Empty without robust runs."""
     if not runs:
         return {}
     per = {p: stood(r) for p, r in runs.items()}
+    ended = {p: bool(r["ended_standing"]) for p, r in runs.items()}
     share = float(np.mean(list(per.values())))
     return {"robust": {"perturbations": len(per), "stood_fraction": share,
-                       "goal_met": share >= ROBUST_GOAL_FRACTION, "per_perturbation": per}}
+                       "ended_standing_fraction": float(np.mean(list(ended.values()))),
+                       "goal_met": share >= ROBUST_GOAL_FRACTION, "per_perturbation": per,
+                       "ended_standing_per_perturbation": ended}}
+
+
+def _page_run_outcome(summary: dict[str, Any]) -> dict[str, Any]:
+    """A basic or stock run's nominal outcome."""
+    return {"ended_standing": summary["ended_standing"], "fell": summary["fell"],
+            "time_to_stand_s": summary.get("time_to_stand_s")}
+
+
+def stock_metrics(stock: dict[str, dict[str, Any]], robust: dict[str, dict[str, Any]]
+                  ) -> dict[str, Any]:
+    """Per stock run: its nominal outcome, the get-ups Robotis' loop played (nominal, and per
+    evaluation world), and the robust shares (_robust_basic)."""
+    out = {}
+    for name, summary in stock.items():
+        runs = robust.get(name, {})
+        entry = (_page_run_outcome(summary) | {"played": summary["played"],
+                                               "get_ups": len(summary["attempts"])}
+                 | _robust_basic(runs))
+        if runs:
+            entry["robust"]["get_ups_per_perturbation"] = {p: len(r["attempts"])
+                                                           for p, r in runs.items()}
+        out[name] = entry
+    return out
 
 
 # Per walk run, the columns of the report's per-run table (metrics.json holds every key).
@@ -233,11 +260,12 @@ def metrics_from(summaries: dict[str, Any], body_length_m: float) -> dict[str, A
         mode["robust"] = robust_of(name, robust.get("mode", {}).get(name, {}))
     walk = walk_metrics(summaries["walk"])
     walk["targets_met"] = walk_targets_met(walk)
-    basics = {name: {"ended_standing": s["ended_standing"], "fell": s["fell"],
-                     "time_to_stand_s": s.get("time_to_stand_s")}
-              | _robust_basic(robust.get("basic", {}).get(name, {}))
+    basics = {name: _page_run_outcome(s) | _robust_basic(robust.get("basic", {}).get(name, {}))
               for name, s in summaries["basic"].items()}
-    return {"body_length_m": body_length_m, "modes": modes, "walk": walk, "basics": basics}
+    # Datasets of schema < 8 ran no stock pages.
+    stock = stock_metrics(summaries.get("stock", {}), robust.get("stock", {}))
+    return {"body_length_m": body_length_m, "modes": modes, "walk": walk, "basics": basics,
+            "stock": stock}
 
 
 # ----------------------------------------------------------------------------- tables
@@ -417,20 +445,50 @@ def walk_runs_table(walk: dict[str, Any]) -> Table:
 
 
 def basics_table(basics: dict[str, dict[str, Any]]) -> Table:
-    rows = [[name.replace("_", " "), _stand_time(b), b["fell"], _robust_stood(b)]
-            for name, b in basics.items()]
+    rows = [[name.replace("_", " "), _stand_time(b), b["fell"], _robust_share(b, ENDED),
+             _robust_share(b, STOOD)] for name, b in basics.items()]
     return Table("Basic pages (get-ups from lying face down / face up; sit down and stand up); "
-                 "robust: the share of evaluation perturbations ending standing without a fall",
+                 "robust: the share of evaluation perturbations ending standing, and ending "
+                 "standing without a fall (the robust goal)",
                  ["pages", "ended standing (time from the start)", "fell on the way",
-                  "stood (robust)"], rows)
+                  "ended standing (robust)", "stood (robust)"], rows)
 
 
-def _robust_stood(basic: dict[str, Any]) -> str:
-    robust = basic.get("robust")
-    if not robust:
+def stock_table(stock: dict[str, dict[str, Any]], runs: dict[str, dict[str, Any]]) -> Table:
+    """The stock runs; `runs`: their config (motion.stock: pages, start posture, recover)."""
+    rows = []
+    for name, s in stock.items():
+        run = runs[name]
+        loop = "Robotis' loop" if run.get("recover") else "single shot"
+        per = s.get("robust", {}).get("get_ups_per_perturbation", {})
+        looped = sum(1 for n in per.values() if n)
+        rows.append([name.replace("_", " "), " → ".join(run["pages"]),
+                     run.get("start_posture", "standing"), loop, _stand_time(s), s["fell"],
+                     s["get_ups"], _robust_share(s, ENDED), _robust_share(s, STOOD),
+                     f"{looped} of {len(per)}" if per else "–"])
+    return Table("The real robot's pages (the stock DARwIn-OP motion file): each sequence as "
+                 "Robotis plays it, single shot and followed by Robotis' get-up loop "
+                 "(StatusCheck: `f up` / `b up` while the fall flag says fallen); robust: the "
+                 "share of evaluation perturbations ending standing, and ending standing "
+                 "without a fall",
+                 ["run", "pages", "from", "get-up loop", "ended standing (time from the start)",
+                  "fell on the way", "get-ups played", "ended standing (robust)",
+                  "stood (robust)", "worlds with a get-up (robust)"], rows)
+
+
+# _robust_share's two outcomes: ended standing; ended standing without a fall.
+ENDED = ("ended_standing_fraction", "ended_standing_per_perturbation")
+STOOD = ("stood_fraction", "per_perturbation")
+
+
+def _robust_share(run: dict[str, Any], which: tuple[str, str]) -> str:
+    """The share of evaluation worlds with the outcome, naming those without it."""
+    robust = run.get("robust")
+    fraction, per = which
+    if not robust or fraction not in robust:  # ended standing: since locomote schema 8
         return "–"
-    failed = [p for p, ok in robust["per_perturbation"].items() if not ok]
-    return (f"{robust['stood_fraction']:.0%} of {robust['perturbations']}"
+    failed = [p for p, ok in robust[per].items() if not ok]
+    return (f"{robust[fraction]:.0%} of {robust['perturbations']}"
             + (f" (not: {', '.join(failed)})" if failed else ""))
 
 
@@ -564,6 +622,9 @@ def build(cfg: DictConfig, datasets: RunDatasets, run_dir: Path
             Heading("Basic pages"),
             basics_table(metrics["basics"]) if metrics["basics"]
             else Text("No basic pages ran (motion.basics is empty)."))
+    if metrics["stock"]:
+        doc.add(Heading("The real robot's pages"),
+                stock_table(metrics["stock"], data.config["motion"]["stock"]))
     names = {run: measured_name(metrics["modes"], run)
              for run in snapshots["run"].unique().to_list() + list(metrics["modes"])}
     crawls = [run for run in ("forward_crawl", "backward_crawl") if run in metrics["modes"]]

@@ -1,7 +1,12 @@
-"""locomote: paper 2's runs on the DARwIn-OP: CPG walks, the Table I modes and the basic pages.
+"""locomote: paper 2's runs on the DARwIn-OP: CPG walks, the Table I modes, the basic pages and
+the real robot's stock pages.
 
-One task per run (walk_runs, modes, basics of `motion`), run in parallel; each worker builds its
-own world. Every mode and basic also runs once in each world of the perturbation suite's
+One task per run (walk_runs, modes, basics, stock of `motion`), run in parallel; each worker
+builds its own world. A stock run plays sequences of the stock DARwIn-OP motion file
+(locomo.motions.play.STOCK_MOTION_FILE; the stage reads its sha256) as the play CLI does,
+with Robotis' get-up loop where it `recover`s; its summary also lists the pages the chains
+went through (`played`) and the loop's `attempts`. Every mode, basic and stock run also runs
+once in each world of the perturbation suite's
 evaluation set (`motion.robust_perturbations` picks some; Table I robust): those runs are
 measured like the nominal ones, and only their summaries are kept (no ticks, frames or MCAP),
 so `python -m locomo.replay ID --run NAME --perturbation P` re-runs and checks them.
@@ -36,6 +41,7 @@ from locomo.lake.features import (
     joint_vector,
 )
 from locomo.motions.locomotion import LocomotionConfig
+from locomo.motions.play import STOCK_SHA256_KEY, stock_file_sha256
 from locomo.motions.runner import Trace
 from locomo.motions.runs import KINDS, ROBUST_KINDS, RunTask, robust_tasks, simulate_run, tasks_for
 from locomo.parallel import parallel_map
@@ -55,8 +61,10 @@ HOP_CAMERA_DISTANCE_M = 0.45  # under the feet (1-2 cm) is a few pixels high
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
+    stock = {STOCK_SHA256_KEY: stock_file_sha256()} if cfg.motion.get("stock") else {}
     return {**config_part(cfg, "robot", "env", "motion", "seed"),
-            "evaluation": OmegaConf.to_container(cfg.perturbations.evaluation, resolve=True)}
+            "evaluation": OmegaConf.to_container(cfg.perturbations.evaluation, resolve=True),
+            **stock}
 
 
 @dataclass
@@ -173,8 +181,9 @@ def ticks_schema(joint_names: list[str]) -> TableSchema:
     """The per-tick table of every run: the episode convention, the run's keys (kind, run),
     what played, stability values, trunk pose and support, measured and commanded joints."""
     return TableSchema("ticks", "one row per control tick of every run", (
-        *episode_columns("the run's index in the stage's run order (walks, modes, basics)"),
-        Column("kind", pl.String, None, "the run's kind: walk, mode or basic"),
+        *episode_columns("the run's index in the stage's run order (walks, modes, basics, "
+                         "stock)"),
+        Column("kind", pl.String, None, "the run's kind: walk, mode, basic or stock"),
         Column("run", pl.String, None, "the run's name within its kind (motion config key)"),
         Column("segment", pl.String, None, "what played: a page name, walk, stop or hold"),
         Column("step", pl.Int64, None, "the page's step index (0 in walks)"),
@@ -216,7 +225,7 @@ def ticks_schema(joint_names: list[str]) -> TableSchema:
 
 SNAPSHOTS = TableSchema("snapshots", "rendered frames of every run (the report's strips)", (
     Column(EPISODE_INDEX, pl.Int32, None, "the run (ticks.episode_index)"),
-    Column("kind", pl.String, None, "the run's kind: walk, mode or basic"),
+    Column("kind", pl.String, None, "the run's kind: walk, mode, basic or stock"),
     Column("run", pl.String, None, "the run's name within its kind"),
     Column(TIMESTAMP, pl.Float64, "s", "time since the run's start"),
     Column("png", pl.Binary, None, "PNG image, pybullet TinyRenderer"),
@@ -275,7 +284,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # 7: reads robot.joint_roles (issue 18).
 # 8: a fall is judged from the first tick the robot stands within Robotis' STANDUP band
 # (mode_metrics.stood_up), not within the stand cone alone: `fell` (and so held_and_stood and
-# the robust basics) changes for runs that rise through 45-50 deg leaning back (issue 15).
+# the robust basics) changes for runs that rise through 45-50 deg leaning back; the stock
+# DARwIn-OP pages run as `stock` runs, nominal and robust (reads motion.stock, motion.recovery
+# and the stock file's sha256; issue 15).
 STAGE = Stage(name="locomote", schema_version=8, inputs=(), reads=reads, build=build,
               catalogue_keys=WORLD_KEYS,
               checks=(check_locomotion_motion,))

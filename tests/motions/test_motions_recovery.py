@@ -202,9 +202,10 @@ def test_the_gap_is_held_before_each_get_up_and_the_flag_read_after_it() -> None
     assert get_up_loop(settled, RecoveryConfig(gap_s=0.1)) == [] and settled.holds == [0.1]
 
 
-def test_motion_recovery_is_in_no_stage_reads_at_any_value() -> None:
-    """No stage plays the get-up loop: setting motion.recovery changes no dataset id; the
-    locomote ids at the defaults stay those of tests/sim/test_servo_torque_model.py."""
+def test_motion_recovery_is_read_by_locomote_and_left_out_at_its_default() -> None:
+    """The stock runs with `recover` play the get-up loop, so changing motion.recovery changes
+    the locomote id; at its default it is left out of the reads (reads.ADDED_AT_DEFAULT), and
+    the ids are those of tests/sim/test_servo_torque_model.py."""
     from locomo.config import compose_config
     from locomo.lake.ids import dataset_id
     from locomo.stages import get_stage
@@ -212,9 +213,9 @@ def test_motion_recovery_is_in_no_stage_reads_at_any_value() -> None:
     stage = get_stage("locomote")
     ids = {changes: dataset_id(stage.name, stage.schema_version, stage.reads(compose_config(
         ["+experiment=paper2", "workers=2", *changes])), {})
-        for changes in ((), ("motion.recovery.max_attempts=3", "motion.recovery.gap_s=0.5",
-                             "motion.recovery.forward_page=get_up_prone"))}
-    assert set(ids.values()) == {"73999b3fbf6a0b660c72"}
+        for changes in ((), ("motion.recovery.max_attempts=5",), ("motion.recovery.gap_s=0.5",))}
+    assert ids[()] == ids[("motion.recovery.max_attempts=5",)] == "fdb1883d769b9fe1ac9a"
+    assert ids[("motion.recovery.gap_s=0.5",)] != ids[()]
 
 
 def test_a_non_finite_reading_is_a_failed_read_that_leaves_the_flag() -> None:

@@ -50,6 +50,24 @@ SUMMARIES = {
 }
 
 
+def stock_run(ended: bool, fell: bool, get_ups: int, stand_s: float | None = 2.7) -> dict:
+    attempt = {"page": "f up", "start_s": 3.32, "flag_before": "FORWARD",
+               "flag_after": "STANDUP", "trunk_up_z_after": 0.97}
+    return {"ended_standing": ended, "fell": fell, "time_to_stand_s": stand_s if ended else None,
+            "played": ["f up"] * (1 + get_ups), "attempts": [attempt] * get_ups}
+
+
+# The stock runs: f up single shot and in Robotis' loop, nominal and in two evaluation worlds;
+# at 90 % torque the single shot ends face down, the loop's second f up stands it up (fell).
+STOCK = {"f_up": stock_run(True, False, 0), "f_up_recover": stock_run(True, False, 0)}
+STOCK_ROBUST = {
+    "f_up": {"friction_75pct": stock_run(True, False, 0),
+             "torque_90pct": stock_run(False, True, 0)},
+    "f_up_recover": {"friction_75pct": stock_run(True, False, 0),
+                     "torque_90pct": stock_run(True, True, 1, 6.02)}}
+SUMMARIES = {**SUMMARIES, "stock": STOCK, "robust": {"stock": STOCK_ROBUST}}
+
+
 def fake_dataset(tmp_path: Path, cfg, summaries: dict = SUMMARIES):
     """A locomote dataset recording `cfg` as the stage does (its reads), with `summaries` and
     ticks for each of their walks and modes."""
@@ -263,3 +281,21 @@ def test_every_missed_test_is_named_in_words() -> None:
     stand = {**mode(0.1), "reached": True, "held_s": 0.5, "is_handstand": True}
     assert missed_reasons("handstand", stand, None) == ["held 0.50 s < 1 s"]
     assert mode_target_met("handstand", {**stand, "held_s": 1.0})
+
+
+def test_the_stock_pages_report_ending_standing_and_without_a_fall_per_sequence(report) -> None:
+    """Issue 15 item 5: each stock sequence's nominal outcome and, over the evaluation worlds,
+    the share ending standing and the share ending standing without a fall."""
+    metrics, run_dir = report
+    single, loop = metrics["stock"]["f_up"], metrics["stock"]["f_up_recover"]
+    assert (single["ended_standing"], single["fell"], single["get_ups"]) == (True, False, 0)
+    assert single["robust"]["ended_standing_fraction"] == 0.5
+    assert single["robust"]["stood_fraction"] == 0.5
+    assert loop["robust"]["ended_standing_fraction"] == 1.0
+    assert loop["robust"]["stood_fraction"] == 0.5  # stood up again after a fall
+    assert loop["robust"]["get_ups_per_perturbation"] == {"friction_75pct": 0, "torque_90pct": 1}
+    md = (run_dir / "report.md").read_text()
+    assert "The real robot's pages" in md
+    assert ("| f up recover | f up | prone | Robotis' loop | yes, 2.7 s | no | 0 | 100% of 2 "
+            "| 50% of 2 (not: torque_90pct) | 1 of 2 |") in md
+    assert "| f up | f up | prone | single shot |" in md

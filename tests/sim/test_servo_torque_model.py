@@ -292,16 +292,16 @@ def test_the_default_servo_model_stays_out_of_the_dataset_ids() -> None:
 
 
 def test_the_ids_of_the_paper_2_run_stay_and_the_torque_model_has_its_own() -> None:
-    """The locomote dataset of +experiment=paper2 (paper2_s9b's config at schema 8, issue
-    15's fall rule) with the default, with the model named explicitly, and with the torque
-    model."""
+    """The locomote dataset of +experiment=paper2 (paper2_s9b's config at schema 8: issue 15's
+    fall rule and the stock runs) with the default, with the model named explicitly, and with
+    the torque model."""
     stage = get_stage("locomote")
     ids = {model: dataset_id(stage.name, stage.schema_version, stage.reads(compose_config(
         ["+experiment=paper2", "workers=2", *extra])), {})
         for model, extra in (("default", []), ("velocity", ["robot.servo_model=velocity"]),
                              ("torque", ["robot.servo_model=torque"]))}
-    assert ids == {"default": "73999b3fbf6a0b660c72", "velocity": "73999b3fbf6a0b660c72",
-                   "torque": "6a609384185908f1cff2"}
+    assert ids == {"default": "fdb1883d769b9fe1ac9a", "velocity": "fdb1883d769b9fe1ac9a",
+                   "torque": "ed2ad2e53589ed8f6eef"}
 
 
 def test_the_default_left_out_of_the_ids_is_the_specs_default() -> None:

@@ -12,6 +12,7 @@ from mcap_protobuf.decoder import DecoderFactory
 from locomo.config import compose_config
 from locomo.foxglove import tf_ticks
 from locomo.lake import Lake
+from locomo.motions.play import stock_file_sha256
 from locomo.pipeline import run_pipeline
 
 SHORT = [
@@ -30,6 +31,9 @@ SHORT = [
     "~motion.basics.get_up_prone",
     "~motion.basics.get_up_supine",
     "~motion.basics.sit_stand",
+    # one stock run, the shortest, with Robotis' get-up loop (the stock kind end to end)
+    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
+      for r in ("", "_recover") if f"{s}{r}" != "walkready_recover"),
     "motion.snapshots.frames=3",
     "motion.robust_perturbations=[]",  # Table I robust: tests/test_replay.py runs one world
 ]
@@ -56,7 +60,7 @@ def test_stage_writes_ticks_snapshots_summaries_and_one_mcap_per_run(locomote) -
     cfg, result = locomote
     data = result.dataset
     ticks = data.table("ticks")
-    assert set(ticks["run"].unique()) == {"forward", "in_place_hop"}
+    assert set(ticks["run"].unique()) == {"forward", "in_place_hop", "walkready_recover"}
     for column in ("timestamp", "cycle", "segment", "zmp_inside", "trunk_up_z",
                    "q_cmd_r_knee_rad", "q_r_knee_rad", "com_world_x_m", "l_foot_tilt_deg",
                    "r_foot_points", "cop_x_m", "cop_margin_m", "cpg_phase_error_rad",
@@ -75,10 +79,17 @@ def test_stage_writes_ticks_snapshots_summaries_and_one_mcap_per_run(locomote) -
         assert key in summaries["walk"]["forward"]
     assert summaries["mode"]["in_place_hop"]["cycles"] == 1
     assert "flight_s_per_cycle" in summaries["mode"]["in_place_hop"]
+    # The stock run: the real robot's page, standing, so Robotis' loop plays no get-up.
+    stock = summaries["stock"]["walkready_recover"]
+    assert stock["played"] == ["walkready"] and stock["attempts"] == []
+    assert stock["ended_standing"] and not stock["fell"]
+    assert set(ticks.filter(ticks["run"] == "walkready_recover")["segment"].unique()) == {
+        "walkready", "hold"}
+    assert data.config["stock_motion_file_sha256"] == stock_file_sha256()
     snapshots = data.table("snapshots")
-    assert snapshots.height == 3 + 3 and snapshots["png"][0][:4] == b"\x89PNG"
+    assert snapshots.height == 3 + 3 + 3 and snapshots["png"][0][:4] == b"\x89PNG"
     names = sorted(p.stem for p in data.episodes())
-    assert names == ["mode_in_place_hop", "walk_forward"]
+    assert names == ["mode_in_place_hop", "stock_walkready_recover", "walk_forward"]
 
 
 def test_mcap_episode_holds_joint_states_commands_stability_frames_and_scene(locomote) -> None:
@@ -113,7 +124,7 @@ def test_same_config_reuses_the_dataset(locomote) -> None:
     assert again.reused and again.dataset.id == result.dataset.id
 
 
-def test_every_mode_and_basic_runs_in_each_evaluation_world() -> None:
+def test_every_mode_basic_and_stock_run_runs_in_each_evaluation_world() -> None:
     """Table I robust: robust_tasks builds each world as locomo.replay --perturbation does, and
     an unknown perturbation name is refused naming the key."""
     from omegaconf import OmegaConf
@@ -126,7 +137,9 @@ def test_every_mode_and_basic_runs_in_each_evaluation_world() -> None:
     motion = OmegaConf.to_object(cfg.motion)
     evaluation = OmegaConf.to_object(cfg.perturbations).evaluation
     tasks = robust_tasks(robot, env, motion, 0, evaluation)
-    assert len(tasks) == len(evaluation) * (len(motion.modes) + len(motion.basics))
+    assert len(tasks) == len(evaluation) * (len(motion.modes) + len(motion.basics)
+                                            + len(motion.stock))
+    assert {t.name for t in tasks if t.kind == "stock"} == set(motion.stock) and motion.stock
     half = next(t for t in tasks if t.perturbation == "time_step_50pct")
     assert half.env == perturbed(robot, env, 0, evaluation["time_step_50pct"])[1]
     assert half.env.physics.time_step_s == pytest.approx(0.0005)
