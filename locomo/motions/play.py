@@ -390,6 +390,10 @@ def compose_setup(overrides: Sequence[str] = (), perturbation: str | None = None
 
     try:
         cfg = compose_config([EXPERIMENT, *overrides])
+        # The CLI plays the pages it is given, not the locomote stage's stock runs, whose
+        # get-up loop needs motion.recovery's pages in the stock file (the CLI's may be
+        # another library's).
+        cfg.motion.stock = {}
         validate(cfg)
         robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
         motion, seed, suite = OmegaConf.to_object(cfg.motion), int(cfg.seed), \
