@@ -98,8 +98,8 @@ class RecoveryConfig:
     BACKWARD after the played pages, play `forward_page` or `backward_page` (Robotis' pages 10
     and 11), `gap_s` after the previous chain ended, at most `max_attempts` times. Robotis
     loops without a bound; the bound only lets a simulated run end, so it is set well above
-    the attempts any measured run used (docs/motions.md). Off unless asked for (the play CLI's
-    --recover); no stage reads it."""
+    the attempts any measured run used (docs/motions.md). Off unless asked for: the play
+    CLI's --recover, and the locomote stage's stock runs with `recover`."""
 
     max_attempts: int = 5
     forward_page: str = "f up"
