@@ -42,8 +42,9 @@ PAPER2_TINY = [
     *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
+    # one stock run, the shortest, in Robotis' get-up loop
     *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-      for r in ("", "_recover")),
+      for r in ("", "_recover") if f"{s}{r}" != "walkready_recover"),
     "motion.snapshots.frames=1",
     # Table I robust: the hop also runs in one evaluation world (not all 8: seconds, not a minute)
     "motion.robust_perturbations=[friction_125pct]",
@@ -199,7 +200,8 @@ def test_locomote_without_run_replays_every_run(lake: Lake,
     """The hop mode succeeds only if it held and ended standing, as its summary reports."""
     locomote = only(lake, "locomote")
     _, replays = replay_json(capsys, lake, locomote.id)
-    assert [r["run"] for r in replays] == ["walk_forward", "mode_in_place_hop"]
+    assert [r["run"] for r in replays] == ["walk_forward", "mode_in_place_hop",
+                                           "stock_walkready_recover"]
     hop = replays[1]
     expected = locomote.json("summaries")["mode"]["in_place_hop"]
     assert hop["summary"] == expected
@@ -224,4 +226,24 @@ def test_a_perturbed_locomote_replay_agrees_with_the_stage_and_the_report(
     assert replayed["success"] == reported["held_and_stood"]
     assert replayed["margins"]["displacement_m_per_cycle"] == pytest.approx(
         expected["displacement_m_per_cycle"], abs=1e-4)
+    assert code == (0 if replayed["success"] else 1)
+
+
+def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
+        lake: Lake, capsys: pytest.CaptureFixture) -> None:
+    """`--run walkready_recover --perturbation friction_125pct` re-runs the stage's robust stock
+    run (the real robot's page, Robotis' get-up loop after it): the same measurements and
+    get-ups, and the outcome the report's stock table counts."""
+    from locomo.report.paper2 import stock_metrics
+
+    locomote = only(lake, "locomote")
+    summaries = locomote.json("summaries")
+    code, (replayed,) = replay_json(capsys, lake, locomote.id, "--run", "walkready_recover",
+                                    "--perturbation", "friction_125pct")
+    expected = summaries["robust"]["stock"]["walkready_recover"]["friction_125pct"]
+    assert replayed["run"] == "stock_walkready_recover" and replayed["summary"] == expected
+    assert replayed["margins"]["get_ups"] == len(expected["attempts"])
+    reported = stock_metrics(summaries["stock"], summaries["robust"]["stock"])[
+        "walkready_recover"]["robust"]
+    assert replayed["success"] == reported["per_perturbation"]["friction_125pct"]
     assert code == (0 if replayed["success"] else 1)
