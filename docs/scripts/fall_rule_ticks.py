@@ -1,7 +1,7 @@
 """Where the fall rule (locomo.motions.mode_metrics.flipped, docs/motions.md "The fall rule")
 starts judging a stock sequence and where it first finds the robot down: per world, the first
 tick within the stand cone (motion.fall.stand_tilt_deg), the first tick the robot stands
-(mode_metrics.stood_up: the cone and Robotis' STANDUP band), the first down tick after it, the
+(mode_metrics.stood_for_fall_rule: in the cone and not down), the first down tick after it, the
 trunk's axes there, and `fell` / `ended_standing` as the play CLI reports them (single shot).
 
     python docs/scripts/fall_rule_ticks.py --sequence b_up --world nominal [--world ...]
@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from locomo.motions.locomotion import PageRunConfig
-from locomo.motions.mode_metrics import flipped, in_posture, stood_up
+from locomo.motions.mode_metrics import down, flipped, in_posture, stood_for_fall_rule
 from locomo.motions.play import STOCK_SEQUENCES, play_and_judge, stock_library
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -46,8 +46,9 @@ def main() -> None:
         run = PageRunConfig(pages=list(pages), start_posture=posture, hold_s=HOLD_S)
         played, result = play_and_judge(setup, stock_library(setup.robot), run)
         columns, fall = played.columns, setup.motion.fall
+        stood = stood_for_fall_rule(columns, fall, down(columns, "stand", fall))
         print(f"| {args.sequence} | {world} | {first(in_posture(columns, 'stand', fall), columns)} "
-              f"| {first(stood_up(columns, fall), columns)} "
+              f"| {first(stood, columns)} "
               f"| {first(flipped(columns, 'stand', fall), columns)} | {result['fell']} "
               f"| {result['ended_standing']} |")
 

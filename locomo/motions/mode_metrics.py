@@ -15,7 +15,6 @@ from typing import Any
 import numpy as np
 
 from locomo.motions.locomotion import FallConfig, PageRunConfig
-from locomo.motions.recovery import STANDARD_GRAVITY_MPS2, STANDUP, fall_state, fb_accel_reading
 
 Columns = Mapping[str, Any]
 FLOOR_PARTS = ("l_foot", "r_foot", "l_hand", "r_hand", "pelvis", "other")
@@ -48,34 +47,36 @@ def on_floor(columns: Columns, parts: tuple[str, ...] = FLOOR_PARTS) -> np.ndarr
 
 
 def flipped(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
-    """Per tick: rolled onto a side, lying on the floor, or (unless inverted on purpose) on
-    the back. A fall is going down after having stood, so the ticks before the robot first
-    stands (stood_up; a get-up from lying) are not judged."""
-    side = np.abs(_col(columns, "trunk_left_z")) > math.sin(math.radians(fall.side_roll_deg))
-    lying = _col(columns, "com_world_z_m") < fall.lying_com_height_m
-    down = side | lying
-    if posture != "inverted":
-        down |= _col(columns, "trunk_front_z") > math.sin(math.radians(ON_BACK_DEG))
-    judged = np.cumsum(stood_up(columns, fall)) > 0
-    return down & judged
+    """Per tick: down (see down) after having stood. A fall is going down after having
+    stood, so the ticks before the robot first stands (stood_for_fall_rule: a get-up from
+    lying) are not judged."""
+    is_down = down(columns, posture, fall)
+    judged = np.cumsum(stood_for_fall_rule(columns, fall, is_down)) > 0
+    return is_down & judged
 
 
-# On the back: the trunk's forward axis this far above horizontal (flipped).
+# On the back: the trunk's forward axis this far above horizontal (down).
 ON_BACK_DEG = 45.0
 
 
-def stood_up(columns: Columns, fall: FallConfig) -> np.ndarray:
+def down(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
+    """Per tick: rolled onto a side, lying on the floor, or (unless inverted on purpose) on
+    the back."""
+    side = np.abs(_col(columns, "trunk_left_z")) > math.sin(math.radians(fall.side_roll_deg))
+    lying = _col(columns, "com_world_z_m") < fall.lying_com_height_m
+    is_down = side | lying
+    if posture != "inverted":
+        is_down |= _col(columns, "trunk_front_z") > math.sin(math.radians(ON_BACK_DEG))
+    return is_down
+
+
+def stood_for_fall_rule(columns: Columns, fall: FallConfig, is_down: np.ndarray) -> np.ndarray:
     """Per tick: the robot stands, as far as a fall is judged from (flipped): the trunk within
-    fall.stand_tilt_deg of vertical (the stand posture) and its forward axis where Robotis'
-    fall flag reads STANDUP at rest (recovery.fall_state of the gravity the trunk's forward
-    accelerometer then reads: between ~72 deg below and ~32 deg above horizontal). The
-    posture's cone alone reaches past ON_BACK_DEG leaning back (50 > 45 deg), so a get-up
-    rising from the back through 45-50 deg counted as upright and on the back at once; within
-    Robotis' band a robot that tips back is on its back only after a 13 deg swing."""
-    front_z = _col(columns, "trunk_front_z")
-    at_rest = np.array([fall_state(fb_accel_reading(STANDARD_GRAVITY_MPS2 * z)) for z in front_z],
-                       dtype=int)
-    return in_posture(columns, "stand", fall) & (at_rest == STANDUP)
+    fall.stand_tilt_deg of vertical (the stand posture) and not down by the same rule
+    (is_down, the run's down). The cone alone reaches past ON_BACK_DEG leaning back
+    (50 > 45 deg), so a get-up rising from the back through 45-50 deg was upright and on its
+    back in the same tick; leaving out the down ticks removes only that contradiction."""
+    return in_posture(columns, "stand", fall) & ~is_down
 
 
 def blown_up(columns: Columns, max_speed_mps: float = 1.5, window_s: float = 0.1,

@@ -282,9 +282,10 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # evaluation worlds (summaries.json `robust`; the evaluation set is read); mode summaries carry
 # the steady state and the physical quality figures (issue 15).
 # 7: reads robot.joint_roles (issue 18).
-# 8: a fall is judged from the first tick the robot stands within Robotis' STANDUP band
-# (mode_metrics.stood_up), not within the stand cone alone: `fell` (and so held_and_stood and
-# the robust basics) changes for runs that rise through 45-50 deg leaning back; the stock
+# 8: a fall is judged from the first tick the robot is within the stand cone and not down by
+# the same down rule (mode_metrics.stood_for_fall_rule), not from the first tick within the
+# cone: `fell` (and so held_and_stood and the robust basics) changes for runs that rise
+# through 45-50 deg leaning back; the stock
 # DARwIn-OP pages run as `stock` runs, nominal and robust (reads motion.stock, motion.recovery
 # and the stock file's sha256; issue 15).
 STAGE = Stage(name="locomote", schema_version=8, inputs=(), reads=reads, build=build,

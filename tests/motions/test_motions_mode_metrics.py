@@ -215,7 +215,24 @@ def test_rising_from_the_back_through_45_to_50_deg_is_not_a_fall() -> None:
     assert not summary["flipped"] and not summary["fell"] and summary["ended_standing"]
 
 
+@pytest.mark.parametrize("least_back_deg", [44.0, 40.0])
+def test_a_rise_that_stands_below_45_deg_back_then_lies_on_its_back_fell(
+        least_back_deg: float) -> None:
+    """The rule's boundary: the trunk enters the stand cone at 48 deg leaning back (down, not
+    yet judged), rises to `least_back_deg` back (within the cone, not down: stood), then
+    collapses onto its back: a fall. Judging only from ~32 deg back (Robotis' STANDUP band)
+    would call it none."""
+    back_deg = np.r_[np.linspace(90.0, 48.0, 40), np.linspace(48.0, least_back_deg, 20),
+                     np.linspace(least_back_deg, 90.0, 20), np.full(30, 90.0)]
+    cols = _pitched(columns(len(back_deg)), back_deg)
+    summary = mode_summary(cols, PageRunConfig(pages=["b up"], start_posture="supine"),
+                           FallConfig(), DT, 0.5, 0.2, 0.016)
+    assert summary["flipped"] and summary["fell"] and not summary["ended_standing"]
+
+
 def test_standing_then_tipping_onto_the_back_is_a_fall() -> None:
+    """Regression control (passes on the older rule too): a run that starts standing is
+    judged from its first tick."""
     back_deg = np.r_[np.zeros(40), np.linspace(0.0, 90.0, 30), np.full(30, 90.0)]
     cols = _pitched(columns(len(back_deg)), back_deg)
     summary = mode_summary(cols, PageRunConfig(pages=["x"]), FallConfig(), DT, 0.5, 0.2, 0.016)
@@ -223,8 +240,9 @@ def test_standing_then_tipping_onto_the_back_is_a_fall() -> None:
 
 
 def test_a_get_up_that_squats_upright_then_lies_face_down_fell() -> None:
-    """As stock `f up` at 90 % torque: the trunk comes within the stand cone leaning forward in
-    the squat (forward axis below horizontal), then the robot tips over and lies face down."""
+    """Regression control (passes on the older rule too). As stock `f up` at 90 % torque: the
+    trunk comes within the stand cone leaning forward in the squat (forward axis below
+    horizontal), then the robot tips over and lies face down."""
     forward_deg = np.r_[np.linspace(90.0, 40.0, 50), np.linspace(40.0, 90.0, 30), np.full(40, 90.0)]
     cols = _pitched(columns(len(forward_deg)), -forward_deg)
     cols["com_world_z_m"] = np.r_[np.linspace(0.06, 0.14, 50), np.linspace(0.14, 0.06, 30),
