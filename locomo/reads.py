@@ -23,7 +23,7 @@ ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "search": {"reachable_speed": DfsConfig.reachable_speed},
     # locomote schema 8 runs the stock pages (motion.stock), and with them Robotis' get-up loop
     # (motion.recovery), which no stage read before.
-    "motion": {"stock": {}, "recovery": asdict(RecoveryConfig())},
+    "motion": {"stock": {}, "stock_runs": True, "recovery": asdict(RecoveryConfig())},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
 # so they never change a dataset id (none at present).

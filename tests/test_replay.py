@@ -43,8 +43,9 @@ PAPER2_TINY = [
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
     # one stock run, the shortest, in Robotis' get-up loop
-    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-      for r in ("", "_recover") if f"{s}{r}" != "walkready_recover"),
+    *(f"~motion.stock.{s}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up",
+                                      "f_up_recover", "b_up_recover")),
+    "+motion.stock.walkready_recover={pages:[walkready],recover:true}",
     "motion.snapshots.frames=1",
     # Table I robust: the hop also runs in one evaluation world (not all 8: seconds, not a minute)
     "motion.robust_perturbations=[friction_125pct]",
@@ -233,7 +234,8 @@ def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
         lake: Lake, capsys: pytest.CaptureFixture) -> None:
     """`--run walkready_recover --perturbation friction_125pct` re-runs the stage's robust stock
     run (the real robot's page, Robotis' get-up loop after it): the same measurements and
-    get-ups, and the outcome the report's stock table counts."""
+    get-ups, and the outcome the report's stock table counts. The test's own stock run
+    (walkready standing, so the loop plays no get-up): the loop's no-attempt path only."""
     from locomo.report.paper2 import stock_metrics
 
     locomote = only(lake, "locomote")
@@ -247,3 +249,22 @@ def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
         "walkready_recover"]["robust"]
     assert replayed["success"] == reported["per_perturbation"]["friction_125pct"]
     assert code == (0 if replayed["success"] else 1)
+
+
+@pytest.mark.parametrize("file_bytes", [None, b"another file"])
+def test_a_stock_replay_refuses_a_missing_or_another_stock_file(
+        file_bytes: bytes | None, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    from types import SimpleNamespace
+
+    import locomo.motions.play as play
+    from locomo.replay import ReplayError, check_stock_file
+
+    path = tmp_path / "motion_4096.bin"
+    if file_bytes is not None:
+        path.write_bytes(file_bytes)
+    monkeypatch.setattr(play, "STOCK_MOTION_FILE", path)
+    dataset = SimpleNamespace(id="d0", config={"stock_motion_file_sha256": "45f1f3a7c84b" * 5})
+    with pytest.raises(ReplayError) as err:
+        check_stock_file(dataset)
+    assert ("not found" if file_bytes is None else "sha256 ") in str(err.value)
+    assert "dataset d0 played one of sha256 45f1f3a7c84b" in str(err.value)

@@ -77,13 +77,15 @@ basics:
 # and (`recover`) followed by Robotis' get-up loop, the demo's StatusCheck, which runs on every
 # main-loop iteration (motion.recovery: `f up` / `b up` while the fall flag says fallen).
 # The single shots are locomo.motions.play.STOCK_SEQUENCES (the play CLI's and the docs
-# scripts' names).
+# scripts' names). The loop acts only on the fall flag, so walkready and sit down -> stand up,
+# which never set it (they start and end standing), run single shot only: with the loop they
+# repeat their single shot tick for tick (run runs/2026-12-18/fallrule_paper2).
+# motion.stock_runs=false leaves every stock run out (e.g. without the stock file).
+stock_runs: true
 stock:
   walkready: {pages: [walkready]}
   sit_down_stand_up: {pages: [sit down, stand up]}
   f_up: {pages: [f up], start_posture: prone}
   b_up: {pages: [b up], start_posture: supine}
-  walkready_recover: {pages: [walkready], recover: true}
-  sit_down_stand_up_recover: {pages: [sit down, stand up], recover: true}
   f_up_recover: {pages: [f up], start_posture: prone, recover: true}
   b_up_recover: {pages: [b up], start_posture: supine, recover: true}

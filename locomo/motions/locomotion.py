@@ -11,6 +11,7 @@ read-only.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -156,6 +157,9 @@ class LocomotionConfig:
     snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
     # The stock DARwIn-OP pages (issue 15 item 5), run by locomote like the basics.
     stock: dict[str, StockRunConfig] = field(default_factory=dict)
+    # False: the stock runs are left out (one override; Hydra merges `motion.stock={}` into
+    # the list instead of emptying it), e.g. without the stock motion file.
+    stock_runs: bool = True
     # Robotis' get-up loop (StatusCheck), played where asked for: the stock runs with
     # `recover`, the play CLI's --recover.
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
@@ -167,6 +171,10 @@ class LocomotionConfig:
 
     # Each walk run and page run carries its own (WalkRunConfig, PageRunConfig).
     RANGES: ClassVar[dict[str, Rule]] = {"body_length_m": Range(0, None, low_open=True, unit="m")}
+
+    def played_stock(self) -> dict[str, StockRunConfig]:
+        """The stock runs played: `stock`, or none with stock_runs false."""
+        return self.stock if self.stock_runs else {}
 
 
 def walk_params(cfg: LocomotionConfig) -> CpgWalkParams:
@@ -228,17 +236,29 @@ def check_locomotion(cfg: LocomotionConfig, robot: RobotSpec) -> None:
         for name, run in getattr(cfg, group).items():
             if library is not None:  # check_robot_has: page runs come with a library
                 _check_run(run, f"motion.{group}.{name}", library)
-    if cfg.stock:
+    if cfg.played_stock():
         _check_stock(cfg, robot)
+
+
+# How to leave the stock runs out, ending the errors about the stock file.
+STOCK_OFF = "motion.stock_runs=false leaves the stock runs out"
 
 
 def _check_stock(cfg: LocomotionConfig, robot: RobotSpec) -> None:
     """The stock runs' pages, and the get-up loop's where a run recovers, are in the stock
-    motion file as imported for the robot."""
-    from locomo.motions.play import stock_library  # play imports this module
+    motion file as imported for the robot; a missing page names the pages the import reset
+    (a bad page is blank, as Robotis loads it)."""
+    from locomo.motions.play import STOCK_MOTION_FILE, load_library  # play imports this module
+    from locomo.motions.robotis_bin import MotionFileWarning
 
-    stock = stock_library(robot)
-    for name, run in cfg.stock.items():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", MotionFileWarning)
+        try:
+            stock = load_library(str(STOCK_MOTION_FILE), robot, robot.control_dt_s)
+        except ValueError as err:  # missing, or not a motion file
+            raise ValueError(f"{err} ({STOCK_OFF})") from None
+    reset = "; ".join(str(w.message) for w in caught if issubclass(w.category, MotionFileWarning))
+    for name, run in cfg.played_stock().items():
         where = f"motion.stock.{name}"
         if not run.pages:
             raise ValueError(f"{where}.pages: needs at least one page")
@@ -246,7 +266,8 @@ def _check_stock(cfg: LocomotionConfig, robot: RobotSpec) -> None:
                                 if run.recover else ())]
         for page in wanted:
             if page not in stock:
-                raise ValueError(f"{where}: no page '{page}' in {stock.source}")
+                raise ValueError(f"{where}: no page '{page}' in {stock.source}"
+                                 + (f" ({reset})" if reset else "") + f" ({STOCK_OFF})")
 
 
 def _check_walk_extras(walk: WalkRunConfig, where: str) -> None:

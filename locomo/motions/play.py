@@ -87,10 +87,10 @@ STOCK_SHA256_KEY = "stock_motion_file_sha256"
 LOCOMOTION_CONFIG = PAGES_DIR.parent / "locomotion.yaml"
 
 
-def stock_file_sha256() -> str:
-    """The stock motion file's sha256 (hex); "missing" without the file."""
+def stock_file_sha256() -> str | None:
+    """The stock motion file's sha256 (hex); None without the file."""
     if not STOCK_MOTION_FILE.is_file():
-        return "missing"
+        return None
     return hashlib.sha256(STOCK_MOTION_FILE.read_bytes()).hexdigest()
 
 
@@ -393,7 +393,7 @@ def compose_setup(overrides: Sequence[str] = (), perturbation: str | None = None
         # The CLI plays the pages it is given, not the locomote stage's stock runs, whose
         # get-up loop needs motion.recovery's pages in the stock file (the CLI's may be
         # another library's).
-        cfg.motion.stock = {}
+        cfg.motion.stock_runs = False
         validate(cfg)
         robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
         motion, seed, suite = OmegaConf.to_object(cfg.motion), int(cfg.seed), \

@@ -42,7 +42,7 @@ def tasks_for(robot: RobotSpec, env: EnvConfig, motion: LocomotionConfig,
               seed: int) -> list[RunTask]:
     """Every run of `motion` (walk_runs, modes, basics, stock, in that order) in this world."""
     names = {"walk": motion.walk_runs, "mode": motion.modes, "basic": motion.basics,
-             "stock": motion.stock}
+             "stock": motion.played_stock()}
     return [RunTask(kind, name, robot, env, motion, seed)
             for kind in KINDS for name in names[kind]]
 

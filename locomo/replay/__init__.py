@@ -326,8 +326,9 @@ def check_stock_file(dataset: Dataset) -> None:
     """The stock motion file is the one the dataset's stock runs played (locomote's reads)."""
     recorded, found = dataset.config.get(STOCK_SHA256_KEY), stock_file_sha256()
     if recorded != found:
-        raise ReplayError(f"{STOCK_MOTION_FILE}: sha256 {found[:12]}, but dataset {dataset.id} "
-                          f"played one of sha256 {str(recorded)[:12]}")
+        what = "not found" if found is None else f"sha256 {found[:12]}"
+        raise ReplayError(f"{STOCK_MOTION_FILE}: {what}, but dataset {dataset.id} played one "
+                          f"of sha256 {str(recorded)[:12]}")
 
 
 def pick_runs(tasks: list[RunTask], run: str | None, dataset_id: str) -> list[RunTask]:

@@ -61,8 +61,15 @@ HOP_CAMERA_DISTANCE_M = 0.45  # under the feet (1-2 cm) is a few pixels high
 
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
-    stock = {STOCK_SHA256_KEY: stock_file_sha256()} if cfg.motion.get("stock") else {}
-    return {**config_part(cfg, "robot", "env", "motion", "seed"),
+    part = config_part(cfg, "robot", "env", "motion", "seed")
+    played = cfg.motion.get("stock") or {} if cfg.motion.get("stock_runs", True) else {}
+    recovers = any(run.get("recover", False) for run in played.values())
+    # What plays nothing changes no tick: without stock runs the stock list and its switch,
+    # without a run that recovers Robotis' get-up loop, are left out of the id.
+    unread = {*(() if played else ("stock", "stock_runs")), *(() if recovers else ("recovery",))}
+    part["motion"] = {k: v for k, v in part["motion"].items() if k not in unread}
+    stock = {STOCK_SHA256_KEY: stock_file_sha256()} if played else {}
+    return {**part,
             "evaluation": OmegaConf.to_container(cfg.perturbations.evaluation, resolve=True),
             **stock}
 

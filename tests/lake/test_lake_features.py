@@ -32,8 +32,7 @@ PAPER2 = ["+experiment=paper2", "workers=1", "motion.walk_runs.forward.duration_
           "~motion.modes.forward_hop", "~motion.basics.get_up_prone",
           "~motion.basics.get_up_supine", "~motion.basics.sit_stand", "motion.snapshots.frames=2",
           "~motion.walk_runs.phase_kick", "motion.robust_perturbations=[]",
-          *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-            for r in ("", "_recover"))]
+          "motion.stock_runs=false"]
 STAGES = {"generate", "slice", "learn", "search", "evaluate", "locomote"}
 
 

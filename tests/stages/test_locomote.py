@@ -9,11 +9,13 @@ import pytest
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory
 
-from locomo.config import compose_config
+from locomo.config import ConfigError, compose_config, validate
 from locomo.foxglove import tf_ticks
 from locomo.lake import Lake
 from locomo.motions.play import stock_file_sha256
+from locomo.motions.runs import tasks_for
 from locomo.pipeline import run_pipeline
+from locomo.stages.locomote import STAGE
 
 SHORT = [
     "+experiment=paper2",
@@ -31,9 +33,11 @@ SHORT = [
     "~motion.basics.get_up_prone",
     "~motion.basics.get_up_supine",
     "~motion.basics.sit_stand",
-    # one stock run, the shortest, with Robotis' get-up loop (the stock kind end to end)
-    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-      for r in ("", "_recover") if f"{s}{r}" != "walkready_recover"),
+    # one stock run, the shortest, with Robotis' get-up loop (the stock kind end to end; standing,
+    # so the loop plays no get-up: its no-attempt path only)
+    *(f"~motion.stock.{s}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up",
+                                      "f_up_recover", "b_up_recover")),
+    "+motion.stock.walkready_recover={pages:[walkready],recover:true}",
     "motion.snapshots.frames=3",
     "motion.robust_perturbations=[]",  # Table I robust: tests/test_replay.py runs one world
 ]
@@ -148,3 +152,53 @@ def test_every_mode_basic_and_stock_run_runs_in_each_evaluation_world() -> None:
     motion.robust_perturbations = ["friction_x2"]
     with pytest.raises(ValueError, match="motion.robust_perturbations: 'friction_x2'"):
         robust_tasks(robot, env, motion, 0, evaluation)
+
+
+def test_one_override_leaves_the_stock_runs_out_and_their_reads_with_them() -> None:
+    """motion.stock_runs=false: no stock task, and the id reads neither the stock list, the
+    get-up loop nor the stock file (as if the stage had no stock runs)."""
+    from omegaconf import OmegaConf
+
+    loop = "motion.recovery.max_attempts=3"  # not its default: read where a run recovers
+    cfg = compose_config(["+experiment=paper2", "motion.stock_runs=false", loop])
+    motion = OmegaConf.to_object(cfg.motion)
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
+    assert motion.stock and not [t for t in tasks_for(robot, env, motion, 0) if t.kind == "stock"]
+    reads = STAGE.reads(cfg)
+    assert "stock_motion_file_sha256" not in reads
+    assert not {"stock", "stock_runs", "recovery"} & set(reads["motion"])
+    on = STAGE.reads(compose_config(["+experiment=paper2", loop]))
+    assert on["motion"]["stock"] and on["motion"]["recovery"]["max_attempts"] == 3
+    assert on["stock_motion_file_sha256"]
+
+
+def test_without_the_stock_file_the_error_names_it_and_the_override(
+        monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    import locomo.motions.play as play
+
+    missing = tmp_path / "motion_4096.bin"
+    monkeypatch.setattr(play, "STOCK_MOTION_FILE", missing)
+    with pytest.raises(ConfigError) as err:
+        validate(compose_config(["+experiment=paper2"]))
+    message = str(err.value)
+    assert "\n" not in message and str(missing) in message
+    assert "motion.stock_runs=false" in message
+    validate(compose_config(["+experiment=paper2", "motion.stock_runs=false"]))
+
+
+def test_a_corrupt_stock_page_names_the_reset_page_not_just_the_missing_page(
+        monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """Page 10 (`f up`) with a bad checksum is reset to blank on import, as Robotis loads it:
+    the error says so."""
+    import locomo.motions.play as play
+
+    data = bytearray(play.STOCK_MOTION_FILE.read_bytes())
+    data[10 * 512 + 100] ^= 0xFF
+    corrupt = tmp_path / "motion_4096.bin"
+    corrupt.write_bytes(bytes(data))
+    monkeypatch.setattr(play, "STOCK_MOTION_FILE", corrupt)
+    with pytest.raises(ConfigError) as err:
+        validate(compose_config(["+experiment=paper2"]))
+    message = str(err.value)
+    assert "\n" not in message and "no page 'f up'" in message
+    assert "pages reset to blank pages" in message and "10 (" in message

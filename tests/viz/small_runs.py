@@ -21,8 +21,7 @@ PAPER2_SHORT = (
     *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
-    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-      for r in ("", "_recover")),
+    "motion.stock_runs=false",
     "motion.snapshots.frames=3",
     "motion.robust_perturbations=[]",  # Table I robust: tests/test_replay.py runs one world
 )
@@ -36,8 +35,7 @@ PAPER2_WALK_AND_HOP = (
     *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
-    *(f"~motion.stock.{s}{r}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up")
-      for r in ("", "_recover")),
+    "motion.stock_runs=false",
     "motion.snapshots.frames=2",
     "motion.robust_perturbations=[]",
 )
