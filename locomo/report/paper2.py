@@ -462,10 +462,13 @@ def stock_table(stock: dict[str, dict[str, Any]], runs: dict[str, dict[str, Any]
         loop = "Robotis' loop" if run.get("recover") else "single shot"
         per = s.get("robust", {}).get("get_ups_per_perturbation", {})
         looped = sum(1 for n in per.values() if n)
+        # A single shot plays no loop: its get-up columns are "–", not a count of none.
+        recovers = bool(run.get("recover"))
         rows.append([name.replace("_", " "), " → ".join(run["pages"]),
                      run.get("start_posture", "standing"), loop, _stand_time(s), s["fell"],
-                     s["get_ups"], _robust_share(s, ENDED), _robust_share(s, STOOD),
-                     f"{looped} of {len(per)}" if per else "–"])
+                     s["get_ups"] if recovers else "–", _robust_share(s, ENDED),
+                     _robust_share(s, STOOD),
+                     f"{looped} of {len(per)}" if per and recovers else "–"])
     return Table("The real robot's pages (the stock DARwIn-OP motion file): each sequence as "
                  "Robotis plays it, single shot and followed by Robotis' get-up loop "
                  "(StatusCheck: `f up` / `b up` while the fall flag says fallen); robust: the "
@@ -473,7 +476,8 @@ def stock_table(stock: dict[str, dict[str, Any]], runs: dict[str, dict[str, Any]
                  "without a fall",
                  ["run", "pages", "from", "get-up loop", "ended standing (time from the start)",
                   "fell on the way", "get-ups played", "ended standing (robust)",
-                  "stood (robust)", "worlds with a get-up (robust)"], rows)
+                  "ended standing without a fall (robust)", "worlds with a get-up (robust)"],
+                 rows)
 
 
 # _robust_share's two outcomes: ended standing; ended standing without a fall.
@@ -609,8 +613,12 @@ def build(cfg: DictConfig, datasets: RunDatasets, run_dir: Path
     joint_names = [j["name"] for j in robot["joints"]]
     doc = Document(f"Paper 2: multi-modal locomotion of the {robot_title(robot['name'])} "
                    "(pybullet)")
-    doc.add(Text(f"Dataset {data.id}. {servo_text(robot)}"),
-            Heading("Table I: alternative locomotion modes"))
+    doc.add(Text(f"Dataset {data.id}. {servo_text(robot)}"))
+    if data.card["schema_version"] < 8:
+        doc.add(Text(f"locomote schema {data.card['schema_version']}: falls judged from the "
+                     "first tick within the stand cone (the older fall rule, docs/motions.md "
+                     '"The fall rule"); no stock runs.'))
+    doc.add(Heading("Table I: alternative locomotion modes"))
     if metrics["modes"]:
         doc.add(table_one(metrics["modes"], reference_table(), body_length_m),
                 Text(missed_targets(metrics["modes"], reference_table())),

@@ -68,9 +68,9 @@ STOCK_ROBUST = {
 SUMMARIES = {**SUMMARIES, "stock": STOCK, "robust": {"stock": STOCK_ROBUST}}
 
 
-def fake_dataset(tmp_path: Path, cfg, summaries: dict = SUMMARIES):
+def fake_dataset(tmp_path: Path, cfg, summaries: dict = SUMMARIES, schema: int | None = None):
     """A locomote dataset recording `cfg` as the stage does (its reads), with `summaries` and
-    ticks for each of their walks and modes."""
+    ticks for each of their walks and modes, at the stage's schema (or `schema`)."""
     joint_names = [j.name for j in cfg.robot.joints]
     n = 50
     rows = []
@@ -97,7 +97,9 @@ def fake_dataset(tmp_path: Path, cfg, summaries: dict = SUMMARIES):
         out.write_json("summaries", summaries)
 
     config = get_stage("locomote").reads(cfg)
-    return Lake(tmp_path / "lake").materialize("locomote", 1, config, {}, build).dataset
+    stage = get_stage("locomote")
+    return Lake(tmp_path / "lake").materialize(
+        "locomote", stage.schema_version if schema is None else schema, config, {}, build).dataset
 
 
 @pytest.fixture(scope="module")
@@ -298,4 +300,20 @@ def test_the_stock_pages_report_ending_standing_and_without_a_fall_per_sequence(
     assert "The real robot's pages" in md
     assert ("| f up recover | f up | prone | Robotis' loop | yes, 2.7 s | no | 0 | 100% of 2 "
             "| 50% of 2 (not: torque_90pct) | 1 of 2 |") in md
-    assert "| f up | f up | prone | single shot |" in md
+    # A single shot played no loop: no count of get-ups, none of worlds with one.
+    assert ("| f up | f up | prone | single shot | yes, 2.7 s | no | – | 50% of 2 "
+            "(not: torque_90pct) | 50% of 2 (not: torque_90pct) | – |") in md
+    assert "older fall rule" not in md
+
+
+def test_an_old_schema_7_report_says_its_falls_were_judged_by_the_older_rule(
+        tmp_path: Path) -> None:
+    cfg = compose_config(["+experiment=paper2"])
+    old = {k: v for k, v in SUMMARIES.items() if k != "stock"}
+    old["robust"] = {k: v for k, v in SUMMARIES["robust"].items() if k != "stock"}
+    data = fake_dataset(tmp_path, cfg, old, schema=7)
+    write_report(cfg, RunDatasets({StageKey("locomote"): data}),
+                 {"locomote": {"dataset_id": data.id}}, tmp_path / "run")
+    md = (tmp_path / "run" / "report.md").read_text()
+    assert "locomote schema 7: falls judged from the first tick within the stand cone" in md
+    assert "The real robot's pages" not in md
