@@ -43,9 +43,9 @@ PAPER2_TINY = [
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
     # one stock run, the shortest, in Robotis' get-up loop
-    *(f"~motion.stock.{s}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up",
-                                      "f_up_recover", "b_up_recover")),
-    "+motion.stock.walkready_recover={pages:[walkready],recover:true}",
+    *(f"~motion.stock.{s}" for s in ("sit_down_stand_up", "f_up", "b_up", "f_up_recover",
+                                      "b_up_recover")),
+    "motion.stock.walkready.recover=true",
     "motion.snapshots.frames=1",
     # Table I robust: the hop also runs in one evaluation world (not all 8: seconds, not a minute)
     "motion.robust_perturbations=[friction_125pct]",
@@ -202,7 +202,7 @@ def test_locomote_without_run_replays_every_run(lake: Lake,
     locomote = only(lake, "locomote")
     _, replays = replay_json(capsys, lake, locomote.id)
     assert [r["run"] for r in replays] == ["walk_forward", "mode_in_place_hop",
-                                           "stock_walkready_recover"]
+                                           "stock_walkready"]
     hop = replays[1]
     expected = locomote.json("summaries")["mode"]["in_place_hop"]
     assert hop["summary"] == expected
@@ -232,7 +232,7 @@ def test_a_perturbed_locomote_replay_agrees_with_the_stage_and_the_report(
 
 def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
         lake: Lake, capsys: pytest.CaptureFixture) -> None:
-    """`--run walkready_recover --perturbation friction_125pct` re-runs the stage's robust stock
+    """`--run walkready --perturbation friction_125pct` re-runs the stage's robust stock
     run (the real robot's page, Robotis' get-up loop after it): the same measurements and
     get-ups, and the outcome the report's stock table counts. The test's own stock run
     (walkready standing, so the loop plays no get-up): the loop's no-attempt path only."""
@@ -240,13 +240,13 @@ def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
 
     locomote = only(lake, "locomote")
     summaries = locomote.json("summaries")
-    code, (replayed,) = replay_json(capsys, lake, locomote.id, "--run", "walkready_recover",
+    code, (replayed,) = replay_json(capsys, lake, locomote.id, "--run", "walkready",
                                     "--perturbation", "friction_125pct")
-    expected = summaries["robust"]["stock"]["walkready_recover"]["friction_125pct"]
-    assert replayed["run"] == "stock_walkready_recover" and replayed["summary"] == expected
+    expected = summaries["robust"]["stock"]["walkready"]["friction_125pct"]
+    assert replayed["run"] == "stock_walkready" and replayed["summary"] == expected
     assert replayed["margins"]["get_ups"] == len(expected["attempts"])
     reported = stock_metrics(summaries["stock"], summaries["robust"]["stock"])[
-        "walkready_recover"]["robust"]
+        "walkready"]["robust"]
     assert replayed["success"] == reported["per_perturbation"]["friction_125pct"]
     assert code == (0 if replayed["success"] else 1)
 

@@ -300,8 +300,8 @@ def test_the_ids_of_the_paper_2_run_stay_and_the_torque_model_has_its_own() -> N
         ["+experiment=paper2", "workers=2", *extra])), {})
         for model, extra in (("default", []), ("velocity", ["robot.servo_model=velocity"]),
                              ("torque", ["robot.servo_model=torque"]))}
-    assert ids == {"default": "fdb1883d769b9fe1ac9a", "velocity": "fdb1883d769b9fe1ac9a",
-                   "torque": "ed2ad2e53589ed8f6eef"}
+    assert ids == {"default": "7e8957dcc0dbdd88f62a", "velocity": "7e8957dcc0dbdd88f62a",
+                   "torque": "9be2458aab00c20f3a13"}
 
 
 def test_the_default_left_out_of_the_ids_is_the_specs_default() -> None:

@@ -35,9 +35,9 @@ SHORT = [
     "~motion.basics.sit_stand",
     # one stock run, the shortest, with Robotis' get-up loop (the stock kind end to end; standing,
     # so the loop plays no get-up: its no-attempt path only)
-    *(f"~motion.stock.{s}" for s in ("walkready", "sit_down_stand_up", "f_up", "b_up",
-                                      "f_up_recover", "b_up_recover")),
-    "+motion.stock.walkready_recover={pages:[walkready],recover:true}",
+    *(f"~motion.stock.{s}" for s in ("sit_down_stand_up", "f_up", "b_up", "f_up_recover",
+                                      "b_up_recover")),
+    "motion.stock.walkready.recover=true",
     "motion.snapshots.frames=3",
     "motion.robust_perturbations=[]",  # Table I robust: tests/test_replay.py runs one world
 ]
@@ -64,7 +64,7 @@ def test_stage_writes_ticks_snapshots_summaries_and_one_mcap_per_run(locomote) -
     cfg, result = locomote
     data = result.dataset
     ticks = data.table("ticks")
-    assert set(ticks["run"].unique()) == {"forward", "in_place_hop", "walkready_recover"}
+    assert set(ticks["run"].unique()) == {"forward", "in_place_hop", "walkready"}
     for column in ("timestamp", "cycle", "segment", "zmp_inside", "trunk_up_z",
                    "q_cmd_r_knee_rad", "q_r_knee_rad", "com_world_x_m", "l_foot_tilt_deg",
                    "r_foot_points", "cop_x_m", "cop_margin_m", "cpg_phase_error_rad",
@@ -84,16 +84,16 @@ def test_stage_writes_ticks_snapshots_summaries_and_one_mcap_per_run(locomote) -
     assert summaries["mode"]["in_place_hop"]["cycles"] == 1
     assert "flight_s_per_cycle" in summaries["mode"]["in_place_hop"]
     # The stock run: the real robot's page, standing, so Robotis' loop plays no get-up.
-    stock = summaries["stock"]["walkready_recover"]
+    stock = summaries["stock"]["walkready"]
     assert stock["played"] == ["walkready"] and stock["attempts"] == []
     assert stock["ended_standing"] and not stock["fell"]
-    assert set(ticks.filter(ticks["run"] == "walkready_recover")["segment"].unique()) == {
+    assert set(ticks.filter(ticks["run"] == "walkready")["segment"].unique()) == {
         "walkready", "hold"}
     assert data.config["stock_motion_file_sha256"] == stock_file_sha256()
     snapshots = data.table("snapshots")
     assert snapshots.height == 3 + 3 + 3 and snapshots["png"][0][:4] == b"\x89PNG"
     names = sorted(p.stem for p in data.episodes())
-    assert names == ["mode_in_place_hop", "stock_walkready_recover", "walk_forward"]
+    assert names == ["mode_in_place_hop", "stock_walkready", "walk_forward"]
 
 
 def test_mcap_episode_holds_joint_states_commands_stability_frames_and_scene(locomote) -> None:
