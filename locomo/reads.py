@@ -18,11 +18,15 @@ from locomo.robots.spec import DEFAULT_SERVO_MODEL
 ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "robot": {"servo_model": DEFAULT_SERVO_MODEL},
     "search": {"reachable_speed": "move_set", "late_rise_share": 0.0},
+    # locomote schema 8 runs the stock pages (motion.stock), and with them Robotis' get-up loop
+    # (motion.recovery), which no stage read before.
+    "motion": {"stock": {}, "stock_runs": True,
+               "recovery": {"max_attempts": 5, "forward_page": "f up", "backward_page": "b up",
+                            "gap_s": 0.0}},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
-# so they never change a dataset id. motion.recovery is the play CLI's get-up loop
-# (locomo.motions.play --recover); no stage plays it.
-NOT_READ_BY_STAGES: dict[str, frozenset[str]] = {"motion": frozenset({"recovery"})}
+# so they never change a dataset id (none at present).
+NOT_READ_BY_STAGES: dict[str, frozenset[str]] = {}
 
 
 def config_part(cfg: DictConfig, *keys: str) -> dict[str, Any]:

@@ -42,6 +42,10 @@ PAPER2_TINY = [
     *(f"~motion.modes.{m}" for m in ("forward_crawl", "backward_crawl", "handstand",
                                      "forward_hop")),
     *(f"~motion.basics.{b}" for b in ("get_up_prone", "get_up_supine", "sit_stand")),
+    # one stock run, the shortest, in Robotis' get-up loop
+    *(f"~motion.stock.{s}" for s in ("sit_down_stand_up", "f_up", "b_up", "f_up_recover",
+                                      "b_up_recover")),
+    "motion.stock.walkready.recover=true",
     "motion.snapshots.frames=1",
     # Table I robust: the hop also runs in one evaluation world (not all 8: seconds, not a minute)
     "motion.robust_perturbations=[friction_125pct]",
@@ -197,7 +201,8 @@ def test_locomote_without_run_replays_every_run(lake: Lake,
     """The hop mode succeeds only if it held and ended standing, as its summary reports."""
     locomote = only(lake, "locomote")
     _, replays = replay_json(capsys, lake, locomote.id)
-    assert [r["run"] for r in replays] == ["walk_forward", "mode_in_place_hop"]
+    assert [r["run"] for r in replays] == ["walk_forward", "mode_in_place_hop",
+                                           "stock_walkready"]
     hop = replays[1]
     expected = locomote.json("summaries")["mode"]["in_place_hop"]
     assert hop["summary"] == expected
@@ -223,3 +228,43 @@ def test_a_perturbed_locomote_replay_agrees_with_the_stage_and_the_report(
     assert replayed["margins"]["displacement_m_per_cycle"] == pytest.approx(
         expected["displacement_m_per_cycle"], abs=1e-4)
     assert code == (0 if replayed["success"] else 1)
+
+
+def test_a_perturbed_stock_replay_agrees_with_the_stage_and_the_report(
+        lake: Lake, capsys: pytest.CaptureFixture) -> None:
+    """`--run walkready --perturbation friction_125pct` re-runs the stage's robust stock
+    run (the real robot's page, Robotis' get-up loop after it): the same measurements and
+    get-ups, and the outcome the report's stock table counts. The test's own stock run
+    (walkready standing, so the loop plays no get-up): the loop's no-attempt path only."""
+    from locomo.report.paper2 import stock_metrics
+
+    locomote = only(lake, "locomote")
+    summaries = locomote.json("summaries")
+    code, (replayed,) = replay_json(capsys, lake, locomote.id, "--run", "walkready",
+                                    "--perturbation", "friction_125pct")
+    expected = summaries["robust"]["stock"]["walkready"]["friction_125pct"]
+    assert replayed["run"] == "stock_walkready" and replayed["summary"] == expected
+    assert replayed["margins"]["get_ups"] == len(expected["attempts"])
+    reported = stock_metrics(summaries["stock"], summaries["robust"]["stock"])[
+        "walkready"]["robust"]
+    assert replayed["success"] == reported["per_perturbation"]["friction_125pct"]
+    assert code == (0 if replayed["success"] else 1)
+
+
+@pytest.mark.parametrize("file_bytes", [None, b"another file"])
+def test_a_stock_replay_refuses_a_missing_or_another_stock_file(
+        file_bytes: bytes | None, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    from types import SimpleNamespace
+
+    import locomo.motions.play as play
+    from locomo.replay import ReplayError, check_stock_file
+
+    path = tmp_path / "motion_4096.bin"
+    if file_bytes is not None:
+        path.write_bytes(file_bytes)
+    monkeypatch.setattr(play, "STOCK_MOTION_FILE", path)
+    dataset = SimpleNamespace(id="d0", config={"stock_motion_file_sha256": "45f1f3a7c84b" * 5})
+    with pytest.raises(ReplayError) as err:
+        check_stock_file(dataset)
+    assert ("not found" if file_bytes is None else "sha256 ") in str(err.value)
+    assert "dataset d0 played one of sha256 45f1f3a7c84b" in str(err.value)

@@ -4,12 +4,14 @@ to judge it.
 `walk` holds the robot's CPG walking defaults (conf/motion/robot_walk/<robot>.yaml), `pages`
 its page library (conf/motion/pages/<robot>.yaml); either is empty for a robot without one.
 `walk_runs` are walks at one command each, `modes` the alternative locomotion modes of Table I,
-`basics` the other pages (get-ups, sit/stand). The dataclasses are the Hydra schema of the
-group; plain mutable dataclasses, treat as read-only.
+`basics` the other pages (get-ups, sit/stand), `stock` sequences of the real robot's own pages.
+The dataclasses are the Hydra schema of the group; plain mutable dataclasses, treat as
+read-only.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -90,6 +92,28 @@ class PageRunConfig:
 
 
 @dataclass
+class StockRunConfig:
+    """A sequence of the real robot's own pages (the stock DARwIn-OP motion file,
+    play.STOCK_MOTION_FILE, imported as Robotis loads it) played as the play CLI plays them
+    (each page's next-chain at its Robotis P gains and ramps, from `start_posture`, then the
+    last targets held hold_s), and judged as a basic page run. `recover`: after the pages,
+    Robotis' get-up loop (StatusCheck, motion.recovery), as `play --recover`."""
+
+    pages: list[str] = field(default_factory=list)
+    start_posture: str = "standing"
+    hold_s: float = 1.0
+    recover: bool = False
+
+    RANGES: ClassVar[dict[str, Rule]] = {"start_posture": OneOf(START_POSTURES),
+                                         "hold_s": Range(0, None, unit="s")}
+
+    def page_run(self) -> PageRunConfig:
+        """The run as the measurements (mode_metrics.mode_summary) take it."""
+        return PageRunConfig(pages=list(self.pages), start_posture=self.start_posture,
+                             hold_s=self.hold_s)
+
+
+@dataclass
 class FallConfig:
     """What counts as a fall (flipped or lost posture); angles between trunk axes and gravity."""
 
@@ -131,8 +155,13 @@ class LocomotionConfig:
     basics: dict[str, PageRunConfig] = field(default_factory=dict)
     fall: FallConfig = field(default_factory=FallConfig)
     snapshots: SnapshotConfig = field(default_factory=SnapshotConfig)
-    # Robotis' get-up loop (StatusCheck), played only where asked for (the play CLI's
-    # --recover); no stage reads it, so it is in no dataset id (reads.NOT_READ_BY_STAGES).
+    # The stock DARwIn-OP pages (issue 15 item 5), run by locomote like the basics.
+    stock: dict[str, StockRunConfig] = field(default_factory=dict)
+    # False: the stock runs are left out (one override; Hydra merges `motion.stock={}` into
+    # the list instead of emptying it), e.g. without the stock motion file.
+    stock_runs: bool = True
+    # Robotis' get-up loop (StatusCheck), played where asked for: the stock runs with
+    # `recover`, the play CLI's --recover.
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
     # Hop flight: every floor contact gone for at least this long (contact jitter is shorter).
     min_flight_s: float = 0.016
@@ -142,6 +171,10 @@ class LocomotionConfig:
 
     # Each walk run and page run carries its own (WalkRunConfig, PageRunConfig).
     RANGES: ClassVar[dict[str, Rule]] = {"body_length_m": Range(0, None, low_open=True, unit="m")}
+
+    def played_stock(self) -> dict[str, StockRunConfig]:
+        """The stock runs played: `stock`, or none with stock_runs false."""
+        return self.stock if self.stock_runs else {}
 
 
 def walk_params(cfg: LocomotionConfig) -> CpgWalkParams:
@@ -203,6 +236,38 @@ def check_locomotion(cfg: LocomotionConfig, robot: RobotSpec) -> None:
         for name, run in getattr(cfg, group).items():
             if library is not None:  # check_robot_has: page runs come with a library
                 _check_run(run, f"motion.{group}.{name}", library)
+    if cfg.played_stock():
+        _check_stock(cfg, robot)
+
+
+# How to leave the stock runs out, ending the errors about the stock file.
+STOCK_OFF = "motion.stock_runs=false leaves the stock runs out"
+
+
+def _check_stock(cfg: LocomotionConfig, robot: RobotSpec) -> None:
+    """The stock runs' pages, and the get-up loop's where a run recovers, are in the stock
+    motion file as imported for the robot; a missing page names the pages the import reset
+    (a bad page is blank, as Robotis loads it)."""
+    from locomo.motions.play import STOCK_MOTION_FILE, load_library  # play imports this module
+    from locomo.motions.robotis_bin import MotionFileWarning
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", MotionFileWarning)
+        try:
+            stock = load_library(str(STOCK_MOTION_FILE), robot, robot.control_dt_s)
+        except ValueError as err:  # missing, or not a motion file
+            raise ValueError(f"{err} ({STOCK_OFF})") from None
+    reset = "; ".join(str(w.message) for w in caught if issubclass(w.category, MotionFileWarning))
+    for name, run in cfg.played_stock().items():
+        where = f"motion.stock.{name}"
+        if not run.pages:
+            raise ValueError(f"{where}.pages: needs at least one page")
+        wanted = [*run.pages, *((cfg.recovery.forward_page, cfg.recovery.backward_page)
+                                if run.recover else ())]
+        for page in wanted:
+            if page not in stock:
+                raise ValueError(f"{where}: no page '{page}' in {stock.source}"
+                                 + (f" ({reset})" if reset else "") + f" ({STOCK_OFF})")
 
 
 def _check_walk_extras(walk: WalkRunConfig, where: str) -> None:

@@ -47,17 +47,36 @@ def on_floor(columns: Columns, parts: tuple[str, ...] = FLOOR_PARTS) -> np.ndarr
 
 
 def flipped(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
+    """Per tick: down (see down) after having stood. A fall is going down after having
+    stood, so the ticks before the robot first stands (stood_for_fall_rule: a get-up from
+    lying) are not judged."""
+    is_down = down(columns, posture, fall)
+    judged = np.cumsum(stood_for_fall_rule(columns, fall, is_down)) > 0
+    return is_down & judged
+
+
+# On the back: the trunk's forward axis this far above horizontal (down).
+ON_BACK_DEG = 45.0
+
+
+def down(columns: Columns, posture: str, fall: FallConfig) -> np.ndarray:
     """Per tick: rolled onto a side, lying on the floor, or (unless inverted on purpose) on
-    the back. Ticks before the robot first stands upright (a get-up from lying) are not
-    judged."""
+    the back."""
     side = np.abs(_col(columns, "trunk_left_z")) > math.sin(math.radians(fall.side_roll_deg))
     lying = _col(columns, "com_world_z_m") < fall.lying_com_height_m
-    down = side | lying
+    is_down = side | lying
     if posture != "inverted":
-        down |= _col(columns, "trunk_front_z") > math.sin(math.radians(45.0))
-    upright = in_posture(columns, "stand", fall)
-    judged = np.cumsum(upright) > 0
-    return down & judged
+        is_down |= _col(columns, "trunk_front_z") > math.sin(math.radians(ON_BACK_DEG))
+    return is_down
+
+
+def stood_for_fall_rule(columns: Columns, fall: FallConfig, is_down: np.ndarray) -> np.ndarray:
+    """Per tick: the robot stands, as far as a fall is judged from (flipped): the trunk within
+    fall.stand_tilt_deg of vertical (the stand posture) and not down by the same rule
+    (is_down, the run's down). The cone alone reaches past ON_BACK_DEG leaning back
+    (50 > 45 deg), so a get-up rising from the back through 45-50 deg was upright and on its
+    back in the same tick; leaving out the down ticks removes only that contradiction."""
+    return in_posture(columns, "stand", fall) & ~is_down
 
 
 def blown_up(columns: Columns, max_speed_mps: float = 1.5, window_s: float = 0.1,
