@@ -78,23 +78,15 @@ def test_the_late_rise_pass_finds_the_motion_held_flexed_the_first_pass_misses()
 
 
 class RecordingSim(HoldingSim):
-    """HoldingSim that records where each segment starts (t, legs) and which states the search
-    released."""
+    """HoldingSim that records where each segment starts (t, legs)."""
 
     def __init__(self):
         super().__init__()
         self.starts: list[tuple[float, np.ndarray]] = []
-        self.made: list[tuple] = []
-        self.released: list[int] = []
 
     def segment(self, state, q_from, q_to, duration_s):
         self.starts.append((state[0], q_from[LEGS[:, 0]].copy()))
-        out = super().segment(state, q_from, q_to, duration_s)
-        self.made.append(out[0])
-        return out
-
-    def release(self, state):
-        self.released.append(id(state))
+        return super().segment(state, q_from, q_to, duration_s)
 
 
 def test_the_first_pass_stops_at_its_share_and_the_budget_still_holds() -> None:
