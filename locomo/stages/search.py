@@ -40,7 +40,14 @@ from locomo.parallel import parallel_map
 from locomo.robots.spec import RobotSpec
 from locomo.search.acceptance import NominalMargins, RobustAcceptance
 from locomo.search.config import DfsConfig
-from locomo.search.dfs import LIFT_OFF_M, LibraryMoves, SearchResult, level_times_ms, search
+from locomo.search.dfs import (
+    LIFT_OFF_M,
+    LibraryMoves,
+    SearchResult,
+    late_rise_nodes,
+    level_times_ms,
+    search,
+)
 from locomo.search.keyframes import keyframes_frame, keyframes_schema
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments
 from locomo.search.stage_config import search_reads
@@ -446,7 +453,8 @@ def check_late_rise_share(cfg: DictConfig) -> None:
     change the dataset ids and search as if it were 0: refused."""
     share = OmegaConf.select(cfg, "search.late_rise_share", default=0) or 0
     budget = OmegaConf.select(cfg, "search.node_budget", default=None)
-    if share > 0 and budget is not None and int(share * budget) < 1:
+    if share > 0 and budget is not None and not late_rise_nodes(
+            DfsConfig(node_budget=budget, late_rise_share=share)):
         raise ConfigError(f"search.late_rise_share={share:g} buys no node of "
                           f"search.node_budget={budget}: use 0 or at least {1 / budget:g}")
 
