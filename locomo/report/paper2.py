@@ -459,13 +459,13 @@ def stock_table(stock: dict[str, dict[str, Any]], runs: dict[str, dict[str, Any]
     rows = []
     for name, s in stock.items():
         run = runs[name]
-        loop = "Robotis' loop" if run.get("recover") else "single shot"
-        per = s.get("robust", {}).get("get_ups_per_perturbation", {})
-        looped = sum(1 for n in per.values() if n)
         # A single shot plays no loop: its get-up columns are "–", not a count of none.
         recovers = bool(run.get("recover"))
+        per = s.get("robust", {}).get("get_ups_per_perturbation", {})
+        looped = sum(1 for n in per.values() if n)
         rows.append([name.replace("_", " "), " → ".join(run["pages"]),
-                     run.get("start_posture", "standing"), loop, _stand_time(s), s["fell"],
+                     run.get("start_posture", "standing"),
+                     "Robotis' loop" if recovers else "single shot", _stand_time(s), s["fell"],
                      s["get_ups"] if recovers else "–", _robust_share(s, ENDED),
                      _robust_share(s, STOOD),
                      f"{looped} of {len(per)}" if per and recovers else "–"])
