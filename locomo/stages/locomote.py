@@ -62,7 +62,7 @@ HOP_CAMERA_DISTANCE_M = 0.45  # under the feet (1-2 cm) is a few pixels high
 
 def reads(cfg: DictConfig) -> dict[str, Any]:
     part = config_part(cfg, "robot", "env", "motion", "seed")
-    played = cfg.motion.get("stock") or {} if cfg.motion.get("stock_runs", True) else {}
+    played = (cfg.motion.get("stock") or {}) if cfg.motion.get("stock_runs", True) else {}
     recovers = any(run.get("recover", False) for run in played.values())
     # What plays nothing changes no tick: without stock runs the stock list and its switch,
     # without a run that recovers Robotis' get-up loop, are left out of the id.
