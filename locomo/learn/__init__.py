@@ -1,49 +1,43 @@
 """Learning paper 1's guideposts: C4.5 (J48 semantics, the default), scikit-learn's CART, and the
-extraction of one guidepost per time-slice tree."""
+extraction of one guidepost per time-slice tree.
 
-from locomo.learn.arff import ArffData, read_arff
-from locomo.learn.c45 import C45Classifier, export_text, j48_text
-from locomo.learn.cart import CartClassifier
-from locomo.learn.data import Feature
-from locomo.learn.guideposts import (
-    Guidepost,
-    GuidepostOptions,
-    extract_guideposts,
-    guidepost_consistency,
-    guideposts_from_frame,
-    guideposts_from_records,
-    guideposts_to_frame,
-    guideposts_to_records,
-    merge_conditions,
-)
-from locomo.learn.learners import build_learner, fit_slice_trees
-from locomo.learn.storage import tree_from_frame, tree_to_frame
-from locomo.learn.tree import Condition, Leaf, LearnedTree, TreeNode, as_learned_tree
+The names below are imported on first use (PEP 562): scikit-learn's import costs about a second
+of CPU, and every `python -m locomo` and every worker process imports this package through
+`locomo.learn.config` or the search's `Guidepost`, most of them without fitting a tree."""
 
-__all__ = [
-    "ArffData",
-    "C45Classifier",
-    "CartClassifier",
-    "Condition",
-    "Feature",
-    "Guidepost",
-    "GuidepostOptions",
-    "Leaf",
-    "LearnedTree",
-    "TreeNode",
-    "as_learned_tree",
-    "build_learner",
-    "export_text",
-    "extract_guideposts",
-    "fit_slice_trees",
-    "guidepost_consistency",
-    "guideposts_from_frame",
-    "guideposts_from_records",
-    "guideposts_to_frame",
-    "guideposts_to_records",
-    "j48_text",
-    "merge_conditions",
-    "read_arff",
-    "tree_from_frame",
-    "tree_to_frame",
-]
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+# Each public name and the submodule that defines it.
+_SOURCES: dict[str, str] = {
+    "ArffData": "arff", "read_arff": "arff",
+    "C45Classifier": "c45", "export_text": "c45", "j48_text": "c45",
+    "CartClassifier": "cart",
+    "Feature": "data",
+    "Guidepost": "guideposts", "GuidepostOptions": "guideposts",
+    "extract_guideposts": "guideposts", "guidepost_consistency": "guideposts",
+    "guideposts_from_frame": "guideposts", "guideposts_from_records": "guideposts",
+    "guideposts_to_frame": "guideposts", "guideposts_to_records": "guideposts",
+    "merge_conditions": "guideposts",
+    "build_learner": "learners", "fit_slice_trees": "learners",
+    "tree_from_frame": "storage", "tree_to_frame": "storage",
+    "Condition": "tree", "Leaf": "tree", "LearnedTree": "tree", "TreeNode": "tree",
+    "as_learned_tree": "tree",
+}
+
+__all__ = sorted(_SOURCES)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _SOURCES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{_SOURCES[name]}"), name)
+    globals()[name] = value  # later lookups skip __getattr__
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_SOURCES))
+

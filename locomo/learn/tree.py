@@ -16,7 +16,6 @@ from typing import Any
 
 import numpy as np
 import polars as pl
-from sklearn.exceptions import NotFittedError
 
 from locomo.learn.c45_stats import max_class
 from locomo.learn.data import Feature, encode_like
@@ -288,6 +287,10 @@ class FittedTreeMixin:
     def _fitted_tree(self) -> LearnedTree:
         tree = getattr(self, "learned_tree_", None)
         if tree is None:
+            # Imported here: scikit-learn is heavy, and most users of this module (the search,
+            # the stages' configs) never fit a tree (locomo/learn/__init__.py).
+            from sklearn.exceptions import NotFittedError
+
             raise NotFittedError(f"this {type(self).__name__} is not fitted yet; call fit first")
         return tree
 
