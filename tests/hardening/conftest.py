@@ -3,6 +3,7 @@ interpreter) and a reference lake made by one uninterrupted run."""
 
 from __future__ import annotations
 
+import json
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -12,6 +13,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 from _forked import cli_case, run_forked  # noqa: E402
+from _session import build_once, session_dir  # noqa: E402
 from _tiny import ALL_POINTS, TRAINING, Reference, lake_contents  # noqa: E402
 
 
@@ -27,14 +29,20 @@ def training_run() -> Callable[..., dict[str, Any]]:
 
 @pytest.fixture(scope="session")
 def reference(tmp_path_factory: pytest.TempPathFactory, training_run) -> Reference:
-    root = tmp_path_factory.mktemp("reference")
-    lake = root / "lake"
-    case = training_run("reference", lake, root / "run", count_calls=list(ALL_POINTS))
-    result = run_forked([[case]], root / "runner")["reference"]
-    assert result["returncode"] == 0, result["stderr"]
+    """Made once per session by the first xdist worker asking (tests/_session.py); the tests
+    damage or rerun copies of its lake, never the lake itself."""
+    def run(root: Path) -> None:
+        case = training_run("reference", root / "lake", root / "run",
+                            count_calls=list(ALL_POINTS))
+        result = run_forked([[case]], root / "runner")["reference"]
+        assert result["returncode"] == 0, result["stderr"]
+        (root / "calls.json").write_text(json.dumps(result["calls"]))
+
+    root = build_once(session_dir(tmp_path_factory) / "hardening_reference", run)
+    calls = json.loads((root / "calls.json").read_text())
     # Every kill point must be reached, or a crash test would silently drop it.
-    missed = [point for point in ALL_POINTS if not result["calls"].get(point)]
+    missed = [point for point in ALL_POINTS if not calls.get(point)]
     assert not missed, f"kill points never called by a training run: {missed}"
-    contents = lake_contents(lake)
+    contents = lake_contents(root / "lake")
     assert sorted(key.split("/")[0] for key in contents) == ["generate", "learn", "slice"]
-    return Reference(lake, contents, result["calls"])
+    return Reference(root / "lake", contents, calls)

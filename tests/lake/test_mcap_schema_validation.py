@@ -122,9 +122,8 @@ def assert_scene(robot: RobotSpec, scene: list, chair: bool, slope_deg: float) -
 
 @pytest.fixture(scope="module")
 def locomote(tmp_path_factory: pytest.TempPathFactory):
-    base = tmp_path_factory.getbasetemp()
-    small_run(base, "paper2_short", PAPER2_SHORT)
-    [dataset] = Lake(lake_root(base)).find("locomote")
+    small_run(tmp_path_factory, "paper2_short", PAPER2_SHORT)
+    [dataset] = Lake(lake_root(tmp_path_factory)).find("locomote")
     return dataset
 
 

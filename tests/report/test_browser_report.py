@@ -158,7 +158,7 @@ def chromium() -> Path:
 
 
 def test_report_page_shows_every_table_and_figure(chromium, tmp_path_factory, tmp_path) -> None:
-    run_dir = small_run(tmp_path_factory.getbasetemp(), "paper2_short", PAPER2_SHORT)
+    run_dir = small_run(tmp_path_factory, "paper2_short", PAPER2_SHORT)
     markdown = (run_dir / "report.md").read_text()
     screenshot = run_dir / "report_screenshot.png"
     page = inspect_page(run_dir / "report.html", tmp_path / "profile", screenshot)

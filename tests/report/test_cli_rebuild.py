@@ -37,8 +37,8 @@ def html_tables(text: str) -> list[str]:
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
-    base = tmp_path_factory.getbasetemp()
-    return small_run(base, "paper2_short", PAPER2_SHORT), lake_root(base)
+    return (small_run(tmp_path_factory, "paper2_short", PAPER2_SHORT),
+            lake_root(tmp_path_factory))
 
 
 def test_rebuilt_tables_are_byte_identical(run, tmp_path: Path) -> None:

@@ -6,7 +6,9 @@ others, the summary lists it with its error, and the sweep exits non-zero."""
 from __future__ import annotations
 
 import json
+import shutil
 
+import polars as pl
 import pytest
 from sweep_runs import SweepRun, dataset_folders, run_sweep
 
@@ -17,10 +19,13 @@ LAUNCHERS = {"ray": ("hydra/launcher=ray",), "joblib": ()}
     "ray", pytest.param("joblib", marks=pytest.mark.slow)])
 def resumed(request: pytest.FixtureRequest, finished_sweep: SweepRun,
             tmp_path_factory: pytest.TempPathFactory) -> tuple[SweepRun, set[str]]:
-    before = dataset_folders(finished_sweep.lake)
+    # A copy: the finished sweep's lake is the whole session's (the other tests count its
+    # datasets), and this sweep adds its own summary dataset.
+    root = tmp_path_factory.mktemp(request.param)
+    lake = shutil.copytree(finished_sweep.lake, root / "lake")
+    before = dataset_folders(lake)
     # 45 deg passes composition but not locomo's range check: that job fails inside its run.
-    run = run_sweep(finished_sweep.lake, tmp_path_factory.mktemp(request.param) / "sweep",
-                    "env.slope_deg=0,5,45", *LAUNCHERS[request.param])
+    run = run_sweep(lake, root / "sweep", "env.slope_deg=0,5,45", *LAUNCHERS[request.param])
     return run, before
 
 
@@ -31,7 +36,10 @@ def test_finished_jobs_recompute_nothing(finished_sweep: SweepRun, resumed) -> N
         assert all(stage["reused"] for stage in stages.values()), stages
     new = dataset_folders(run.lake) - before
     assert {folder.split("/")[0] for folder in new} == {"sweep"}, new
-    assert run.summary.head(2).equals(finished_sweep.summary)
+    # The rows of the first sweep; the job overrides name this sweep's lake (its copy).
+    rows = run.summary.head(2).with_columns(pl.col("overrides").str.replace(
+        str(run.lake), str(finished_sweep.lake), literal=True))
+    assert rows.equals(finished_sweep.summary)
 
 
 def test_failed_job_is_summarised_and_fails_the_sweep(resumed) -> None:

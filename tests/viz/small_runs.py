@@ -1,6 +1,7 @@
 """Small real runs of `python -m locomo`, made once per test session and shared by the viz,
 report and lake tests (imported by name: pytest puts this folder on sys.path, other folders
-add it). Each run is a subprocess with its own lake under the session's base temp folder."""
+add it). Each run is a subprocess writing to one lake in the session's temp folder, made by the
+first xdist worker that asks (tests/_session.py); the tests only read the runs."""
 
 from __future__ import annotations
 
@@ -8,6 +9,9 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
+from _session import build_once, session_dir
 
 REPO = Path(__file__).resolve().parents[2]
 TIMEOUT_S = 600
@@ -49,21 +53,21 @@ PAPER1_TINY = (
 )
 
 
-def small_run(base: Path, name: str, overrides: tuple[str, ...]) -> Path:
+def small_run(tmp_path_factory: pytest.TempPathFactory, name: str, overrides: tuple[str, ...]
+              ) -> Path:
     """Run directory of `python -m locomo <overrides>`, run on first use in this session."""
-    root = base / "small_runs"
-    run_dir = root / name
-    done = root / f"{name}.complete"
-    if not done.exists():
+    root = session_dir(tmp_path_factory) / "small_runs"
+
+    def run(run_dir: Path) -> None:
         command = [sys.executable, "-m", "locomo", *overrides, "workers=1",
                    f"lake.root={root / 'lake'}", f"hydra.run.dir={run_dir}"]
         env = {**os.environ, "LOCOMO_LAKE": str(root / "lake")}
         result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True,
                                 timeout=TIMEOUT_S)
         assert result.returncode == 0, result.stderr[-3000:]
-        done.write_text("ok\n")
-    return run_dir
+
+    return build_once(root / name, run)
 
 
-def lake_root(base: Path) -> Path:
-    return base / "small_runs" / "lake"
+def lake_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return session_dir(tmp_path_factory) / "small_runs" / "lake"

@@ -27,9 +27,8 @@ RERUN = Path(sys.executable).with_name("rerun")
 
 @pytest.fixture(scope="module")
 def paper2(tmp_path_factory: pytest.TempPathFactory):
-    base = tmp_path_factory.getbasetemp()
-    run_dir = small_run(base, "paper2_short", PAPER2_SHORT)
-    lake = Lake(lake_root(base))
+    run_dir = small_run(tmp_path_factory, "paper2_short", PAPER2_SHORT)
+    lake = Lake(lake_root(tmp_path_factory))
     [dataset] = lake.find("locomote")
     return run_dir, lake, dataset
 
@@ -189,7 +188,7 @@ def test_cli_errors_are_one_line(paper2, capsys) -> None:
 
 @pytest.mark.slow
 def test_paper1_run_writes_the_evaluate_replay(tmp_path_factory) -> None:
-    run_dir = small_run(tmp_path_factory.getbasetemp(), "paper1_tiny", PAPER1_TINY)
+    run_dir = small_run(tmp_path_factory, "paper1_tiny", PAPER1_TINY)
     [replay] = (run_dir / REPLAYS_DIR).glob("*.rrd")
     assert replay.name == "evaluate_chair_120_standup.rrd"
     timed, _, _ = read_rrd(replay)
@@ -210,6 +209,5 @@ def test_viz_stages_must_be_stages() -> None:
 
 @pytest.mark.slow
 def test_no_replays_with_viz_rerun_false(tmp_path_factory) -> None:
-    base = tmp_path_factory.getbasetemp()
-    run_dir = small_run(base, "paper2_no_viz", (*PAPER2_SHORT, "viz.rerun=false"))
+    run_dir = small_run(tmp_path_factory, "paper2_no_viz", (*PAPER2_SHORT, "viz.rerun=false"))
     assert (run_dir / "report.html").exists() and not (run_dir / REPLAYS_DIR).exists()
