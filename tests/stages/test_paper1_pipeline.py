@@ -141,6 +141,10 @@ def test_environment_names():
     assert environment_name(97.5, 0) == "chair_97.5"
 
 
+# Slow: a second cold build of the training library and the search. The default suite's
+# rebuild check is tests/stages/test_parallel_environments.py (lake.reuse=false, every stage's
+# files verified against the first build).
+@pytest.mark.slow
 def test_recomputing_confirms_the_checksums(first_run, tmp_path):
     """lake.reuse=false in a new run (as a user would) rebuilds and finds identical files."""
     _, lake, _, _, _ = first_run
@@ -158,6 +162,10 @@ def test_recomputing_confirms_the_checksums(first_run, tmp_path):
     assert not unverified, (unverified, stages, first_run[2].stage_metrics())
 
 
+# Slow: a second cold generate of 24 motions. The default suite's check is
+# tests/stages/test_parallel_environments.py, whose 2-worker rebuild of generate is verified
+# file for file against the 1-worker build.
+@pytest.mark.slow
 def test_two_workers_give_the_same_training_data(first_run, tmp_path):
     cfg, _, first, _, _ = first_run
     parallel = compose_cfg(TINY + [f"lake.root={tmp_path}", "workers=2", "pipeline=[generate]"])
