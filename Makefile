@@ -6,7 +6,9 @@ STAMP := $(VENV)/.installed
 EXPERIMENT ?= paper1
 ARGS ?=
 # make test: pytest-xdist processes, each running whole test files (a file's module fixtures
-# are built once); TEST_WORKERS=0 runs the tests in this one process.
+# are built once), handed out in collection order (tests/conftest.py puts the longest first;
+# xdist's default would sort the files by their number of tests); TEST_WORKERS=0 runs the
+# tests in this one process.
 TEST_WORKERS ?= 2
 
 .PHONY: run test test-slow bench lint clean-venv
@@ -21,7 +23,7 @@ run: $(STAMP)
 	$(PY) -m locomo +experiment=$(EXPERIMENT) $(ARGS)
 
 test: $(STAMP)
-	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile $(ARGS)
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder $(ARGS)
 
 test-slow: $(STAMP)
 	$(PY) -m pytest -m slow $(ARGS)

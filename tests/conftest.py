@@ -12,6 +12,31 @@ from types import ModuleType
 import pytest
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
+# The files that take longest (per-file setup+call+teardown in a full run, e.g. runs/<day>/
+# suite_before.log), run first: `make test` hands whole files to two workers in this order
+# (--dist loadfile --no-loadscope-reorder), and a long file handed out last would keep one
+# worker busy while the other idles. Files that wait for the same session build (tests/
+# _session.py, the 24-motion training lake) are spaced so that the other worker has its own.
+LONG_FILES_FIRST = (
+    "tests/test_bad_input.py",
+    "tests/stages/test_paper1_pipeline.py",  # builds the 24-motion training lake
+    "tests/sweep/test_map_sweep.py",  # builds the joblib sweep
+    "tests/lake/test_lake_features.py",
+    "tests/test_replay.py",  # the 24-motion training lake
+    "tests/stages/test_parallel_environments.py",
+    "tests/sweep/test_resume_and_failure.py",  # the joblib sweep
+    "tests/hardening/test_corruption.py",  # builds the hardening reference
+    "tests/hardening/test_concurrency.py",
+    "tests/sweep/test_joblib_sweep.py",  # the joblib sweep
+    "tests/hardening/test_crash.py",  # the hardening reference
+    "tests/lake/test_mcap_schema_validation.py",  # builds the paper-2 small run
+    "tests/test_run_log.py",
+    "tests/viz/test_replays.py",  # the paper-2 small run
+    "tests/plugins/test_registered.py",
+    "tests/search/test_robust_acceptance.py",
+    "tests/test_cli.py",
+    "tests/test_docs_reuse.py",
+)
 # Paper 1's 24-motion training library: the generate, slice and learn datasets that
 # tests/stages/test_paper1_pipeline.py and tests/test_replay.py both start from (their search
 # settings differ; none of them enters these three stages' ids).
@@ -62,3 +87,9 @@ def standup_24_training_lake(tmp_path_factory: pytest.TempPathFactory) -> Callab
         return root
 
     return copy
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """LONG_FILES_FIRST first, in that order; the other files after them as collected."""
+    rank = {path: i for i, path in enumerate(LONG_FILES_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(rank)))
