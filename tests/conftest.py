@@ -5,11 +5,12 @@ from __future__ import annotations
 import importlib.util
 import os
 import shutil
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import ModuleType
 
 import pytest
+from _session import session_dir
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
 # The files that take longest (per-file setup+call+teardown in a full run, e.g. runs/<day>/
@@ -85,6 +86,31 @@ def standup_24_training_lake(tmp_path_factory: pytest.TempPathFactory) -> Callab
         for stage in ("generate", "slice", "learn"):
             shutil.copytree(source / stage, root / stage)
         return root
+
+    return copy
+
+
+@pytest.fixture(scope="session")
+def shared_pipeline(tmp_path_factory: pytest.TempPathFactory
+                    ) -> Callable[[Sequence[str], Path], None]:
+    """copy(overrides, root): the datasets run_pipeline makes for these overrides, put into the
+    lake at root. They are computed in one lake of the whole session: a dataset's id is its
+    config's, so tests asking for the same small run (paper 2's walk and hop, paper 1's
+    2-motion library) share one build, and the lake's per-dataset locks let one xdist worker
+    compute it while the other waits. Copied, since tests write into their lakes."""
+    from locomo.config import compose_config
+    from locomo.lake import Lake
+    from locomo.pipeline import run_pipeline
+
+    source = session_dir(tmp_path_factory) / "shared_pipeline" / "lake"
+
+    def copy(overrides: Sequence[str], root: Path) -> None:
+        result = run_pipeline(compose_config([*overrides, f"lake.root={source}"]), Lake(source))
+        for by_env in result.outputs.values():
+            for made in by_env.values():
+                target = root / made.dataset.stage / made.dataset.id
+                if not target.exists():  # an earlier copy's (the same training library)
+                    shutil.copytree(made.dataset.path, target)
 
     return copy
 

@@ -16,9 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from locomo.config import compose_config
 from locomo.lake import Lake
-from locomo.pipeline import run_pipeline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[0] / "viz"))
 from small_runs import PAPER2_WALK_AND_HOP  # noqa: E402
@@ -64,12 +62,12 @@ def doc_blocks(text: str) -> list[tuple[str, int, str]]:
 
 
 @pytest.fixture(scope="module")
-def received(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    """The two dataset folders, copied alone out of the lake that built them."""
+def received(tmp_path_factory: pytest.TempPathFactory, shared_pipeline) -> dict[str, Path]:
+    """The two dataset folders, copied alone out of the lake that built them (the session's
+    builds, tests/conftest.py: the paper 2 run is test_lake_features's too)."""
     root = tmp_path_factory.mktemp("reuse") / "lake"
     for overrides in (PAPER1, PAPER2):
-        cfg = compose_config([*overrides, f"lake.root={root}", "lake.mcap=true"])
-        run_pipeline(cfg, Lake(root))
+        shared_pipeline([*overrides, "lake.mcap=true"], root)
     inbox = tmp_path_factory.mktemp("inbox")
     folders = {}
     for stage in ("generate", "locomote"):

@@ -46,10 +46,11 @@ STATS = {"min", "max", "mean", "std", "count", "q01", "q10", "q50", "q90", "q99"
 
 
 @pytest.fixture(scope="module")
-def lake(tmp_path_factory: pytest.TempPathFactory) -> Lake:
+def lake(tmp_path_factory: pytest.TempPathFactory, shared_pipeline) -> Lake:
+    # The session's builds (tests/conftest.py: test_lake_features runs paper 2 alike).
     root = tmp_path_factory.mktemp("export") / "lake"
     for overrides in (PAPER1, PAPER2):
-        run_pipeline(compose_config([*overrides, f"lake.root={root}"]), Lake(root))
+        shared_pipeline(overrides, root)
     return Lake(root)
 
 

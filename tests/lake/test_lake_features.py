@@ -17,10 +17,8 @@ import pyarrow.parquet as pq
 import pytest
 import yaml
 
-from locomo.config import compose_config
 from locomo.lake import Lake
 from locomo.lake.features import dtype_name
-from locomo.pipeline import run_pipeline
 from locomo.robots.spec import RobotSpec
 
 PAPER1 = ["+experiment=standup", "motion.n_motions=2", "learner.guideposts.min_support=1",
@@ -37,11 +35,11 @@ STAGES = {"generate", "slice", "learn", "search", "evaluate", "locomote"}
 
 
 @pytest.fixture(scope="module")
-def lake(tmp_path_factory: pytest.TempPathFactory) -> Lake:
+def lake(tmp_path_factory: pytest.TempPathFactory, shared_pipeline) -> Lake:
+    # The session's builds (tests/conftest.py: the export and docs tests run paper 2 alike).
     root = tmp_path_factory.mktemp("features") / "lake"
     for overrides in (PAPER1, PAPER2, [*PAPER1, "motion.n_motions=3", "pipeline=[generate]"]):
-        cfg = compose_config([*overrides, f"lake.root={root}"])
-        run_pipeline(cfg, Lake(root))
+        shared_pipeline(overrides, root)
     return Lake(root)
 
 
