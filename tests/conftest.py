@@ -13,30 +13,46 @@ import pytest
 from _session import session_dir
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
-# The files that take longest (per-file setup+call+teardown in a full run, e.g. runs/<day>/
-# suite_before.log), run first: `make test` hands whole files to two workers in this order
-# (--dist loadfile --no-loadscope-reorder), and a long file handed out last would keep one
-# worker busy while the other idles. Files that wait for the same session build (tests/
-# _session.py, the 24-motion training lake) are spaced so that the other worker has its own.
+# The files that take longest (per-file setup+call+teardown of a full run: runs/2026-12-18/
+# suite_before.log, over 80 s there at load 9, about 20 s idle), run first: `make test` hands
+# whole files to two workers in this order (--dist loadfile --no-loadscope-reorder), and a long
+# file handed out last would keep one worker busy while the other idles. A file that builds a
+# session build (tests/_session.py, the 24-motion training lake, shared_pipeline) comes well
+# before the files that wait for it, so the other worker has work of its own meanwhile.
 LONG_FILES_FIRST = (
     "tests/test_bad_input.py",
     "tests/stages/test_paper1_pipeline.py",  # builds the 24-motion training lake
     "tests/sweep/test_map_sweep.py",  # builds the joblib sweep
-    "tests/lake/test_lake_features.py",
+    "tests/lake/test_lake_features.py",  # builds the shared_pipeline runs
     "tests/test_replay.py",  # the 24-motion training lake
-    "tests/stages/test_parallel_environments.py",
-    "tests/sweep/test_resume_and_failure.py",  # the joblib sweep
-    "tests/hardening/test_corruption.py",  # builds the hardening reference
-    "tests/hardening/test_concurrency.py",
-    "tests/sweep/test_joblib_sweep.py",  # the joblib sweep
-    "tests/hardening/test_crash.py",  # the hardening reference
-    "tests/lake/test_mcap_schema_validation.py",  # builds the paper-2 small run
-    "tests/test_run_log.py",
-    "tests/viz/test_replays.py",  # the paper-2 small run
     "tests/plugins/test_registered.py",
+    "tests/test_config.py",
     "tests/search/test_robust_acceptance.py",
-    "tests/test_cli.py",
-    "tests/test_docs_reuse.py",
+    "tests/test_run_log.py",
+    "tests/viz/test_replays.py",  # builds the paper-2 small run
+    "tests/hardening/test_corruption.py",  # builds the hardening reference
+    "tests/sweep/test_launcher_configs.py",
+    "tests/sweep/test_resume_and_failure.py",  # the joblib sweep
+    "tests/sweep/test_joblib_sweep.py",  # the joblib sweep
+    "tests/hardening/test_concurrency.py",
+    "tests/sim/test_servo_torque_model.py",
+    "tests/stages/test_locomote.py",
+    "tests/sim/test_perturb.py",
+    "tests/motions/test_motions_recovery.py",
+    "tests/stages/test_parallel_environments.py",
+    "tests/motions/test_stock_motion_file.py",
+    "tests/plugins/test_team_plugins.py",
+    "tests/robots/test_robot_objects.py",
+    "tests/hardening/test_crash.py",  # the hardening reference
+    "tests/motions/test_robot_pieces.py",
+    "tests/search/test_search_blow_up.py",
+    "tests/test_docs_reuse.py",  # the shared_pipeline runs
+    "tests/search/test_segment_early_stop.py",
+    "tests/report/test_cli_rebuild.py",  # the paper-2 small run
+    "tests/lake/test_mcap_schema_validation.py",  # the paper-2 small run
+    "tests/export/test_export_lerobot.py",  # the shared_pipeline runs
+    "tests/test_benchmark_floor.py",
+    "tests/motions/test_motions_play.py",
 )
 # Paper 1's 24-motion training library: the generate, slice and learn datasets that
 # tests/stages/test_paper1_pipeline.py and tests/test_replay.py both start from (their search
