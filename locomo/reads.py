@@ -20,9 +20,14 @@ ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "search": {"reachable_speed": "move_set", "late_rise_share": 0.0},
     # locomote schema 8 runs the stock pages (motion.stock), and with them Robotis' get-up loop
     # (motion.recovery), which no stage read before.
+    # locomote schema 9 plays pages marked `balance: hands` with the hand balance's gains
+    # (motion.hand_balance, locomo.motions.hand_balance.HandBalanceConfig's defaults).
     "motion": {"stock": {}, "stock_runs": True,
                "recovery": {"max_attempts": 5, "forward_page": "f up", "backward_page": "b up",
-                            "gap_s": 0.0}},
+                            "gap_s": 0.0},
+               "hand_balance": {"kp_rad_per_m": 4.0, "kd_rad_s_per_m": 0.2,
+                                "max_correction_deg": 40.0, "filter_s": 1.0,
+                                "rate_filter_s": 0.02}},
 }
 # Keys of a config group that no stage reads, at any value: left out of every stage's reads,
 # so they never change a dataset id (none at present).

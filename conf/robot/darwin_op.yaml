@@ -103,9 +103,10 @@ links:
   com_xyz_m: [0.00251, 0.000834, -0.045838]
   inertia_diag_kgm2: [6.424e-05, 6.424e-05, 8.895e-06]
   geoms:
+  # the forearm as the Webots DARwIn-OP model bounds it (see `hands:` below)
   - shape: box
-    size_m: [0.03, 0.03, 0.1]
-    xyz_m: [0.0, 0.0, -0.05]
+    size_m: [0.036, 0.027, 0.113]
+    xyz_m: [0.0, -0.0075, -0.073]
     rgba: [0.75, 0.75, 0.78, 1.0]
 - name: r_hip_yaw_link
   mass_kg: 0.0271
@@ -181,9 +182,10 @@ links:
   com_xyz_m: [0.00251, -0.000834, -0.045838]
   inertia_diag_kgm2: [6.424e-05, 6.424e-05, 8.895e-06]
   geoms:
+  # the forearm as the Webots DARwIn-OP model bounds it (see `hands:` below)
   - shape: box
-    size_m: [0.03, 0.03, 0.1]
-    xyz_m: [0.0, 0.0, -0.05]
+    size_m: [0.036, 0.027, 0.113]
+    xyz_m: [0.0, 0.0075, -0.073]
     rgba: [0.75, 0.75, 0.78, 1.0]
 - name: l_hip_yaw_link
   mass_kg: 0.0271
@@ -546,12 +548,21 @@ feet:
   link: r_foot
   sole_size_m: [0.105, 0.066, 0.013]
   sole_xyz_m: [0.0, -0.005, -0.027]
+# The hands are the forearms' ends (issue 15 item 3): the forearm box of the Webots DARwIn-OP
+# model (Cyberbotics with Robotis, projects/robots/robotis/darwin-op/protos/Darwin-op.proto,
+# ArmLowerL/R boundingObject: Box 0.027 x 0.113 x 0.036 m at (+-0.0075, -0.073, -0.016) in its
+# y-up frame, i.e. 36 mm along x (sagittal with the arm hanging) x 27 mm across, its end face
+# 129.5 mm below the elbow axis and 7.5 mm outboard; docs/robots.md), whose flat end gives each
+# hand a 36 x 27 mm face, with a 13.5 mm sphere inside that end (flush with the face) as the
+# contact when the forearm rolls onto its edge. Until issue 15 the hands were 15 mm spheres
+# 114 mm below the elbow (tip 129 mm), which touch at a point: no handstand on two points
+# (docs/paper2.md, "Handstand page").
 hands:
 - part: l_hand
   link: l_forearm
-  radius_m: 0.015
-  xyz_m: [0.0, 0.0, -0.114]
+  radius_m: 0.0135
+  xyz_m: [0.0, 0.0075, -0.116]
 - part: r_hand
   link: r_forearm
-  radius_m: 0.015
-  xyz_m: [0.0, 0.0, -0.114]
+  radius_m: 0.0135
+  xyz_m: [0.0, -0.0075, -0.116]

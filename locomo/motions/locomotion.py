@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from locomo.motions.cpg import LOCKED_OSCILLATORS, CpgWalkParams, check_walk
+from locomo.motions.hand_balance import HandBalanceConfig
 from locomo.motions.pages import ZMP_ACTIONS, Page, PageLibrary, page_library_from_mapping
 from locomo.motions.recovery import RecoveryConfig
 from locomo.ranges import OneOf, Range, Rule, check
@@ -168,6 +169,8 @@ class LocomotionConfig:
     # The evaluation perturbations every mode and basic also runs in (Table I robust); None:
     # the whole evaluation set of the perturbation suite, []: none.
     robust_perturbations: list[str] | None = None
+    # The active balance on the hands that pages marked `balance: hands` play with.
+    hand_balance: HandBalanceConfig = field(default_factory=HandBalanceConfig)
 
     # Each walk run and page run carries its own (WalkRunConfig, PageRunConfig).
     RANGES: ClassVar[dict[str, Rule]] = {"body_length_m": Range(0, None, low_open=True, unit="m")}

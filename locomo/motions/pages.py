@@ -34,6 +34,9 @@ from locomo.motions.zmp import SupportPolygonCheck, ZmpCheck
 MAX_STEPS = 7  # Robotis action.h MAXNUM_STEP
 MAX_REPEAT = 255  # the repeat count is one byte in motion_4096.bin
 ZMP_ACTIONS = ("log", "stop", "exit")
+# What a page may be played with besides its keyframes: "hands", the active balance on the
+# hands (locomo.motions.hand_balance; the runner applies it).
+BALANCES = ("hands",)
 # Robotis JointData::P_GAIN_DEFAULT; a servo spec's kp_per_s is the servo at this gain.
 DEFAULT_P_GAIN = 32
 # The P gains a Robotis slope byte can give: (256 >> (slope >> 4)) << 2 (Action.cpp).
@@ -76,6 +79,9 @@ class Page:
     accel_s: float | None = None
     # Robotis P gain per joint while the page plays (one of P_GAINS); joints not named: 32.
     p_gain: Mapping[str, int] = field(default_factory=dict)
+    # Feedback played with the page (one of BALANCES), None: the keyframes alone. Not part of
+    # the Robotis page format.
+    balance: str | None = None
 
 
 def _check_page(page: Page, where: str, joint_names: frozenset[str], names: Iterable[str]) -> None:
@@ -96,6 +102,8 @@ def _check_page(page: Page, where: str, joint_names: frozenset[str], names: Iter
         raise PageLibraryError(f"{where}: robotis_page: {page.robotis_page} is outside 1..255")
     if page.accel_s is not None and not (math.isfinite(page.accel_s) and page.accel_s >= 0.0):
         raise PageLibraryError(f"{where}: accel_s: {page.accel_s!r} must be a time >= 0")
+    if page.balance is not None and page.balance not in BALANCES:
+        raise PageLibraryError(f"{where}: balance: {page.balance!r} is not one of {BALANCES}")
     for joint, gain in page.p_gain.items():
         if joint not in joint_names:
             raise PageLibraryError(f"{where}: p_gain: unknown joint '{joint}'")
@@ -163,7 +171,8 @@ class PageLibrary:
 # ----------------------------------------------------------------------------- YAML loading
 
 _LIBRARY_KEYS = {"robot", "modes", "pages"}
-_PAGE_KEYS = {"repeat", "next", "exit", "speed", "robotis_page", "accel_s", "p_gain", "steps"}
+_PAGE_KEYS = {"repeat", "next", "exit", "speed", "robotis_page", "accel_s", "p_gain", "balance",
+              "steps"}
 _STEP_KEYS = {"move_s", "pause_s", "joints_deg"}
 
 
@@ -224,6 +233,7 @@ def _parse_page(name: str, raw: Any, where: str) -> Page:
         robotis_page=robotis_page,
         accel_s=None if accel_s is None else _number(accel_s, f"{where}: accel_s"),
         p_gain=dict(_mapping(raw.get("p_gain", {}), f"{where}: p_gain")),
+        balance=raw.get("balance"),
     )
 
 
@@ -269,6 +279,8 @@ def page_library_to_mapping(library: PageLibrary) -> dict[str, Any]:
             raw["accel_s"] = page.accel_s
         if page.p_gain:
             raw["p_gain"] = dict(page.p_gain)
+        if page.balance is not None:
+            raw["balance"] = page.balance
         raw["steps"] = [
             {
                 "move_s": step.move_s,

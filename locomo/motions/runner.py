@@ -18,6 +18,7 @@ import numpy as np
 import pybullet as p
 
 from locomo.motions.cpg import CpgWalker
+from locomo.motions.hand_balance import HandBalance, HandBalanceConfig
 from locomo.motions.locomotion import READY_PAGE, PageRunConfig, WalkRunConfig, with_cycles
 from locomo.motions.pages import MotionManager, Page, PageLibrary, Step
 from locomo.motions.zmp import feet_to_world_xy, support_margin_m
@@ -186,10 +187,13 @@ def _tick(world: RunWorld, trace: Trace, q_cmd: dict[str, float], segment: str, 
 
 def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], trace: Trace,
                cycle_page: str | None = None, hold_s: float = 0.0,
-               q_cmd: dict[str, float] | None = None) -> dict[str, float]:
+               q_cmd: dict[str, float] | None = None,
+               balance: HandBalance | None = None) -> dict[str, float]:
     """Play each page to the end of its next-chain (Algorithm 1, one manager tick per control
     tick, the ZMP checked against the support polygon), then hold the last targets for hold_s.
-    Returns the last targets. A page starts from the last targets (commands stay continuous)."""
+    Returns the last targets. A page starts from the last targets (commands stay continuous).
+    While a page with `balance: hands` plays, `balance` adds its correction to the targets sent
+    (and traced); the manager's own targets, from which the next step starts, stay the page's."""
     names = trace.joint_names
     q_cmd = dict(q_cmd) if q_cmd is not None else _current_q(world, names)
     values = world.last
@@ -207,7 +211,11 @@ def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], tr
             if targets is None:
                 break
             q_cmd = targets
-            values, inside, _ = _tick(world, trace, q_cmd, name, step, cycle)
+            sent = q_cmd
+            if balance is not None and manager.library[name].balance == "hands":
+                corrections = balance.correction(world.last, world.joint_positions())
+                sent = {**q_cmd, **{j: q_cmd[j] + u for j, u in corrections.items()}}
+            values, inside, _ = _tick(world, trace, sent, name, step, cycle)
     for _ in range(round(hold_s / world.control_dt_s)):
         _tick(world, trace, q_cmd, "hold", 0, -1)
     return q_cmd
@@ -244,14 +252,29 @@ def walk(world: RunWorld, walker: CpgWalker, run: WalkRunConfig, trace: Trace
     return q_cmd
 
 
-def run_pages(world: Any, library: PageLibrary, run: PageRunConfig, trace: Trace) -> Trace:
-    """A page run from its world posture (reset), with the cycle page repeated run.cycles."""
+def run_pages(world: Any, library: PageLibrary, run: PageRunConfig, trace: Trace,
+              hand_balance: HandBalanceConfig | None = None) -> Trace:
+    """A page run from its world posture (reset), with the cycle page repeated run.cycles;
+    pages marked `balance: hands` play with a new HandBalance of `hand_balance` (which a
+    library with such pages needs)."""
     world.reset(run.start_posture)
     library = with_cycles(library, run)
     manager = MotionManager(library, world.control_dt_s, zmp_action=run.zmp_action,
                             zmp_inside=inside_flag)
-    play_pages(world, manager, run.pages, trace, run.cycle_page, run.hold_s)
+    play_pages(world, manager, run.pages, trace, run.cycle_page, run.hold_s,
+               balance=balance_for(world, library, hand_balance))
     return trace
+
+
+def balance_for(world: Any, library: PageLibrary, hand_balance: HandBalanceConfig | None
+                ) -> HandBalance | None:
+    """A new HandBalance for one run of `library` in `world` if any of its pages is marked
+    `balance: hands` (then `hand_balance` is needed), else None."""
+    if not any(page.balance == "hands" for page in library.pages.values()):
+        return None
+    if hand_balance is None:
+        raise ValueError(f"{library.source}: pages with balance: hands need motion.hand_balance")
+    return HandBalance(world.kinematics, hand_balance, world.control_dt_s)
 
 
 # How long a robot without a page library takes to its walker's standing pose (as long as the

@@ -116,7 +116,7 @@ def simulate_run(task: RunTask, world: World, trace: Trace) -> dict[str, Any]:
         extra = {"played": played.chain, "attempts": played.attempts}
     else:
         run = _page_run(motion, task)
-        run_pages(world, pieces.library, run, trace)
+        run_pages(world, pieces.library, run, trace, motion.hand_balance)
         extra = {}
     return mode_summary(trace.columns, run, motion.fall, world.control_dt_s,
                         motion.body_length_m, standing_com_z_m, motion.min_flight_s,

@@ -295,6 +295,9 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
 # through 45-50 deg leaning back; the stock
 # DARwIn-OP pages run as `stock` runs, nominal and robust (reads motion.stock, motion.recovery
 # and the stock file's sha256; issue 15).
-STAGE = Stage(name="locomote", schema_version=8, inputs=(), reads=reads, build=build,
+# 9: pages marked `balance: hands` play with the active balance on the hands
+# (locomo.motions.hand_balance; reads motion.hand_balance): the handstand is pressed up onto
+# the hands and held there (issue 15 item 3).
+STAGE = Stage(name="locomote", schema_version=9, inputs=(), reads=reads, build=build,
               catalogue_keys=WORLD_KEYS,
               checks=(check_locomotion_motion,))

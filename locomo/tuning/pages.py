@@ -33,7 +33,7 @@ from locomo.config import compose_config
 from locomo.motions.locomotion import LocomotionConfig, page_library, with_cycles
 from locomo.motions.mode_metrics import IMPACTS_KEY, mode_summary
 from locomo.motions.pages import MotionManager, PageLibrary
-from locomo.motions.runner import Trace, inside_flag, play_pages
+from locomo.motions.runner import Trace, balance_for, inside_flag, play_pages
 from locomo.motions.runs import weight_n
 from locomo.parallel import parallel_map, worker_pool
 from locomo.robots.roles import hop_knees
@@ -253,7 +253,8 @@ def evaluate_library(tuning: TuningConfig, b: Any, run: Any, library: PageLibrar
     trace = Trace(b.world.robot.joint_names)
     if isinstance(b.world, StepPeakWorld):
         b.world.step_peak_n.clear()
-    play_pages(b.world, manager, [page], trace, run.cycle_page, tuning.hold_s, b.q_cmd)
+    play_pages(b.world, manager, [page], trace, run.cycle_page, tuning.hold_s, b.q_cmd,
+               balance=balance_for(b.world, library, b.motion.hand_balance))
     columns = (with_step_peaks(trace.columns, b.world.step_peak_n)
                if isinstance(b.world, StepPeakWorld) else trace.columns)
     # the objective's force limit, so a crawl's figures count the impacts over it

@@ -11,7 +11,8 @@
 # Alternative locomotion modes (paper 2, Table I) start at the entry page named under `modes`
 # and run to the end of their next-chain, which includes the way back to standing: the hops
 # land in walk_ready, the crawls go crawl pose -> crawl_to_squat -> squat_push -> stand, the
-# handstand comes down onto its feet, lies down and gets up as from prone (from_handstand).
+# handstand presses down onto hands and feet, lies down and gets up as from prone
+# (handstand_down, from_handstand).
 
 modes:
   forward_crawl: to_pitch_trot  # since session 9; the walk and the trot are kept, unused
@@ -587,13 +588,14 @@ pages:
         joints_deg: {r_shoulder_pitch: -30, l_shoulder_pitch: -30, r_elbow: -60, l_elbow: -60, r_hip_pitch: -65, l_hip_pitch: -65, r_knee: 125, l_knee: 125, r_ankle_pitch: -60, l_ankle_pitch: -60, head_tilt: 0}
 
   # --- Handstand (Table I: ~0.1 body lengths, small adjustments only)
-  # The model's hands are 15 mm spheres: two points cannot hold an inverted body still without
-  # active balance, so the handstand is a tripod on both hands and the head (the first stage
-  # of a gymnast's handstand). Standing -> leaning squat -> hands on the floor (as to_crawl)
-  # -> pike: elbows bend and the head tilts down onto the floor ahead of the hands while the
-  # hips rise -> the legs lift over the trunk. Steps 2-3 tuned by conf/tuning/handstand.yaml.
+  # Standing -> leaning squat -> hands on the floor (as to_crawl) -> pike: elbows bend, the
+  # head tilts down and the hips rise -> the legs lift towards the trunk. Steps 2-3 were tuned
+  # by conf/tuning/handstand.yaml when the hands were 15 mm spheres (the robot then rolled on
+  # into a tripod on head and hands); on the forearm-end hands (conf/robot/darwin_op.yaml) it
+  # ends in a pike on flat hands and the feet, nearly all the weight on the hands, from which
+  # press_to_handstand presses up.
   to_handstand:
-    next: handstand
+    next: press_to_handstand
     steps:
     - move_s: 0.8
       joints_deg:
@@ -647,30 +649,65 @@ pages:
         r_ankle_pitch: 29.9
         l_ankle_pitch: 29.9
 
-  # One handstand cycle: a small weight shift between the hands (the paper's "small
-  # positional adjustments") while inverted.
+  # The press from the pike on hands and feet to a straight handstand, with the active balance
+  # on the hands (balance: hands, locomo.motions.hand_balance: the shoulders keep the COM over
+  # the hands' faces from the IMU). Each keyframe is a pose with the forearms vertical and the
+  # COM straight above the hands (the press family of docs/scripts/handstand_balance.py): the
+  # elbows straighten from -60 deg as the shoulders open and the hips lift the legs over the
+  # trunk; open loop the same keyframes push the body back onto its feet.
+  press_to_handstand:
+    balance: hands
+    next: handstand
+    steps:
+      - move_s: 1.5
+        joints_deg: {r_shoulder_pitch: -92, l_shoulder_pitch: -92, r_elbow: -60, l_elbow: -60, r_hip_pitch: -100, l_hip_pitch: -100, r_knee: 0, l_knee: 0, r_ankle_pitch: 0, l_ankle_pitch: 0}
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -124, l_shoulder_pitch: -124, r_elbow: -45, l_elbow: -45, r_hip_pitch: -70, l_hip_pitch: -70}
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -141, l_shoulder_pitch: -141, r_elbow: -30, l_elbow: -30, r_hip_pitch: -40, l_hip_pitch: -40}
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -154, l_shoulder_pitch: -154, r_elbow: -15, l_elbow: -15, r_hip_pitch: -10, l_hip_pitch: -10}
+      - move_s: 1.0
+        pause_s: 0.5
+        joints_deg: {r_shoulder_pitch: -167, l_shoulder_pitch: -167, r_elbow: 0, l_elbow: 0, r_hip_pitch: 20, l_hip_pitch: 20}
+
+  # One handstand cycle, balanced on the hands: the legs sway a little over the trunk (hips
+  # +-3 deg: the paper's "small positional adjustments") while the balance keeps the COM over
+  # the hands.
   handstand:
+    balance: hands
     repeat: 5
-    next: from_handstand
-    exit: from_handstand
+    next: handstand_down
+    exit: handstand_down
     steps:
       - move_s: 0.3
         pause_s: 0.2
-        joints_deg:
-          r_shoulder_pitch: -64
-          l_shoulder_pitch: -56
+        joints_deg: {r_hip_pitch: 23, l_hip_pitch: 23}
       - move_s: 0.3
         pause_s: 0.2
-        joints_deg:
-          r_shoulder_pitch: -56
-          l_shoulder_pitch: -64
+        joints_deg: {r_hip_pitch: 17, l_hip_pitch: 17}
 
-  # The way down. Reversing the entry leaves the robot resting in the tripod (the feet stay in
-  # the air), so instead the knees tuck to the chest (the COM comes back over the hands), then
-  # the elbows straighten and the arms swing back towards the hips: the head lifts off the
-  # floor and the body tips back onto its feet behind the hands, low, with the trunk still head
-  # down. From there crawl_to_squat's throw tips it over the head, so it lies down straight,
-  # face down, and gets up as from lying prone (get_up_prone -> ... -> stand). Hand-made;
+  # The press backwards, balanced: from the straight handstand down through the same poses to
+  # the pike, until the feet are back on the floor behind the hands.
+  handstand_down:
+    balance: hands
+    next: from_handstand
+    steps:
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -154, l_shoulder_pitch: -154, r_elbow: -15, l_elbow: -15, r_hip_pitch: -10, l_hip_pitch: -10}
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -141, l_shoulder_pitch: -141, r_elbow: -30, l_elbow: -30, r_hip_pitch: -40, l_hip_pitch: -40}
+      - move_s: 1.0
+        joints_deg: {r_shoulder_pitch: -124, l_shoulder_pitch: -124, r_elbow: -45, l_elbow: -45, r_hip_pitch: -70, l_hip_pitch: -70}
+      - move_s: 1.5
+        joints_deg: {r_shoulder_pitch: -92, l_shoulder_pitch: -92, r_elbow: -60, l_elbow: -60, r_hip_pitch: -100, l_hip_pitch: -100}
+
+  # The way back from the pike (written for the tripod of the sphere hands; on the forearm-end
+  # hands it starts from handstand_down's pike on hands and feet): the knees tuck to the chest,
+  # then the elbows straighten and the arms swing back towards the hips, and the body tips back
+  # onto its feet behind the hands, low, with the trunk still head down. From there
+  # crawl_to_squat's throw tips it over the head, so it lies down straight, face down, and gets
+  # up as from lying prone (get_up_prone -> ... -> stand). Hand-made;
   # conf/tuning/from_handstand.yaml is the CEM search over the tuck and the push.
   from_handstand:
     next: get_up_prone
