@@ -14,10 +14,12 @@ to the hands (the midpoint of the two hand contacts):
   projected on the horizontal (`offset_m`), and its rate (a filtered finite difference).
 
 The correction added to both shoulder-pitch targets is ``kp * offset + kd * rate`` (rad),
-clipped at ``max_correction_deg``. With flat hands on the floor the forearms stand still and
-the shoulders tilt the body over them, so the correction moves the COM back over the hands;
-the sign (kp > 0) is the one that does so on this model (tests/motions/test_hand_balance.py).
-Pages marked `balance: hands` play with it (locomo.motions.runner.play_pages).
+clipped at ``max_correction_deg``. Its sign is measured, not derived from a static model:
+with kp > 0 the DARwIn-OP model presses up onto its hands and stays there; with the sign
+flipped the offset grows from 10 to 114 mm within 0.4 s of the press and the robot falls back
+onto its feet, and without the correction the same pages never lift the feet
+(docs/paper2.md, "Handstand page"; tests/motions/test_hand_balance.py). Pages marked
+`balance: hands` play with it (locomo.motions.runner.play_pages).
 """
 
 from __future__ import annotations
