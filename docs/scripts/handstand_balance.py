@@ -14,19 +14,33 @@ link masses and COMs (conf/robot/darwin_op.yaml), the MX-28 torque the servo mod
   the elbow axis) give a 36 mm deep face per hand.
 
     python docs/scripts/handstand_balance.py statics
+    python docs/scripts/handstand_balance.py variants [OUT_DIR]
 
-Prints the numbers docs/paper2.md quotes ("Handstand page").
+`variants` plays locomote's handstand mode (nominal world, the measurements of
+locomo.motions.mode_metrics: `on_hands_held_s` = the longest stretch of cycle ticks inverted on
+both hands with nothing else on the floor) as committed, without the balance (the pages'
+`balance` removed), with the gains' sign flipped, and on the old hands (15 mm spheres, 30 mm
+forearm boxes) with the balance; writes OUT_DIR/variants.json (default
+runs/2026-12-18/handstand_balance). Prints the numbers docs/paper2.md quotes ("Handstand page").
 """
 
 from __future__ import annotations
 
+import json
 import math
 import sys
+from pathlib import Path
+from typing import Any
 
 import numpy as np
+from omegaconf import OmegaConf
 
+from locomo.config import compose_config
+from locomo.motions.runner import Trace
+from locomo.motions.runs import RunTask, simulate_run
 from locomo.robots.kinematics import Kinematics, rot_y
 from locomo.robots.spec import RobotSpec, load_robot_spec
+from locomo.sim.world import World
 
 G_MPS2 = 9.81
 ARM_PARTS = ("shoulder", "upper_arm", "forearm")
@@ -99,7 +113,8 @@ def statics(spec: RobotSpec) -> dict[str, float]:
     straight = upright_over_hands(kin, joint_vector(spec, {"shoulder_pitch": -180}))
     pivot = hand_centre(kin, straight)
     out["straight_com_above_hands_m"] = float(kin.com_from_frames(straight)[2] - pivot[2])
-    out["efold_s_spheres"] = efold_s(kin, straight, pivot, spec.hands[0].radius_m)
+    # pivoting on the hand spheres (the model's contact once a hand rolls off its face)
+    out["efold_s_on_hand_spheres"] = efold_s(kin, straight, pivot, spec.hands[0].radius_m)
     # Bent-arm press: elbows -90 deg, forearms vertical: the upper arms are horizontal, so the
     # elbows carry everything but the forearms at the upper arm's length, the shoulders the
     # carried links' COM at its horizontal distance from the shoulder axis.
@@ -116,11 +131,61 @@ def statics(spec: RobotSpec) -> dict[str, float]:
     return out
 
 
+# The hands before issue 15 item 3 (conf/robot/darwin_op.yaml up to commit cc0a5f5): 15 mm
+# spheres 114 mm below the elbow, the forearm a 30 x 30 x 100 mm box.
+SPHERE_HANDS = (
+    "robot.links.5.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.5.geoms.0.xyz_m=[0,0,-0.05]",
+    "robot.links.14.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.14.geoms.0.xyz_m=[0,0,-0.05]",
+    "robot.hands.0.radius_m=0.015", "robot.hands.0.xyz_m=[0,0,-0.114]",
+    "robot.hands.1.radius_m=0.015", "robot.hands.1.xyz_m=[0,0,-0.114]")
+FLIPPED = ("motion.hand_balance.kp_rad_per_m=-4.0", "motion.hand_balance.kd_rad_s_per_m=-0.2")
+VARIANTS: dict[str, tuple[tuple[str, ...], bool]] = {
+    "committed": ((), True),
+    "no_balance": ((), False),
+    "gains_sign_flipped": (FLIPPED, True),
+    "sphere_hands": (SPHERE_HANDS, True),
+}
+REPORTED = ("on_hands_held_s", "is_handstand", "head_contact_tick_fraction", "held_s", "fell",
+            "ended_standing", "time_to_stand_s", "down_on_way_back")
+
+
+def handstand_run(overrides: tuple[str, ...], balanced: bool) -> dict[str, Any]:
+    """locomote's handstand mode in the nominal world of +experiment=paper2 with `overrides`;
+    balanced=False: the pages' `balance` removed."""
+    cfg = compose_config(("+experiment=paper2", *overrides))
+    motion = OmegaConf.to_object(cfg.motion)
+    if not balanced:
+        for page in motion.pages["pages"].values():
+            page.pop("balance", None)
+    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
+    with World(robot, env, seed=cfg.seed) as world:
+        summary = simulate_run(RunTask("mode", "handstand", robot, env, motion, cfg.seed),
+                               world, Trace(robot.joint_names))
+    return {key: summary[key] for key in REPORTED}
+
+
+def variants(out_dir: Path) -> None:
+    results = {}
+    for name, (overrides, balanced) in VARIANTS.items():
+        results[name] = handstand_run(overrides, balanced)
+        print(name, json.dumps(results[name]), flush=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "variants.json").write_text(json.dumps(results, indent=1))
+
+
 def main(argv: list[str]) -> None:
-    if argv[:1] != ["statics"]:
-        raise SystemExit("usage: python docs/scripts/handstand_balance.py statics")
-    for key, value in statics(load_robot_spec("darwin_op")).items():
-        print(f"{key}: {value:.4g}")
+    if argv[:1] == ["statics"]:
+        old = OmegaConf.to_object(compose_config(("+experiment=paper2", *SPHERE_HANDS)).robot)
+        for hands, spec in (("forearm-end hands", load_robot_spec("darwin_op")),
+                            ("15 mm sphere hands", old)):
+            print(f"# {hands}")
+            for key, value in statics(spec).items():
+                print(f"{key}: {value:.4g}")
+    elif argv[:1] == ["variants"]:
+        variants(Path(argv[1] if len(argv) > 1 else "runs/2026-12-18/handstand_balance"))
+    else:
+        raise SystemExit("usage: python docs/scripts/handstand_balance.py statics | variants "
+                         "[OUT_DIR]")
 
 
 if __name__ == "__main__":
