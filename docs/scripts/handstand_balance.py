@@ -15,13 +15,17 @@ link masses and COMs (conf/robot/darwin_op.yaml), the MX-28 torque the servo mod
 
     python docs/scripts/handstand_balance.py statics
     python docs/scripts/handstand_balance.py variants [OUT_DIR]
+    python docs/scripts/handstand_balance.py acceptance [OUT_DIR]
 
 `variants` plays locomote's handstand mode (nominal world, the measurements of
 locomo.motions.mode_metrics: `on_hands_held_s` = the longest stretch of cycle ticks inverted on
 both hands with nothing else on the floor) as committed, without the balance (the pages'
 `balance` removed), with the gains' sign flipped, and on the old hands (15 mm spheres, 30 mm
 forearm boxes) with the balance; writes OUT_DIR/variants.json (default
-runs/2026-12-18/handstand_balance). Prints the numbers docs/paper2.md quotes ("Handstand page").
+runs/2026-12-18/handstand_balance). `acceptance` plays the committed mode in the perturbation
+suite's acceptance worlds (the only worlds the gains were picked on, with nominal); writes
+OUT_DIR/acceptance.json. The evaluation worlds are paper2's run (Table I robust). Prints the
+numbers docs/paper2.md quotes ("Handstand page").
 """
 
 from __future__ import annotations
@@ -40,6 +44,7 @@ from locomo.motions.runner import Trace
 from locomo.motions.runs import RunTask, simulate_run
 from locomo.robots.kinematics import Kinematics, rot_y
 from locomo.robots.spec import RobotSpec, load_robot_spec
+from locomo.sim.perturb import PerturbationSuite, perturbed
 from locomo.sim.world import World
 
 G_MPS2 = 9.81
@@ -149,19 +154,35 @@ REPORTED = ("on_hands_held_s", "is_handstand", "head_contact_tick_fraction", "he
             "ended_standing", "time_to_stand_s", "down_on_way_back")
 
 
-def handstand_run(overrides: tuple[str, ...], balanced: bool) -> dict[str, Any]:
-    """locomote's handstand mode in the nominal world of +experiment=paper2 with `overrides`;
-    balanced=False: the pages' `balance` removed."""
+def handstand_run(overrides: tuple[str, ...], balanced: bool,
+                  acceptance_world: str | None = None) -> dict[str, Any]:
+    """locomote's handstand mode in the nominal world of +experiment=paper2 with `overrides`
+    (or in one of the suite's acceptance worlds); balanced=False: the pages' `balance`
+    removed."""
     cfg = compose_config(("+experiment=paper2", *overrides))
     motion = OmegaConf.to_object(cfg.motion)
     if not balanced:
         for page in motion.pages["pages"].values():
             page.pop("balance", None)
-    robot, env = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)
-    with World(robot, env, seed=cfg.seed) as world:
-        summary = simulate_run(RunTask("mode", "handstand", robot, env, motion, cfg.seed),
+    robot, env, seed = OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env), cfg.seed
+    if acceptance_world is not None:
+        suite: PerturbationSuite = OmegaConf.to_object(cfg.perturbations)
+        robot, env, seed = perturbed(robot, env, seed, suite.acceptance[acceptance_world])
+    with World(robot, env, seed=seed) as world:
+        summary = simulate_run(RunTask("mode", "handstand", robot, env, motion, seed),
                                world, Trace(robot.joint_names))
     return {key: summary[key] for key in REPORTED}
+
+
+def acceptance(out_dir: Path) -> None:
+    suite: PerturbationSuite = OmegaConf.to_object(
+        compose_config(("+experiment=paper2",)).perturbations)
+    results = {}
+    for name in suite.acceptance:
+        results[name] = handstand_run((), True, name)
+        print(name, json.dumps(results[name]), flush=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "acceptance.json").write_text(json.dumps(results, indent=1))
 
 
 def variants(out_dir: Path) -> None:
@@ -181,11 +202,12 @@ def main(argv: list[str]) -> None:
             print(f"# {hands}")
             for key, value in statics(spec).items():
                 print(f"{key}: {value:.4g}")
-    elif argv[:1] == ["variants"]:
-        variants(Path(argv[1] if len(argv) > 1 else "runs/2026-12-18/handstand_balance"))
+    elif argv[:1] in (["variants"], ["acceptance"]):
+        out_dir = Path(argv[1] if len(argv) > 1 else "runs/2026-12-18/handstand_balance")
+        (variants if argv[0] == "variants" else acceptance)(out_dir)
     else:
         raise SystemExit("usage: python docs/scripts/handstand_balance.py statics | variants "
-                         "[OUT_DIR]")
+                         "[OUT_DIR] | acceptance [OUT_DIR]")
 
 
 if __name__ == "__main__":
