@@ -54,20 +54,20 @@ PREREQUISITES = Prerequisites(
 MODE_NOTES = (
     "The pages column names each mode's cycle page, as the dataset's config plays it "
     "(docs/paper2.md says what each page does, e.g. whether a crawl page is a walk or a trot). "
-    "The handstand page is a tripod on "
-    "the head and both hands (the model's point hands cannot balance a two-hand handstand "
-    "without active control): 'held' counts ticks with the trunk head-down and the feet off "
-    "the floor. Table I names each mode after its measurements (table above), not its pages. Hop "
-    "flight = no contact at all; the flight comes from tucking the legs after a push at the "
-    "servos' speed limit, the COM hardly rises above its standing height. Every mode starts "
-    "from standing and its pages end with the way back: the hops land in walk_ready; the "
-    "crawls come down to hands and feet, walk the hands back, throw the body back onto the "
-    "feet with a shoulder push and stand up; the handstand tucks, pushes its head off the floor "
-    "onto its feet, lies down face down on purpose and gets up as from prone. 'fell' judges "
-    "the mode (its entry and cycles); 'returned to standing' = trunk within 25 deg of upright "
-    "and the COM at >= 75 % of its standing height on the last tick, the time counted from the "
-    "end of the cycles, and says when the way back went down to the floor (the fall rule's "
-    "lying or rolled-over state, docs/paper2.md).")
+    "The handstand presses up from a pike on hands and feet onto the flat forearm ends, "
+    "balanced by the IMU feedback on the shoulders (pages with balance: hands): 'held' counts "
+    "ticks with the trunk head-down and the feet off the floor, the quality table the stretch "
+    "on the hands alone. Table I names each mode after its measurements (table above), not its "
+    "pages. Hop flight = no contact at all; the flight comes from tucking the legs after a push"
+    " at the servos' speed limit, the COM hardly rises above its standing height. Every mode "
+    "starts from standing and its pages end with the way back: the hops land in walk_ready; the"
+    " crawls come down to hands and feet, walk the hands back, throw the body back onto the "
+    "feet with a shoulder push and stand up; the handstand presses back down onto hands and "
+    "feet, tucks, pushes back onto its feet, lies down face down on purpose and gets up as from"
+    " prone. 'fell' judges the mode (its entry and cycles); 'returned to standing' = trunk "
+    "within 25 deg of upright and the COM at >= 75 % of its standing height on the last tick, "
+    "the time counted from the end of the cycles, and says when the way back went down to the "
+    "floor (the fall rule's lying or rolled-over state, docs/paper2.md).")
 
 
 def reference_table(path: Path = REFERENCE) -> dict[str, dict[str, str]]:
