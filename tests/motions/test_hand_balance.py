@@ -28,7 +28,7 @@ from locomo.robots.kinematics import Kinematics, rot_y
 from locomo.sim.world import World
 
 DT_S = 0.008
-# The straight handstand of the `handstand` page (press_to_handstand's last keyframe).
+# The straight handstand of the `handstand` page (handstand_up's last keyframe).
 HANDSTAND_DEG = {"shoulder_pitch": -167.0, "elbow": 0.0, "hip_pitch": 20.0}
 
 

@@ -593,9 +593,9 @@ pages:
   # by conf/tuning/handstand.yaml when the hands were 15 mm spheres (the robot then rolled on
   # into a tripod on head and hands); on the forearm-end hands (conf/robot/darwin_op.yaml) it
   # ends in a pike on flat hands and the feet, nearly all the weight on the hands, from which
-  # press_to_handstand presses up.
+  # handstand_up presses up.
   to_handstand:
-    next: press_to_handstand
+    next: handstand_up
     steps:
     - move_s: 0.8
       joints_deg:
@@ -655,7 +655,7 @@ pages:
   # COM straight above the hands (the press family of docs/scripts/handstand_balance.py): the
   # elbows straighten from -60 deg as the shoulders open and the hips lift the legs over the
   # trunk; open loop the same keyframes push the body back onto its feet.
-  press_to_handstand:
+  handstand_up:
     balance: hands
     next: handstand
     steps:
