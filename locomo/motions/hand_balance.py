@@ -15,10 +15,10 @@ to the hands (the midpoint of the two hand contacts):
 
 The correction added to both shoulder-pitch targets is ``kp * offset + kd * rate`` (rad),
 clipped at ``max_correction_deg``. Its sign is measured, not derived from a static model:
-with kp > 0 the DARwIn-OP model presses up onto its hands and stays there; with the sign
-flipped the offset grows from 10 to 114 mm within 0.4 s of the press and the robot falls back
-onto its feet, and without the correction the same pages never lift the feet
-(docs/paper2.md, "Handstand page"; tests/motions/test_hand_balance.py). Pages marked
+with kp > 0 the DARwIn-OP model presses up onto its hands and stays there; with both gains'
+signs flipped it falls back onto its feet, and without the correction the same pages end on
+its head, neither with a tick on the hands alone (`python docs/scripts/handstand_balance.py
+variants`; docs/paper2.md, "Handstand page"; tests/motions/test_hand_balance.py). Pages marked
 `balance: hands` play with it (locomo.motions.runner.play_pages).
 """
 

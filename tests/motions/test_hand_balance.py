@@ -176,8 +176,8 @@ def handstand_summary(*overrides: str, balanced: bool = True) -> dict:
 @pytest.mark.slow
 def test_the_handstand_is_on_the_hands_only_with_the_balance_and_its_sign() -> None:
     """On the hands alone, head off the floor, for the whole 5 cycles, and standing at the end;
-    without the balance, or with its gains' sign flipped, no handstand (the feet never leave
-    the floor, or the robot tips back onto them)."""
+    without the balance (it ends on its head), or with its gains' sign flipped (it tips back
+    onto its feet), no handstand."""
     held = handstand_summary()
     assert held["is_handstand"] and held["on_hands_held_s"] >= 1.0
     assert held["head_contact_tick_fraction"] == 0.0 and not held["fell"]
