@@ -214,7 +214,7 @@ def test_motion_recovery_is_read_by_locomote_and_left_out_at_its_default() -> No
     ids = {changes: dataset_id(stage.name, stage.schema_version, stage.reads(compose_config(
         ["+experiment=paper2", "workers=2", *changes])), {})
         for changes in ((), ("motion.recovery.max_attempts=5",), ("motion.recovery.gap_s=0.5",))}
-    assert ids[()] == ids[("motion.recovery.max_attempts=5",)] == "7e8957dcc0dbdd88f62a"
+    assert ids[()] == ids[("motion.recovery.max_attempts=5",)] == "a2942ddafef6716fd251"
     assert ids[("motion.recovery.gap_s=0.5",)] != ids[()]
 
 

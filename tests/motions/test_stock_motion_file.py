@@ -114,12 +114,23 @@ def test_b_up_stands_the_model_up_from_lying_face_up(capsys: pytest.CaptureFixtu
     assert result["fell"] is False
 
 
+# The hands before issue 15 item 3 (15 mm spheres, 30 mm forearm boxes): the world of the fall
+# rule's negative control below, measured with them (on the forearm-end hands `f up` stands at
+# 90 % torque, run runs/2026-12-18/handstand_paper2).
+SPHERE_HANDS = (
+    "robot.links.5.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.5.geoms.0.xyz_m=[0,0,-0.05]",
+    "robot.links.14.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.14.geoms.0.xyz_m=[0,0,-0.05]",
+    "robot.hands.0.radius_m=0.015", "robot.hands.0.xyz_m=[0,0,-0.114]",
+    "robot.hands.1.radius_m=0.015", "robot.hands.1.xyz_m=[0,0,-0.114]")
+
+
 def test_f_up_tipping_face_down_at_90pct_torque_is_a_fall(
         capsys: pytest.CaptureFixture[str]) -> None:
-    """The fall rule's negative control: at 90 % torque `f up`'s squat brings the trunk within
-    the stand cone, leaning forward, then tips over the toes face down (docs/motions.md)."""
+    """The fall rule's negative control: at 90 % torque, on the sphere hands, `f up`'s squat
+    brings the trunk within the stand cone, leaning forward, then tips over the toes face down
+    (docs/motions.md)."""
     code = main([str(STOCK), "--page", "f up", "--from", "prone", "--perturbation",
-                 "torque_90pct", "--json"])
+                 "torque_90pct", *SPHERE_HANDS, "--json"])
     result = json.loads(capsys.readouterr().out)
     assert code == 1 and result["ended_standing"] is False and result["fell"] is True
 
@@ -137,11 +148,10 @@ SUITE = Path(__file__).resolve().parents[2] / "conf" / "perturbations" / "defaul
 EVALUATION = list(yaml.safe_load(SUITE.read_text())["evaluation"])
 
 
-# Measured (docs/motions.md, docs/scripts/stock_fup_diagnosis.py): at 90 % servo torque f up's
-# torque-saturated arm push leaves the trunk rebounding forward in the squat rise (it stops at
-# 33 deg, the standing runs at 25 deg) and the COM's ground point ends 81 mm outside the hull of
-# every floor contact (past the toe edge), face down.
-MISSED = {("f_up", "torque_90pct"): "the squat tips forward past the toe edge at 90 % torque"}
+# Measured misses (strict xfail). On the sphere hands f up missed torque_90pct (docs/motions.md,
+# docs/scripts/stock_fup_diagnosis.py: the squat tipped forward past the toe edge); on the
+# forearm-end hands it stands there (run runs/2026-12-18/handstand_paper2), so none is left.
+MISSED: dict[tuple[str, str], str] = {}
 
 
 def _case(sequence: str, perturbation: str) -> object:
@@ -156,7 +166,7 @@ def _case(sequence: str, perturbation: str) -> object:
 def test_the_stock_get_ups_stand_in_every_evaluation_perturbation(
         sequence: str, perturbation: str, capsys: pytest.CaptureFixture[str]) -> None:
     """Issue 15 asks >= 90 % of the 8 evaluation worlds (conf/perturbations/default.yaml), i.e.
-    all 8; f up stands in 7."""
+    all 8 (on the sphere hands f up stood in 7)."""
     pages, posture = SEQUENCES[sequence]
     argv = [str(STOCK), *[a for page in pages for a in ("--page", page)], "--from", posture]
     code = main([*argv, "--perturbation", perturbation, "--json"])
