@@ -130,17 +130,33 @@ def missed_targets(modes: dict[str, dict[str, Any]], reference: dict[str, dict[s
         "Every mode meets its nominal target."
 
 
+# What a handstand's robust run carries beyond held and stood: on what it stood
+# (mode_metrics.handstand_quality, and the head's share of the inverted ticks).
+HANDSTAND_ROBUST_KEYS = ("on_hands_held_s", "head_contact_tick_fraction",
+                         "head_on_floor_fraction", "is_handstand")
+
+
+def _robust_run(run: dict[str, Any]) -> dict[str, Any]:
+    """One evaluation world's outcome of a mode. A handstand held and stood only on the hands:
+    'held' alone is the inverted posture, which a headstand also holds."""
+    out = {"steady_bl_per_cycle": run.get("steady_bl_per_cycle"), "fell": run["fell"],
+           "ended_standing": run["ended_standing"],
+           "held_and_stood": not run["fell"] and run["ended_standing"]}
+    if "is_handstand" in run:
+        out |= {k: run[k] for k in HANDSTAND_ROBUST_KEYS if k in run}
+        out["held_and_stood"] = out["held_and_stood"] and bool(run["is_handstand"])
+    return out
+
+
 def robust_of(name: str, runs: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """A mode's or basic's runs in the evaluation worlds: per perturbation its steady-state
-    displacement, whether it held and returned to standing; across them the mean and SD of the
-    steady displacement, the share that held and stood and (crawls) the share reaching the
-    paper's value in steady state. Empty without robust runs (datasets of schema < 6)."""
+    displacement, whether it held and returned to standing (a handstand: on the hands,
+    _robust_run); across them the mean and SD of the steady displacement, the share that held
+    and stood and (crawls) the share reaching the paper's value in steady state. Empty without
+    robust runs (datasets of schema < 6)."""
     if not runs:
         return {}
-    per = {p: {"steady_bl_per_cycle": r.get("steady_bl_per_cycle"), "fell": r["fell"],
-               "ended_standing": r["ended_standing"],
-               "held_and_stood": not r["fell"] and r["ended_standing"]}
-           for p, r in runs.items()}
+    per = {p: _robust_run(r) for p, r in runs.items()}
     out: dict[str, Any] = {
         "perturbations": len(per),
         "held_and_stood_fraction": float(np.mean([r["held_and_stood"] for r in per.values()])),
@@ -328,7 +344,8 @@ def table_one(modes: dict[str, dict[str, Any]], reference: dict[str, dict[str, s
                  "steady state = cycles 2..N (the entry cycle apart); backward crawl counts "
                  "distance travelled backwards. Nominal: the dataset's world; robust: mean ± SD "
                  "over the evaluation perturbations (conf/perturbations/default.yaml). 'Held "
-                 "and stood': the mode did not fall and the robot ended standing. Names follow "
+                 "and stood': the mode did not fall and the robot ended standing (a handstand: "
+                 "and stood on the hands alone in that world). Names follow "
                  "the measurements (page name beside them)",
                  ["mode (as measured)", "pages", "paper (BL/cycle)",
                   "nominal steady (BL/cycle, mean ± sd)", "entry cycle (BL)",
@@ -506,13 +523,17 @@ def robust_table(modes: dict[str, dict[str, Any]]) -> Table:
         per = mode.get("robust", {}).get("per_perturbation", {})
         rows.append([name] + [_robust_cell(per.get(p)) for p in names])
     return Table("Table I robust, per evaluation perturbation: steady displacement (BL/cycle); "
-                 "✗ = fell or did not return to standing", ["mode", *names], rows)
+                 "✗ = fell or did not return to standing; a handstand also gives its longest "
+                 "stretch on the hands alone, and is ✗ when that is not a handstand",
+                 ["mode", *names], rows)
 
 
 def _robust_cell(run: dict[str, Any] | None) -> str:
     if run is None:
         return "–"
-    return f"{run['steady_bl_per_cycle']:.3f}" + ("" if run["held_and_stood"] else " ✗")
+    hands = (f" (on the hands {run['on_hands_held_s']:.2f} s)" if "on_hands_held_s" in run
+             else "")
+    return f"{run['steady_bl_per_cycle']:.3f}{hands}" + ("" if run["held_and_stood"] else " ✗")
 
 
 # ----------------------------------------------------------------------------- figures

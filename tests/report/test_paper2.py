@@ -255,6 +255,28 @@ def test_table_one_names_modes_by_their_measurements_and_reports_them_robustly()
     assert "handstand" not in labels and any(lab.startswith("headstand") for lab in labels)
 
 
+def test_a_robust_handstand_holds_and_stands_only_on_the_hands() -> None:
+    """Per evaluation world the handstand carries on what it stood; a world held inverted on
+    the head (a headstand) that returned to standing does not count as held and stood."""
+    from locomo.report.paper2 import metrics_from, robust_table
+
+    hands = {"head_contact_tick_fraction": 0.0, "on_hands_held_s": 5.04,
+             "head_on_floor_fraction": 0.0, "is_handstand": True}
+    head = {"head_contact_tick_fraction": 0.9, "on_hands_held_s": 0.1,
+            "head_on_floor_fraction": 0.95, "is_handstand": False}
+    robust_hand = {"friction_75pct": mode(0.0, steady_bl_per_cycle=0.0, **hands),
+                   "torque_90pct": mode(0.0, steady_bl_per_cycle=0.0, **head)}
+    summaries = {**SUMMARIES, "mode": {"handstand": {**SUMMARIES["mode"]["handstand"], **hands}},
+                 "robust": {"mode": {"handstand": robust_hand}}}
+    robust = metrics_from(summaries, 0.4545)["modes"]["handstand"]["robust"]
+    per = robust["per_perturbation"]
+    assert per["friction_75pct"]["held_and_stood"] and not per["torque_90pct"]["held_and_stood"]
+    assert per["torque_90pct"] | head == per["torque_90pct"]
+    assert robust["held_and_stood_fraction"] == 0.5 and not robust["goal_met"]
+    row = robust_table({"handstand": {"robust": robust}}).rows[0]
+    assert row[1:] == ["0.000 (on the hands 5.04 s)", "0.000 (on the hands 0.10 s) ✗"]
+
+
 def test_missed_targets_say_why_in_words() -> None:
     """Table I's 'no' in words: a slow crawl gives its speed against the paper's, a crawl with
     a force spike says it is no crawl, a drop says its rise; met modes are not listed."""
