@@ -10,7 +10,7 @@ before any stage runs, with one line naming the key.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -159,9 +159,17 @@ def check_standup_motion(cfg: DictConfig) -> None:
 def check_locomotion_motion(cfg: DictConfig) -> None:
     """locomote's motion check (Stage.checks): a locomotion library whose pages and runs the
     robot can play (locomo.motions.locomotion.check_locomotion)."""
+    from locomo.motions.hand_balance import HandBalanceConfig
     from locomo.motions.locomotion import LocomotionConfig, check_locomotion
 
     _check_motion(cfg, "locomote", LocomotionConfig, check_locomotion)
+    # Hydra's `+key=` adds a key even to a structured node, and to_object then drops it: a
+    # misspelt gain would run silently at its default.
+    allowed = {f.name for f in fields(HandBalanceConfig)}
+    unknown = sorted(set(cfg.motion.hand_balance) - allowed)
+    if unknown:
+        raise ConfigError(f"motion.hand_balance.{unknown[0]}: unknown key "
+                          f"(allowed: {sorted(allowed)})")
 
 
 def _check_motion(cfg: DictConfig, stage: str, library: type,

@@ -16,6 +16,7 @@ link masses and COMs (conf/robot/darwin_op.yaml), the MX-28 torque the servo mod
     python docs/scripts/handstand_balance.py statics
     python docs/scripts/handstand_balance.py variants [OUT_DIR]
     python docs/scripts/handstand_balance.py acceptance [OUT_DIR]
+    python docs/scripts/handstand_balance.py corrections [TICKS_PARQUET]
 
 `variants` plays locomote's handstand mode (nominal world, the measurements of
 locomo.motions.mode_metrics: `on_hands_held_s` = the longest stretch of cycle ticks inverted on
@@ -25,7 +26,9 @@ forearm boxes) with the balance; writes OUT_DIR/variants.json (default
 runs/2026-12-18/handstand_balance). `acceptance` plays the committed mode in the perturbation
 suite's acceptance worlds (the only worlds the gains were picked on, with nominal); writes
 OUT_DIR/acceptance.json. The evaluation worlds are paper2's run (Table I robust). Prints the
-numbers docs/paper2.md quotes ("Handstand page").
+numbers docs/paper2.md quotes ("Handstand page"). `corrections` replays the balance on the
+stored ticks of paper2's nominal handstand run (default: run handstand_paper2's dataset) and
+prints, per balanced page, how far it turned the shoulders.
 """
 
 from __future__ import annotations
@@ -34,14 +37,17 @@ import json
 import math
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
+from locomo.motions.hand_balance import HandBalance, hands_midpoint
 from locomo.motions.runner import Trace
 from locomo.motions.runs import RunTask, simulate_run
+from locomo.robots.darwin_op import sphere_hands_overrides
 from locomo.robots.kinematics import Kinematics, rot_y
 from locomo.robots.spec import RobotSpec, load_robot_spec
 from locomo.sim.perturb import PerturbationSuite, perturbed
@@ -69,16 +75,10 @@ def joint_vector(spec: RobotSpec, degrees: dict[str, float]) -> np.ndarray:
     return q
 
 
-def hand_centre(kin: Kinematics, frames: np.ndarray) -> np.ndarray:
-    """Midpoint of the two hand spheres' centres (the contact line's middle)."""
-    return np.mean([frames[kin.link_index(h.link)] @ np.array([*h.xyz_m, 1.0])
-                    for h in kin.spec.hands], axis=0)[:3]
-
-
 def upright_over_hands(kin: Kinematics, q: np.ndarray) -> np.ndarray:
     """The link frames of pose q turned about y so that its COM is straight above the hands."""
     frames = kin.link_frames(q)
-    v = kin.com_from_frames(frames) - hand_centre(kin, frames)
+    v = kin.com_from_frames(frames) - hands_midpoint(kin, frames)
     turn = np.eye(4)
     turn[:3, :3] = rot_y(-math.atan2(v[0], v[2]))
     return turn @ frames
@@ -116,7 +116,7 @@ def statics(spec: RobotSpec) -> dict[str, float]:
         out[f"max_com_offset_from_shoulders_mm_{world}"] = 1000 * 2 * torque_nm * torque_scale \
             / (carried_kg * mass_scale * G_MPS2)
     straight = upright_over_hands(kin, joint_vector(spec, {"shoulder_pitch": -180}))
-    pivot = hand_centre(kin, straight)
+    pivot = hands_midpoint(kin, straight)
     out["straight_com_above_hands_m"] = float(kin.com_from_frames(straight)[2] - pivot[2])
     # pivoting on the hand spheres (the model's contact once a hand rolls off its face)
     out["efold_s_on_hand_spheres"] = efold_s(kin, straight, pivot, spec.hands[0].radius_m)
@@ -136,13 +136,8 @@ def statics(spec: RobotSpec) -> dict[str, float]:
     return out
 
 
-# The hands before issue 15 item 3 (conf/robot/darwin_op.yaml up to commit cc0a5f5): 15 mm
-# spheres 114 mm below the elbow, the forearm a 30 x 30 x 100 mm box.
-SPHERE_HANDS = (
-    "robot.links.5.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.5.geoms.0.xyz_m=[0,0,-0.05]",
-    "robot.links.14.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.14.geoms.0.xyz_m=[0,0,-0.05]",
-    "robot.hands.0.radius_m=0.015", "robot.hands.0.xyz_m=[0,0,-0.114]",
-    "robot.hands.1.radius_m=0.015", "robot.hands.1.xyz_m=[0,0,-0.114]")
+# The hands before issue 15 item 3 (locomo.robots.darwin_op.sphere_hands_overrides).
+SPHERE_HANDS = sphere_hands_overrides()
 FLIPPED = ("motion.hand_balance.kp_rad_per_m=-4.0", "motion.hand_balance.kd_rad_s_per_m=-0.2")
 VARIANTS: dict[str, tuple[tuple[str, ...], bool]] = {
     "committed": ((), True),
@@ -194,6 +189,43 @@ def variants(out_dir: Path) -> None:
     (out_dir / "variants.json").write_text(json.dumps(results, indent=1))
 
 
+# The locomote dataset of run runs/2026-12-18/handstand_paper2 (docs/paper2.md, Table I).
+DATASET_TICKS = Path("data/lake/locomote/b965eb633d1d3d61325f/ticks.parquet")
+IMU_COLUMNS = ("acc_x_mps2", "acc_y_mps2", "acc_z_mps2", "gyro_x_rad_s", "gyro_y_rad_s",
+               "gyro_z_rad_s")
+
+
+def corrections(ticks: Path) -> None:
+    """Replays the hand balance on the nominal handstand run's stored IMU and encoder columns
+    (the run's own inputs, tick by tick): per balanced page, the range of the shoulder
+    correction (deg) and of the COM offset over the hands (mm)."""
+    import polars as pl
+
+    spec = load_robot_spec("darwin_op")
+    kin = Kinematics(spec)
+    run = pl.read_parquet(ticks).filter(pl.col("run") == "handstand")
+    q = run.select([f"q_{j}_rad" for j in spec.joint_names]).to_numpy()
+    imu = run.select(IMU_COLUMNS).to_numpy()
+    pages = run["segment"].to_numpy()
+    dt_s = float(np.median(np.diff(run["timestamp"].to_numpy())))
+    motion = OmegaConf.to_object(compose_config(("+experiment=paper2",)).motion)
+    balance = HandBalance(kin, motion.hand_balance, dt_s)
+    balanced = {name for name, page in motion.pages["pages"].items() if page.get("balance")}
+    # the run's first name of handstand_up (docs/paper2.md)
+    balanced.add("press_to_handstand")
+    rows: dict[str, list[tuple[float, float]]] = {}
+    for i, page in enumerate(pages):
+        if page not in balanced:
+            continue
+        values = dict(zip(IMU_COLUMNS, imu[i], strict=True))
+        u = next(iter(balance.correction(SimpleNamespace(**values), q[i]).values()))
+        rows.setdefault(str(page), []).append((math.degrees(u), 1000 * balance.offset_m))
+    for page, values in rows.items():
+        deg, mm = np.array(values).T
+        print(f"{page}: correction {deg.min():+.1f}..{deg.max():+.1f} deg, COM offset "
+              f"{mm.min():+.1f}..{mm.max():+.1f} mm over {len(deg)} ticks")
+
+
 def main(argv: list[str]) -> None:
     if argv[:1] == ["statics"]:
         old = OmegaConf.to_object(compose_config(("+experiment=paper2", *SPHERE_HANDS)).robot)
@@ -205,9 +237,11 @@ def main(argv: list[str]) -> None:
     elif argv[:1] in (["variants"], ["acceptance"]):
         out_dir = Path(argv[1] if len(argv) > 1 else "runs/2026-12-18/handstand_balance")
         (variants if argv[0] == "variants" else acceptance)(out_dir)
+    elif argv[:1] == ["corrections"]:
+        corrections(Path(argv[1]) if len(argv) > 1 else DATASET_TICKS)
     else:
         raise SystemExit("usage: python docs/scripts/handstand_balance.py statics | variants "
-                         "[OUT_DIR] | acceptance [OUT_DIR]")
+                         "[OUT_DIR] | acceptance [OUT_DIR] | corrections [TICKS_PARQUET]")
 
 
 if __name__ == "__main__":

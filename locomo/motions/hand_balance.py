@@ -37,10 +37,17 @@ from locomo.robots.kinematics import Kinematics
 SHOULDER_ROLES = ("l_shoulder_pitch", "r_shoulder_pitch")
 
 
+def hands_midpoint(kinematics: Kinematics, frames: np.ndarray) -> np.ndarray:
+    """The midpoint of the robot's hand points (`hands:` links and offsets) in the frame of
+    `frames` (Kinematics.link_frames): what the balance holds the COM over."""
+    return np.mean([frames[kinematics.link_index(h.link)] @ np.array([*h.xyz_m, 1.0])
+                    for h in kinematics.spec.hands], axis=0)[:3]
+
+
 @dataclass
 class HandBalanceConfig:
-    """Gains of the hand balance (motion.hand_balance). Chosen on the nominal world and the
-    perturbation suite's acceptance worlds only (docs/paper2.md, "Handstand page")."""
+    """Gains of the hand balance (motion.hand_balance). Picked in the nominal world only, then
+    checked in the perturbation suite's acceptance worlds (docs/paper2.md, "Handstand page")."""
 
     kp_rad_per_m: float = 4.0  # shoulder pitch per m of COM offset over the hands
     kd_rad_s_per_m: float = 0.2  # shoulder pitch per m/s of its rate
@@ -65,8 +72,6 @@ class HandBalance:
         spec = kinematics.spec
         self.joints = tuple(spec.role(role, needed_by="the hand balance")
                             for role in SHOULDER_ROLES)
-        self._hands = [(kinematics.link_index(h.link), np.array([*h.xyz_m, 1.0]))
-                       for h in spec.hands]
         self.up: np.ndarray | None = None  # gravity's up direction, trunk frame (unit)
         self.offset_m: float | None = None
         self.rate_mps = 0.0
@@ -88,8 +93,7 @@ class HandBalance:
     def com_offset_m(self, q: np.ndarray, up: np.ndarray) -> float:
         """COM minus the hands' midpoint, across gravity, along the trunk x axis (m)."""
         frames = self.kinematics.link_frames(q)
-        hands = np.mean([frames[link] @ point for link, point in self._hands], axis=0)[:3]
-        v = self.kinematics.com_from_frames(frames) - hands
+        v = self.kinematics.com_from_frames(frames) - hands_midpoint(self.kinematics, frames)
         across = v - (v @ up) * up
         forward = np.array([1.0, 0.0, 0.0]) - up[0] * up
         return float(across @ forward) / float(np.linalg.norm(forward))

@@ -12,7 +12,7 @@ from motions_helpers import DARWIN_OP
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
-from locomo.motions.hand_balance import HandBalance, HandBalanceConfig
+from locomo.motions.hand_balance import HandBalance, HandBalanceConfig, hands_midpoint
 from locomo.motions.pages import (
     MotionManager,
     Page,
@@ -82,9 +82,7 @@ def test_the_com_offset_follows_the_imu_tilt() -> None:
     kin = Kinematics(DARWIN_OP)
     q = pose(HANDSTAND_DEG)
     frames = kin.link_frames(q)
-    hands = np.mean([frames[kin.link_index(h.link)] @ np.array([*h.xyz_m, 1.0])
-                     for h in kin.spec.hands], axis=0)[:3]
-    line = kin.com_from_frames(frames) - hands
+    line = kin.com_from_frames(frames) - hands_midpoint(kin, frames)
     offsets = []
     for d in (0.0, 0.02, -0.02):
         up = rot_y(d) @ (line / np.linalg.norm(line))
@@ -204,3 +202,14 @@ def test_balance_for_needs_the_gains_when_a_page_is_balanced() -> None:
     with pytest.raises(ValueError, match="lib.yaml: pages with balance: hands need "
                                          "motion.hand_balance"):
         balance_for(FakeWorld(), balanced, None)
+
+
+def test_an_unknown_hand_balance_key_is_a_one_line_error() -> None:
+    """`+motion.hand_balance.kpp=1` (a misspelt gain) stops the run naming the key, instead of
+    running at the default gains."""
+    from locomo.config import ConfigError, compose_config, validate
+
+    cfg = compose_config(("+experiment=paper2", "+motion.hand_balance.kpp=1"))
+    with pytest.raises(ConfigError, match=r"^motion\.hand_balance\.kpp: unknown key \(allowed: "
+                                          r"\['filter_s', "):
+        validate(cfg)

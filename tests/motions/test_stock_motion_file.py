@@ -24,6 +24,7 @@ from locomo.motions.robotis_bin import (
     import_motion_file,
     read_motion_file,
 )
+from locomo.robots.darwin_op import sphere_hands_overrides
 from locomo.robots.spec import load_robot_spec
 
 TICK_S = 0.008
@@ -117,11 +118,7 @@ def test_b_up_stands_the_model_up_from_lying_face_up(capsys: pytest.CaptureFixtu
 # The hands before issue 15 item 3 (15 mm spheres, 30 mm forearm boxes): the world of the fall
 # rule's negative control below, measured with them (on the forearm-end hands `f up` stands at
 # 90 % torque, run runs/2026-12-18/handstand_paper2).
-SPHERE_HANDS = (
-    "robot.links.5.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.5.geoms.0.xyz_m=[0,0,-0.05]",
-    "robot.links.14.geoms.0.size_m=[0.03,0.03,0.1]", "robot.links.14.geoms.0.xyz_m=[0,0,-0.05]",
-    "robot.hands.0.radius_m=0.015", "robot.hands.0.xyz_m=[0,0,-0.114]",
-    "robot.hands.1.radius_m=0.015", "robot.hands.1.xyz_m=[0,0,-0.114]")
+SPHERE_HANDS = sphere_hands_overrides()
 
 
 def test_f_up_tipping_face_down_at_90pct_torque_is_a_fall(
