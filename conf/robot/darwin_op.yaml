@@ -552,9 +552,13 @@ feet:
 # model (Cyberbotics with Robotis, projects/robots/robotis/darwin-op/protos/Darwin-op.proto,
 # ArmLowerL/R boundingObject: Box 0.027 x 0.113 x 0.036 m at (+-0.0075, -0.073, -0.016) in its
 # y-up frame, i.e. 36 mm along x (sagittal with the arm hanging) x 27 mm across, its end face
-# 129.5 mm below the elbow axis and 7.5 mm outboard; docs/robots.md), whose flat end gives each
-# hand a 36 x 27 mm face, with a 13.5 mm sphere inside that end (flush with the face) as the
-# contact when the forearm rolls onto its edge. Until issue 15 the hands were 15 mm spheres
+# 129.5 mm below the elbow axis and 7.5 mm outboard; docs/robots.md), whose end gives each
+# hand a 36 x 27 mm face (in the held handstand each hand stands on one 36 mm edge of it, the
+# forearm ~10 deg from vertical). The 13.5 mm sphere touches that face from inside and lies
+# wholly within the box, so the box always reaches the floor first: the sphere is the hand
+# point (the hand balance's and the statics' reference), not a contact of its own. It is kept
+# as a collision shape because removing it was not checked against the stored runs (a
+# contact-generation change could move them). Until issue 15 the hands were 15 mm spheres
 # 114 mm below the elbow (tip 129 mm), which touch at a point: no handstand on two points
 # (docs/paper2.md, "Handstand page").
 hands:
