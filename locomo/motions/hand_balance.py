@@ -18,7 +18,9 @@ clipped at ``max_correction_deg``. Its sign is measured, not derived from a stat
 with kp > 0 the DARwIn-OP model presses up onto its hands and stays there; with both gains'
 signs flipped it falls back onto its feet, and without the correction the same pages end on
 its head, neither with a tick on the hands alone (`python docs/scripts/handstand_balance.py
-variants`; docs/paper2.md, "Handstand page"; tests/motions/test_hand_balance.py). Pages marked
+variants`; docs/paper2.md, "Handstand page"; tests/motions/test_hand_balance.py). Its real work
+is the press onto the hands (up to 8.7 deg in `handstand_up`); during the held cycles it turns
+the shoulders by only -1.5..+0.8 deg (`handstand_balance.py corrections`). Pages marked
 `balance: hands` play with it (locomo.motions.runner.play_pages).
 """
 
