@@ -33,7 +33,7 @@ from locomo.tuning.pages import NOMINAL, composed, load_tuning, run_of, run_refs
 ROW_KEYS = ("steady_bl_per_cycle", "airborne_tick_fraction", "peak_contact_force_bw",
             "hand_touchdowns_per_hand_per_cycle", "hand_and_foot_down_fraction",
             "limbs_stepping_cycle_fraction", "foot_slip_fraction", "lateral_m", "fell",
-            "ended_standing", "held_and_stood", "is_crawl")
+            "ended_standing", "time_to_stand_s", "held_and_stood", "is_crawl")
 
 
 def with_page(pages: dict[str, Any], page_file: str | Path) -> dict[str, Any]:
