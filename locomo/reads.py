@@ -17,7 +17,7 @@ from locomo.robots.spec import DEFAULT_SERVO_MODEL
 # their ids; any other value changes the id, as it changes the output.
 ADDED_AT_DEFAULT: dict[str, dict[str, Any]] = {
     "robot": {"servo_model": DEFAULT_SERVO_MODEL},
-    "search": {"reachable_speed": "move_set", "late_rise_share": 0.0},
+    "search": {"reachable_speed": "move_set", "late_rise_share": 0.0, "optimiser_replays": 0},
     # locomote schema 8 runs the stock pages (motion.stock), and with them Robotis' get-up loop
     # (motion.recovery), which no stage read before.
     "motion": {"stock": {}, "stock_runs": True,

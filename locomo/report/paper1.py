@@ -20,7 +20,8 @@ from locomo.report.style import label, new_figure, save
 from locomo.run_datasets import RunDatasets
 
 REFERENCE = Path(__file__).parent / "reference" / "paper1_table1.csv"
-BASELINES = ("unguided", "blind")  # search runs that are not guided (see stages/search.py)
+# search runs that are not guided (see stages/search.py)
+BASELINES = ("unguided", "blind", "optimiser")
 # What build() reads besides the datasets' contents: the training library and the guideposts,
 # and each searched environment's evaluation. Checked before anything is simulated.
 PREREQUISITES = Prerequisites(stages=("generate", "learn"), stage_pairs=(("search", "evaluate"),))

@@ -84,6 +84,13 @@ class DfsConfig:
     # Nodes count as in the first pass. 0 = off; 1 = the late-rise pass alone. Added after
     # search schema 12 at 0 (locomo.reads.ADDED_AT_DEFAULT).
     late_rise_share: float = 0.0
+    # Optimiser fallback: where every guided search (the fallback order) finds no motion, a
+    # cross-entropy optimiser over the same level keyframes (leg pitch angles, continuous, not
+    # the grid's 15 deg lattice) looks for one judged by the same robust acceptance, with this
+    # many whole-motion replays, each a node (locomo.search.optimiser; docs/paper1.md "Why the
+    # search misses the probe's motion"). Its motion is then the environment's (search run
+    # `optimiser`). 0 = off. Added after search schema 12 at 0 (locomo.reads.ADDED_AT_DEFAULT).
+    optimiser_replays: int = 0
     # Guidepost subsets searched per environment for the ablation table ("all" = every one).
     ablation: list[str] = field(
         default_factory=lambda: [
@@ -124,6 +131,7 @@ class DfsConfig:
         "envelope_margin_m": Range(0, None, unit="m"),
         "reachable_speed": OneOf(REACHABLE_SPEEDS),
         "late_rise_share": Range(0, 1),
+        "optimiser_replays": Range(0, None),
         "blind_budget_factor": Range(1, None),
         "accept_max_foot_slip_mm": Range(0, None, unit="mm"),
         "accept_both_feet_off_ticks": Range(0, None),

@@ -49,6 +49,7 @@ from locomo.search.dfs import (
     search,
 )
 from locomo.search.keyframes import keyframes_frame, keyframes_schema
+from locomo.search.optimiser import KeyframeSpace, cem
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments
 from locomo.search.stage_config import search_reads
 from locomo.sim.config import EnvConfig
@@ -58,6 +59,7 @@ from locomo.standup_library import final_posture, library_keyframe_times_ms, lib
 
 UNGUIDED = "unguided"  # the library-unguided baseline (metric keys keep this name)
 BLIND = "blind"
+OPTIMISER = "optimiser"  # the optimiser fallback (search.optimiser_replays)
 
 
 def acceptance_set(cfg: DictConfig) -> tuple[Perturbation, ...]:
@@ -125,6 +127,28 @@ def run_search(task: SearchTask) -> SearchResult:
                     task.hints, servo)
     cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
+
+
+def run_optimiser(task: SearchTask) -> SearchResult:
+    """The optimiser fallback (locomo.search.optimiser): a cross-entropy search over the leg
+    keyframes at the level times of a search with library moves, from the task's seated start
+    to its standing target, judged by the task's robust acceptance, within
+    search.optimiser_replays replays (each a node), seeded by the run's seed."""
+    started, started_cpu = time.perf_counter(), time.thread_time()
+    problem = search_problem(task)
+    levels_ms = library_levels_ms(task.settings, task.library)
+    space = KeyframeSpace(problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
+                          problem.upper_rad, np.array(levels_ms[:-1]) / 1000,
+                          levels_ms[-1] / 1000)
+    found = cem(space, problem.acceptance, task.settings.optimiser_replays, task.seed)
+    keyframes = space.keyframes(found.best_x) if found.accepted else []
+    cost = {"cpu_s": round(time.thread_time() - started_cpu, 3), "replays": found.replays,
+            "replay_cpu_s": round(problem.acceptance.spent_cpu_s, 3)}
+    return SearchResult(found.accepted, found.replays, len(keyframes) - 1 if keyframes else 0,
+                        time.perf_counter() - started,
+                        [(t, q) for t, q in keyframes],
+                        budget_exhausted=not found.accepted,
+                        acceptance_s=problem.acceptance.spent_s, cost=cost)
 
 
 @dataclass(frozen=True)
@@ -362,9 +386,16 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
     order = fallback_order(dfs)
     pick = chosen(results, order)
     guided = guided_nodes(results, order, pick)
+    guided_success = results[pick].success
     budgets = {k: dfs.node_budget for k in runs}
+    if dfs.optimiser_replays and not guided_success:
+        budgets[OPTIMISER] = dfs.optimiser_replays
+        results[OPTIMISER] = parallel_map(run_optimiser, [replace(tasks[0], label=OPTIMISER)],
+                                          ctx.workers, desc=f"optimiser {ctx.environment}")[0]
+        if results[OPTIMISER].success:
+            pick = OPTIMISER
     if dfs.run_blind:
-        budgets[BLIND] = blind_budget(dfs, guided, results[pick].success)
+        budgets[BLIND] = blind_budget(dfs, guided, guided_success)
         blind = blind_settings(dfs, budgets[BLIND])
         # To the run's workers (with the other environments' searches), or here if none.
         results[BLIND] = parallel_map(run_search, [replace(
@@ -492,6 +523,8 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 #  locomo.reads.ADDED_AT_DEFAULT; servo gives datasets of their own ids.)
 # (12, unchanged: search.late_rise_share, added at 0, is left out of the reads there, likewise;
 #  any other share gives datasets of their own ids, and timing.json a `late_pass` per run.)
+# (12, unchanged: search.optimiser_replays, added at 0, likewise; above 0 an environment whose
+#  guided searches all fail gets an `optimiser` row, keyframes and, if it found one, motion.)
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
               checks=(check_ablation, check_levels_on_ticks, check_reachable_speed,
