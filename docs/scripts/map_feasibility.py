@@ -47,27 +47,24 @@ from omegaconf import DictConfig, OmegaConf
 
 from locomo.config import compose_config
 from locomo.episodes import (
-    ReplayOutcome,
     StandupTask,
     replay_perturbed,
     run_standup,
     standup_episode,
 )
 from locomo.lake import Lake
-from locomo.motions.standup import StandupLibraryConfig, StandupSuccessConfig
+from locomo.motions.standup import StandupLibraryConfig
 from locomo.pipeline import config_for_environment, environments
-from locomo.search.acceptance import RobustAcceptance, observed_replays
+from locomo.search import optimiser
+from locomo.search.acceptance import RobustAcceptance
 from locomo.search.config import DfsConfig
 from locomo.search.dfs import move_set_top_speed, standing_reachable
 from locomo.search.keyframes import keyframes_of as lake_keyframes
+from locomo.search.optimiser import FAILED_FLOOR, Motion, Scored, penalty  # noqa: F401
 from locomo.sim.perturb import Perturbation
 from locomo.stages.search import SearchTask, acceptance_set, library_levels_ms, search_problem
 
 OUT = Path(__file__).resolve().parents[2] / "runs" / "2026-12-18" / "map_feasibility"
-Motion = list[tuple[float, np.ndarray]]  # keyframes: (time s, full joint vector rad)
-# The penalty of a failed replay that no margin measures (e.g. a hand touching at the end): it
-# keeps every failure above every success (score 0).
-FAILED_FLOOR = 0.1
 
 
 @dataclass(frozen=True)
@@ -116,18 +113,7 @@ def cell_for(height_mm: float, slope_deg: float, overrides: list[str] | None = N
 def keyframes_of(cell: Cell, x_rad: np.ndarray) -> Motion:
     """The motion of a parameter vector: (n_free, 3) leg pitch angles, clipped to the joint
     limits as the search clips its candidates, from seated to the standing target."""
-    if np.shape(x_rad) not in ((len(cell.times_s), 3), (3 * len(cell.times_s),)):
-        raise ValueError(f"motion parameters of shape {np.shape(x_rad)}: {cell.name} needs "
-                         f"({len(cell.times_s)}, 3) leg pitch angles (rad)")
-    legs = np.clip(np.asarray(x_rad).reshape(len(cell.times_s), 3), cell.lower_rad,
-                   cell.upper_rad)
-    frames = [(0.0, cell.start_q.copy())]
-    for t_s, angles in zip(cell.times_s, legs, strict=True):
-        q = cell.start_q.copy()
-        for k in range(3):
-            q[cell.legs[k]] = angles[k]
-        frames.append((float(t_s), q))
-    return [*frames, (cell.duration_s, cell.target_q.copy())]
+    return space_of(cell).keyframes(x_rad)
 
 
 def lake_motion(cell: Cell, dataset_id: str) -> np.ndarray:
@@ -160,74 +146,11 @@ def start_mean(cell: Cell, rule: str) -> np.ndarray:
 START_RULES = ("hold", "line")
 
 
-def penalty(outcome: ReplayOutcome, test: StandupSuccessConfig, slip_limit_mm: float,
-            max_flight_ticks: int | None, total_ticks: int) -> float:
-    """0 for a replay that passes the success test (and the nominal margins, where given),
-    else how far it failed, from the test's margins: a fall by how early it fell (a rise that
-    falls late is nearer success than one that falls at once), plus the final hip height short
-    of the test's fraction, the final trunk pitch and roll beyond upright, the feet's slip beyond
-    `slip_limit_mm`, the ticks with both feet off beyond `max_flight_ticks`."""
-    m = outcome.margins
-    if not m:  # unstable from its first tick: nothing measured
-        return 5.0
-    score = 0.0
-    if outcome.reason.startswith("fell"):
-        score += 1.0 + 2.0 * (1.0 - outcome.ticks_played / total_ticks)
-    elif outcome.reason == "sim_unstable":
-        score += 4.0
-    score += max(0.0, test.hip_height_fraction - m["hip_height_ratio"]) \
-        / (1 - test.hip_height_fraction)
-    for angle in ("final_trunk_pitch_deg", "final_trunk_roll_deg"):
-        score += max(0.0, abs(m[angle]) - test.upright_deg) / test.upright_deg
-    # a 0 mm limit is scaled as 1 mm (no division by zero)
-    score += max(0.0, m["max_foot_slip_mm"] - slip_limit_mm) / max(slip_limit_mm, 1.0)
-    if max_flight_ticks is not None:
-        score += min(1.0, max(0, m["both_feet_off_ticks"] - max_flight_ticks) / 20)
-    passed = outcome.success and m["max_foot_slip_mm"] <= slip_limit_mm \
-        and (max_flight_ticks is None or m["both_feet_off_ticks"] <= max_flight_ticks)
-    return 0.0 if passed else max(score, FAILED_FLOOR)
-
-
-@dataclass
-class Scored:
-    """One candidate's score and what its acceptance replays did."""
-
-    score: float
-    accepted: bool
-    nominal: bool
-    worlds_passed: int  # acceptance worlds passed (in order, stopping at the first failure)
-    outcomes: list[dict[str, Any]]
-
-
 def score(cell: Cell, keyframes: Motion) -> Scored:
-    """The search's robust acceptance of the motion (its replays, in order, stopping at the
-    first failure), scored: 0 if accepted; else, with W acceptance worlds and k passed, W - k - 1
-    plus the failing world's penalty (at most 1) if the nominal replay passed, W plus the
-    nominal penalty if not. Lower is better: every nominal pass beats every nominal failure."""
-    seen: list[ReplayOutcome] = []
-    n_worlds = len(cell.acceptance.perturbations)
-    total_ticks = round((cell.duration_s + cell.acceptance.settle_s)
-                        / cell.task.robot.control_dt_s)
-    with observed_replays(lambda _task, outcome: seen.append(outcome)):
-        checks: list[bool] = []
-        for check in cell.acceptance.replays(keyframes):
-            checks.append(check())
-            if not checks[-1]:  # the acceptance's own order: a failed replay ends it
-                break
-    outcomes = [o.as_dict() | {"ticks": o.ticks_played} for o in seen]
-    if all(checks) and len(checks) == n_worlds + 1:
-        return Scored(0.0, True, True, n_worlds, outcomes)
-    margins = cell.acceptance.nominal
-    if not checks[0]:
-        slip_limit_mm = math.inf if margins.max_foot_slip_mm is None \
-            else margins.max_foot_slip_mm
-        nominal = penalty(seen[0], cell.task.success, slip_limit_mm,
-                          margins.max_both_feet_off_ticks, total_ticks)
-        return Scored(n_worlds + nominal, False, False, 0, outcomes)
-    passed = len(checks) - 2
-    world = penalty(seen[-1], cell.task.success, cell.task.success.max_foot_slip_mm, None,
-                    total_ticks)
-    return Scored(n_worlds - passed - 1 + min(world, 1.0), False, True, passed, outcomes)
+    """The search's robust acceptance of the motion, scored (locomo.search.optimiser.score)."""
+    scored = optimiser.score(cell.acceptance, keyframes)
+    assert scored is not None  # no replay limit: the nominal replay always runs
+    return scored
 
 
 @dataclass(frozen=True)
@@ -267,49 +190,28 @@ def iteration_record(iteration: int, scored: list[tuple[float, np.ndarray, Score
 def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: float,
         seed: int, max_replays: int, log: Callable[[str], None], start: str = "hold"
         ) -> CemRun:
-    """Cross-entropy search from start_mean(cell, start); stops at the first accepted motion, after
-    `iterations`, or once `max_replays` whole-motion replays are spent."""
-    if iterations < 1 or max_replays < 1 or population < 2 or not 1 <= elites <= population \
-            or not sigma_deg > 0:
-        raise ValueError(f"cem: iterations {iterations} and max_replays {max_replays} must be "
-                         f">= 1, population {population} >= 2, elites {elites} in 1..population,"
-                         f" sigma_deg {sigma_deg} > 0")
-    rng = np.random.default_rng(seed)
-    mean = start_mean(cell, start)
-    sigma = np.full_like(mean, math.radians(sigma_deg))
-    span = (cell.upper_rad - cell.lower_rad)[None, :]
-    best: tuple[float, np.ndarray, Scored] | None = None
+    """The search's optimiser (locomo.search.optimiser.cem) from start_mean(cell, start), with a
+    log line per iteration; stops at the first accepted motion, after `iterations`, or once
+    `max_replays` whole-motion replays are spent."""
     history: list[dict[str, Any]] = []
-    replays, started = 0, time.process_time()
-    for iteration in range(iterations):
-        samples = [mean.copy()] + [mean + sigma * rng.standard_normal(mean.shape)
-                                   for _ in range(population - 1)]
-        samples = [np.clip(x, cell.lower_rad, cell.upper_rad) for x in samples]
-        scored: list[tuple[float, np.ndarray, Scored]] = []
-        for x in samples:
-            result = score(cell, keyframes_of(cell, x))
-            replays += len(result.outcomes)
-            scored.append((result.score, x, result))
-            if best is None or result.score < best[0]:
-                best = (result.score, x, result)
-            if result.accepted or replays >= max_replays:
-                break
-        history.append(iteration_record(iteration, scored, best[0], sigma, replays,
+    started = time.process_time()
+
+    def record(iteration: int, scored: list[tuple[float, np.ndarray, Scored]],
+               best_score: float, sigma: np.ndarray, replays: int) -> None:
+        history.append(iteration_record(iteration, scored, best_score, sigma, replays,
                                         time.process_time() - started))
         log(json.dumps(history[-1]))
-        if best[2].accepted or replays >= max_replays:
-            break
-        # elitist: the best motion so far competes with this iteration's for the elites
-        pool = [*scored, best] if not any(x is best[1] for _, x, _ in scored) else scored
-        order = np.argsort([s for s, _, _ in pool], kind="stable")[:elites]
-        chosen = np.stack([pool[i][1] for i in order])
-        # smoothed update; sigma kept from collapsing onto the first elites (a floor of 2 % of
-        # each joint's range, about 2.4..3.7 deg)
-        mean = 0.3 * mean + 0.7 * chosen.mean(axis=0)
-        sigma = np.maximum(0.5 * sigma + 0.5 * chosen.std(axis=0), 0.02 * span)
-    if best is None:  # unreachable after the checks above: iterations >= 1, population >= 2
-        raise RuntimeError("cem: no candidate was scored")
-    return CemRun(history, best[0], best[1], best[2], replays, time.process_time() - started)
+
+    run = optimiser.cem(space_of(cell), cell.acceptance, max_replays, seed, iterations,
+                        start_mean(cell, start), population, elites, sigma_deg, record)
+    return CemRun(history, run.best_score, run.best_x, run.best, run.replays,
+                  time.process_time() - started)
+
+
+def space_of(cell: Cell) -> optimiser.KeyframeSpace:
+    """The cell's motions as the optimiser's keyframe space."""
+    return optimiser.KeyframeSpace(cell.start_q, cell.target_q, cell.legs, cell.lower_rad,
+                                   cell.upper_rad, cell.times_s, cell.duration_s)
 
 
 def episode(cell: Cell, keyframes: Motion) -> StandupTask:
