@@ -6,9 +6,9 @@ the stage, captured before it expands its start). Quoted in docs/paper1.md ("Why
 misses the probe's motion").
 
     python docs/scripts/search_vs_probe.py CHAIR_HEIGHT_MM SLOPE_DEG BEST_JSON [--label L]
-        [--search] [--tolerance SAMPLES] [OVERRIDES...]
+        [--tolerance SAMPLES] [OVERRIDES...]
     python docs/scripts/search_vs_probe.py 100 7.5 \
-        runs/2026-12-18/map_feasibility/chair_100_slope_+7.5_hold_seed1/best.json --search
+        runs/2026-12-18/map_feasibility/chair_100_slope_+7.5_hold_seed1/best.json --tolerance 8
 
 Per cause (each printed and written to runs/2026-12-18/map_search_vs_probe/<cell>_<label>.json):
 (a) lattice: at each level, from the snapped parent, the child nearest the probe's keyframe
@@ -25,8 +25,7 @@ Per cause (each printed and written to runs/2026-12-18/map_search_vs_probe/<cell
 (d) ordering: the snapped child's rank in dfs._candidates (first pass: the search's ordering;
     late pass: hold-first at the servos' speeds) and whether the search's per-node limits
     (tries_per_node, max_children) let it be tried, the earlier siblings simulated to count
-    those kept; with --search the search itself is run and every child it tries is compared
-    with the snapped path (the deepest prefix it reached, and at which node).
+    those kept.
 With --tolerance, how far the motion may be moved and still be accepted (tolerance()).
 """
 
@@ -337,7 +336,6 @@ def walk(run: Any, root: dfs.Node, probe: np.ndarray, servo: np.ndarray, task: s
                       "acceptance": acceptance(run, snapped_frames)}
     out["snapped_frames_deg"] = [[t, *np.degrees(legs_of(run, q)).round(3).tolist()]
                                  for t, q in snapped_frames]
-    out["snapped_legs_rad"] = [legs_of(run, q).tolist() for _, q in snapped_frames[1:-1]]
     return out
 
 
@@ -367,41 +365,12 @@ def tolerance(run: Any, root: dfs.Node, probe: np.ndarray, samples: int) -> list
     return rows
 
 
-def searched(task: stage.SearchTask, snapped: list[np.ndarray]) -> dict[str, Any]:
-    """The search itself (stage.run_search), every child it simulates compared with the snapped
-    path: the deepest prefix of it the search tried, and the node count then."""
-    deepest = {"levels_matched": 0, "at_node": None}
-    simulate = dfs._simulate_child
-
-    def watched(run: Any, node: dfs.Node, q: np.ndarray, t_next: int, guidepost: Any) -> Any:
-        path = [*node.path()[1:], None]
-        legs = [legs_of(run, n.q) for n in path[:-1]] + [legs_of(run, q)]
-        matched = 0
-        for mine, theirs in zip(legs, snapped, strict=False):
-            if np.max(np.abs(mine - theirs)) > 1e-9:
-                break
-            matched += 1
-        if matched > deepest["levels_matched"]:
-            deepest.update(levels_matched=matched, at_node=run.nodes)
-        return simulate(run, node, q, t_next, guidepost)
-
-    dfs._simulate_child = watched
-    try:
-        result = stage.run_search(task)
-    finally:
-        dfs._simulate_child = simulate
-    return {"success": result.success, "nodes": result.nodes_expanded,
-            "late_pass": result.late_pass, **deepest}
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("height_mm", type=float)
     parser.add_argument("slope_deg", type=float)
     parser.add_argument("best_json", type=Path)
     parser.add_argument("--label", default="all")
-    parser.add_argument("--search", action="store_true",
-                        help="also run the search and compare its children with the snap")
     parser.add_argument("--tolerance", type=int, default=0, metavar="SAMPLES",
                         help="also replay SAMPLES shifted copies of the motion per shift")
     parser.add_argument("--out", type=Path, default=OUT)
@@ -421,9 +390,6 @@ def main() -> None:
               **walk(run, root, probe, servo, task)}
     if args.tolerance:
         report["tolerance"] = tolerance(run, root, probe, args.tolerance)
-    if args.search:
-        snapped = [np.array(legs) for legs in report.pop("snapped_legs_rad")]
-        report["search"] = searched(task, snapped)
     args.out.mkdir(parents=True, exist_ok=True)
     name = f"{report['cell']}_{args.label}{'_' + '_'.join(overrides) if overrides else ''}"
     path = args.out / f"{name.replace('/', '_').replace('=', '-')}.json"
