@@ -3,8 +3,10 @@
 Runs the search with all guideposts (mistracking recovery on), with each guidepost subset of the
 ablation, the library-unguided baseline (no guideposts; library moves and training envelope) and
 the blind baseline (no guideposts, no library, no envelope: paper 1's search in joint space), all
-with the same success test, limits, pruning and robust acceptance. Uses the learned guideposts as
-they are: no re-learning per environment.
+with the same success test, limits, pruning and robust acceptance; with search.optimiser_replays
+> 0, where every guided search fails, the optimiser fallback (locomo.search.optimiser) over the
+same keyframes and acceptance. Uses the learned guideposts as they are: no re-learning per
+environment.
 Outputs: `searches` table (one row per run), `keyframes` table (every successful run's keyframes,
 by `label`), `motion` table (keyframes of the chosen motion), `search.json` (the chosen run's
 summary, the guided node count and the blind budget).
