@@ -20,8 +20,9 @@ from locomo.report.style import label, new_figure, save
 from locomo.run_datasets import RunDatasets
 
 REFERENCE = Path(__file__).parent / "reference" / "paper1_table1.csv"
-# search runs that are not guided (see stages/search.py)
-BASELINES = ("unguided", "blind", "optimiser")
+# search runs that are not guided (see stages/search.py): a motion from one is no guided success
+OPTIMISER = "optimiser"  # the optimiser fallback (search.optimiser_replays)
+BASELINES = ("unguided", "blind", OPTIMISER)
 # What build() reads besides the datasets' contents: the training library and the guideposts,
 # and each searched environment's evaluation. Checked before anything is simulated.
 PREREQUISITES = Prerequisites(stages=("generate", "learn"), stage_pairs=(("search", "evaluate"),))
@@ -48,10 +49,16 @@ def environment_metrics(name: str, search: Dataset, evaluate: Dataset,
     outcome = evaluate.json("outcome")
     unguided = runs.get("unguided", {})
     blind = runs.get("blind", {})
+    optimiser = runs.get(OPTIMISER, {})
     guided = int(chosen.get("guided_nodes", chosen["nodes_expanded"]))
     return {
         "chair_height_mm": env["chair_height_mm"], "slope_deg": env["slope_deg"],
         "success": bool(outcome["success"]), "reason": outcome["reason"],
+        # the motion passed and came from a guided search (not the optimiser fallback)
+        "guided_success": bool(outcome["success"]) and chosen["run"] not in BASELINES,
+        # None where the optimiser did not run (off, or a guided search succeeded)
+        "optimiser_success": bool(optimiser["success"]) if optimiser else None,
+        "optimiser_replays": int(optimiser["nodes_expanded"]) if optimiser else None,
         "search_run": chosen["run"], "tracked": chosen["tracked"], "skipped": chosen["skipped"],
         "nodes_expanded": int(chosen["nodes_expanded"]),
         "guided_nodes_expanded": guided,
@@ -218,9 +225,12 @@ def environment_table(environments: dict[str, dict[str, Any]]) -> Table:
                "unguided_nodes_expanded", "unguided_success", "search_s", "final_body_pitch_deg"]
     rows = [[name] + [e.get(c) for c in columns[1:]] for name, e in environments.items()]
     return Table("Search and evaluation per environment (guideposts learned once). search_run: "
-                 "the search whose motion is reported ('all' guideposts, or the ablation subset "
-                 "it fell back to); nodes_expanded: that search's nodes; guided_nodes_expanded: "
-                 "every guided search tried up to and including it", columns, rows)
+                 "the search whose motion is reported ('all' guideposts, the ablation subset "
+                 "it fell back to, or 'optimiser': the optimiser fallback where every guided "
+                 "search failed, not guided); nodes_expanded: that search's nodes (the "
+                 "optimiser's: its replays); guided_nodes_expanded: every guided search tried up "
+                 "to and including it (all of them where the motion is the optimiser's)",
+                 columns, rows)
 
 
 def robustness_table(environments: dict[str, dict[str, Any]]) -> Table:
@@ -248,19 +258,23 @@ def baseline_table(environments: dict[str, dict[str, Any]]) -> Table:
     library-unguided search (library moves and envelope, no guideposts) and the blind search
     (joint-space grid only), exactly as measured."""
     columns = ["environment", "guided_success", "guided_nodes", "library_unguided_success",
-               "library_unguided_nodes", "blind_outcome", "blind_nodes", "blind_budget",
-               "blind_over_guided"]
+               "library_unguided_nodes", "optimiser_success", "optimiser_replays",
+               "blind_outcome", "blind_nodes", "blind_budget", "blind_over_guided"]
     rows = []
     for name, e in environments.items():
         ratio = e["blind_nodes_expanded"] / e["guided_nodes_expanded"] \
-            if e["success"] and e["guided_nodes_expanded"] and e["blind_node_budget"] \
+            if e["guided_success"] and e["guided_nodes_expanded"] and e["blind_node_budget"] \
             and not e.get("blind_space_exhausted") else None
-        rows.append([name, e["success"], e["guided_nodes_expanded"], e["unguided_success"],
-                     e["unguided_nodes_expanded"], _blind_outcome(e),
+        rows.append([name, e["guided_success"], e["guided_nodes_expanded"],
+                     e["unguided_success"], e["unguided_nodes_expanded"],
+                     e["optimiser_success"], e["optimiser_replays"], _blind_outcome(e),
                      e["blind_nodes_expanded"], e["blind_node_budget"],
                      None if ratio is None else round(ratio, 1)])
     return Table("Nodes (simulated segments and whole-motion replays, nominal and perturbed) "
                  "per search; blind_over_guided >= 10 where guided succeeds is paper 1's claim. "
+                 "A motion from the optimiser fallback (optimiser_success; optimiser_replays: "
+                 "its replays, each a node; empty where it did not run) is no guided success "
+                 "and gets no ratio. "
                  "A blind search that used its budget gives a lower bound; one that pruned every "
                  "child its tries and children per node allow found no stand-up within those "
                  "limits, which bounds nothing (a capped depth-first search is incomplete): no "

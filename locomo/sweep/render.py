@@ -115,25 +115,41 @@ def line_plots(frame: pl.DataFrame, folder: Path, x_key: str) -> Plots:
              plot_nodes(frame, folder, x_key))]
 
 
+OPTIMISER = "optimiser"  # the search run of an optimiser-fallback motion (not guided)
+
+
+def _by_optimiser(row: dict[str, Any]) -> bool:
+    return row.get("search_run") == OPTIMISER
+
+
+def _marked(row: dict[str, Any], text: str) -> str:
+    """A cell's text, marked where its motion is the optimiser fallback's, not a guided one."""
+    return f"{text}\n{OPTIMISER}" if _by_optimiser(row) else text
+
+
 def robust_cell(row: dict[str, Any]) -> Cell:
     """The robust success rate; 0 % with "no motion" where the search found none (the rate is
-    then null: nothing was replayed)."""
+    then null: nothing was replayed); marked where the motion is the optimiser's."""
     rate = row["robust_success_rate"]
     if rate is None:
         return (0.0, "no\nmotion") if row["success"] is False else (math.nan, "–")
-    return rate, f"{rate:.0%}"
+    return rate, _marked(row, f"{rate:.0%}")
 
 
 def nominal_cell(row: dict[str, Any]) -> Cell:
     success = row["success"]
-    return (math.nan, "–") if success is None else (float(success), "yes" if success else "no")
+    return (math.nan, "–") if success is None \
+        else (float(success), _marked(row, "yes" if success else "no"))
 
 
 def node_ratio_cell(row: dict[str, Any]) -> Cell:
     """blind / guided nodes where the guided search succeeded; `≥` where the blind search failed
     within its budget (it would have needed more nodes than it used); no ratio where the blind
-    search exhausted its capped space (tries and children per node): inconclusive."""
+    search exhausted its capped space (tries and children per node): inconclusive; none where
+    the motion is the optimiser fallback's (every guided search failed)."""
     guided, blind = row["guided_nodes_expanded"], row["blind_nodes_expanded"]
+    if _by_optimiser(row):
+        return math.nan, f"guided failed:\n{OPTIMISER}"
     if row["success"] is False:
         return math.nan, "guided\nfailed"
     if row.get("blind_space_exhausted"):  # capped DFS: inconclusive, no lower bound
@@ -192,15 +208,18 @@ def map_plots(frame: pl.DataFrame, folder: Path, keys: Keys) -> Plots:
     _, _, ratios, _ = grid(frame, node_ratio_cell, keys)
     ratio_norm = LogNorm() if np.isfinite(ratios).any() else None  # LogNorm needs a value
     return [
-        ("Robust success: the share of the evaluation perturbations the found motion survives",
+        ("Robust success: the share of the evaluation perturbations the found motion survives "
+         "(optimiser: the motion is the optimiser fallback's, not a guided search's)",
          plot_map(frame, folder, keys, "sweep_robust_map", robust_cell, "robust success rate",
                   "Robust stand-up success", cmap="viridis", vmin=0, vmax=1)),
         ("Blind / guided nodes expanded where the guided search succeeded (≥: the blind search "
-         "failed within its budget, a lower bound); the goal is at least 10",
+         "failed within its budget, a lower bound; none where the motion is the optimiser "
+         "fallback's); the goal is at least 10",
          plot_map(frame, folder, keys, "sweep_node_ratio_map", node_ratio_cell,
                   "blind / guided nodes", "Search effort saved by the guideposts",
                   cmap="cividis", norm=ratio_norm)),
-        ("Nominal success: the found motion stands up in the unperturbed environment",
+        ("Nominal success: the found motion stands up in the unperturbed environment "
+         "(optimiser: the optimiser fallback's motion)",
          plot_map(frame, folder, keys, "sweep_success_map", nominal_cell, "stood up (1) or not (0)",
                   "Nominal stand-up success", cmap="RdYlGn", vmin=0, vmax=1)),
     ]

@@ -42,9 +42,11 @@ FRONT = (
 RESULTS = (
     Column("success", pl.Boolean, None, "the chosen motion passed the nominal success test"),
     Column("robust_success_rate", pl.Float64, None, "share of held-out perturbations passed"),
-    Column("search_run", pl.String, None, "the search the motion came from: all, or the "
-                                          "ablation subset of the fallback it came from "
-                                          "(null: no search found a motion)"),
+    Column("search_run", pl.String, None, "the search the motion came from: all, the "
+                                          "ablation subset of the fallback it came from, or "
+                                          "optimiser (the optimiser fallback, not guided: "
+                                          "search.optimiser_replays) (null: no search found a "
+                                          "motion)"),
     Column("tracked", pl.String, None, "+-joined guideposts the motion met (null: no motion)"),
     Column("skipped", pl.String, None, "+-joined guideposts of its search the motion did not "
                                        "meet (all of them: the library-unguided search in "

@@ -10,7 +10,7 @@ from typing import Any
 
 import polars as pl
 
-from locomo.sweep.render import grid, node_ratio_cell, robust_cell, write_documents
+from locomo.sweep.render import grid, node_ratio_cell, nominal_cell, robust_cell, write_documents
 from locomo.sweep.rows import FRONT, RESULTS
 
 SCHEMA = ({c.name: c.dtype for c in FRONT}
@@ -93,3 +93,15 @@ def test_a_blind_search_that_exhausted_its_space_gives_no_ratio() -> None:
     ratio, text = node_ratio_cell(row)
     assert math.isnan(ratio) and text == "blind: none\nwithin limits\n(32 nodes)"
     assert node_ratio_cell(row | {"blind_space_exhausted": False}) == (32 / 12, "≥2.67×")
+
+
+def test_an_optimiser_motion_gets_no_ratio_and_is_marked() -> None:
+    """Where every guided search failed and the optimiser fallback's motion stood up, the map
+    gives no blind/guided ratio and marks its success cells: no guided success."""
+    row = {"success": True, "robust_success_rate": 0.875, "search_run": "optimiser",
+           "guided_nodes_expanded": 400, "blind_nodes_expanded": 400, "blind_success": False}
+    ratio, text = node_ratio_cell(row)
+    assert math.isnan(ratio) and text == "guided failed:\noptimiser"
+    assert robust_cell(row) == (0.875, "88%\noptimiser")
+    assert nominal_cell(row) == (1.0, "yes\noptimiser")
+    assert node_ratio_cell(row | {"search_run": "all"}) == (1.0, "≥1×")
