@@ -85,6 +85,9 @@ class RobustAcceptance:
     # (the search's cost.replay_cpu_s); _timed is their one timer.
     spent_s: float = 0.0
     spent_cpu_s: float = 0.0
+    # The outcome of the latest replay (a check's verdict is a bool; the optimiser scores
+    # the margins behind it)
+    last_outcome: ReplayOutcome | None = None
     _worlds: dict[int, StandupTask] = field(default_factory=dict)
 
     def replays(self, keyframes: list[tuple[float, np.ndarray]]) -> Iterator[Callable[[], bool]]:
@@ -108,6 +111,7 @@ class RobustAcceptance:
         outcome, wall_s, cpu_s = timed(lambda: replay_standup(task, stop_at_fall=True))
         self.spent_s += wall_s
         self.spent_cpu_s += cpu_s
+        self.last_outcome = outcome
         _replays.notify(task, outcome)
         return outcome
 

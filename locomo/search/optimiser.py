@@ -28,7 +28,7 @@ import numpy as np
 
 from locomo.episodes import ReplayOutcome
 from locomo.motions.standup import StandupSuccessConfig
-from locomo.search.acceptance import RobustAcceptance, observed_replays
+from locomo.search.acceptance import RobustAcceptance
 
 Motion = list[tuple[float, np.ndarray]]  # keyframes: (time s, full joint vector rad)
 # The penalty of a failed replay that no margin measures (e.g. a hand touching at the end): it
@@ -120,28 +120,29 @@ class Scored:
 
 
 def score(acceptance: RobustAcceptance, keyframes: Motion, allowed: int | None = None
-          ) -> Scored | None:
+          ) -> Scored:
     """The robust acceptance of the motion (its replays, in order, stopping at the first
     failure, and after `allowed` replays if given), scored: 0 if accepted; else, with W
     acceptance worlds and k passed, W - k - 1 plus the failing world's penalty (at most 1) if
     the nominal replay passed, W plus the nominal penalty if not. Lower is better: every nominal
     pass beats every nominal failure. A motion cut off by `allowed` before a replay failed
-    scores as if the next world had failed at once (penalty 1); None if no replay was allowed."""
+    scores as if the next world had failed at once (penalty 1). `outcomes`: one per replay run."""
+    if allowed is not None and allowed < 1:
+        raise ValueError(f"score: allowed {allowed} must be >= 1 (the nominal replay)")
     seen: list[ReplayOutcome] = []
     n_worlds = len(acceptance.perturbations)
     test = acceptance.task.success
     total_ticks = round((keyframes[-1][0] + acceptance.settle_s)
                         / acceptance.task.robot.control_dt_s)
-    with observed_replays(lambda _task, outcome: seen.append(outcome)):
-        checks: list[bool] = []
-        for check in acceptance.replays(keyframes):
-            if allowed is not None and len(checks) >= allowed:
-                break
-            checks.append(check())
-            if not checks[-1]:  # the acceptance's own order: a failed replay ends it
-                break
-    if not checks:
-        return None
+    checks: list[bool] = []
+    for check in acceptance.replays(keyframes):
+        if allowed is not None and len(checks) >= allowed:
+            break
+        checks.append(check())
+        assert acceptance.last_outcome is not None  # set by the replay just checked
+        seen.append(acceptance.last_outcome)
+        if not checks[-1]:  # the acceptance's own order: a failed replay ends it
+            break
     outcomes = [o.as_dict() | {"ticks": o.ticks_played} for o in seen]
     if all(checks) and len(checks) == n_worlds + 1:
         return Scored(0.0, True, True, n_worlds, outcomes)
@@ -206,16 +207,13 @@ def cem(space: KeyframeSpace, acceptance: RobustAcceptance, max_replays: int, se
         scored: list[tuple[float, np.ndarray, Scored]] = []
         for x in samples:
             result = score(acceptance, space.keyframes(x), max_replays - replays)
-            if result is None:
-                break
             replays += len(result.outcomes)
             scored.append((result.score, x, result))
             if best is None or result.score < best[0]:
                 best = (result.score, x, result)
             if result.accepted or replays >= max_replays:
                 break
-        if best is None:  # unreachable: max_replays >= 1 scores the first candidate
-            raise RuntimeError("cem: no candidate was scored")
+        assert best is not None  # max_replays >= 1 scores the first candidate
         if on_iteration is not None and scored:
             on_iteration(iteration, scored, best[0], sigma, replays)
         if best[2].accepted or replays >= max_replays:
@@ -227,5 +225,4 @@ def cem(space: KeyframeSpace, acceptance: RobustAcceptance, max_replays: int, se
         mean = MEAN_KEPT * mean + MEAN_SMOOTHING * chosen.mean(axis=0)
         sigma = np.maximum(SIGMA_KEPT * sigma + SIGMA_SMOOTHING * chosen.std(axis=0),
                            SIGMA_FLOOR_SHARE * span)
-    assert best is not None
     return CemRun(best[0], best[1], best[2], replays)
