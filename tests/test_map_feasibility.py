@@ -19,6 +19,7 @@ from locomo.motions.standup import StandupSuccessConfig  # noqa: E402
 from locomo.pipeline import config_for_environment, environments  # noqa: E402
 from locomo.search.acceptance import NominalMargins  # noqa: E402
 from locomo.search.config import DfsConfig  # noqa: E402
+from locomo.search.optimiser import FAILED_FLOOR, penalty  # noqa: E402
 from locomo.stages.search import acceptance_set  # noqa: E402
 
 # The motion paper1's chair_120 search accepted (lake search dataset 11ad1f957b302194580b,
@@ -50,17 +51,17 @@ def _outcome(success: bool, reason: str, ticks: int = 750, **margins: float) -> 
 
 
 def test_the_penalty_is_zero_only_within_the_test_and_the_margins() -> None:
-    assert mf.penalty(_outcome(True, "success"), TEST, 15.0, 0, 750) == 0.0
+    assert penalty(_outcome(True, "success"), TEST, 15.0, 0, 750) == 0.0
     # a success of the shared test that slides past the acceptance's 15 mm nominal margin
-    assert mf.penalty(_outcome(True, "success", max_foot_slip_mm=18.0), TEST, 15.0, 0, 750) \
+    assert penalty(_outcome(True, "success", max_foot_slip_mm=18.0), TEST, 15.0, 0, 750) \
         == pytest.approx(0.2)
-    assert mf.penalty(_outcome(True, "success", both_feet_off_ticks=3), TEST, 15.0, 0, 750) > 0
+    assert penalty(_outcome(True, "success", both_feet_off_ticks=3), TEST, 15.0, 0, 750) > 0
     # a failure no margin measures still scores above every pass
-    assert mf.penalty(_outcome(False, "not_upright"), TEST, 15.0, 0, 750) == mf.FAILED_FLOOR
-    late = mf.penalty(_outcome(False, "fell_forward", 600, hip_height_ratio=0.8), TEST, 30.0,
-                      None, 750)
-    early = mf.penalty(_outcome(False, "fell_forward", 200, hip_height_ratio=0.8), TEST, 30.0,
-                       None, 750)
+    assert penalty(_outcome(False, "not_upright"), TEST, 15.0, 0, 750) == FAILED_FLOOR
+    late = penalty(_outcome(False, "fell_forward", 600, hip_height_ratio=0.8), TEST, 30.0,
+                   None, 750)
+    early = penalty(_outcome(False, "fell_forward", 200, hip_height_ratio=0.8), TEST, 30.0,
+                    None, 750)
     assert 0 < late < early
 
 

@@ -60,9 +60,15 @@ from locomo.search.acceptance import RobustAcceptance
 from locomo.search.config import DfsConfig
 from locomo.search.dfs import move_set_top_speed, standing_reachable
 from locomo.search.keyframes import keyframes_of as lake_keyframes
-from locomo.search.optimiser import FAILED_FLOOR, Motion, Scored, penalty  # noqa: F401
+from locomo.search.optimiser import Motion, Scored
 from locomo.sim.perturb import Perturbation
-from locomo.stages.search import SearchTask, acceptance_set, library_levels_ms, search_problem
+from locomo.stages.search import (
+    SearchTask,
+    acceptance_set,
+    library_levels_ms,
+    optimiser_space,
+    search_problem,
+)
 
 OUT = Path(__file__).resolve().parents[2] / "runs" / "2026-12-18" / "map_feasibility"
 
@@ -86,6 +92,7 @@ class Cell:
     times_s: np.ndarray  # free keyframe times (the last level, the target, excluded)
     duration_s: float  # the motion's (the target's time)
     friction: float  # the floor's Coulomb coefficient (robot links have 1.0: pybullet multiplies)
+    space: optimiser.KeyframeSpace  # the motions above, as the search's optimiser poses them
 
 
 def cell_for(height_mm: float, slope_deg: float, overrides: list[str] | None = None) -> Cell:
@@ -101,13 +108,12 @@ def cell_for(height_mm: float, slope_deg: float, overrides: list[str] | None = N
     # no guideposts, no GP_F, no library moves: search_problem reads none of them
     problem = search_problem(SearchTask("probe", robot, env, library, dfs, scoped.seed, (), {},
                                         None, acceptance_set(scoped)))
-    levels_ms = library_levels_ms(dfs, library)
+    space = optimiser_space(problem, library_levels_ms(dfs, library))
     evaluation = dict(OmegaConf.to_object(scoped.perturbations).evaluation)
     return Cell(f"chair_{height_mm:g}_slope_{slope_deg:+g}", problem.acceptance.task,
                 problem.acceptance, evaluation, str(cfg.lake.root), scoped, library,
-                problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
-                problem.upper_rad, np.array(levels_ms[:-1]) / 1000, levels_ms[-1] / 1000,
-                env.friction)
+                space.start_q, space.target_q, space.legs, space.lower_rad, space.upper_rad,
+                space.times_s, space.duration_s, env.friction, space)
 
 
 def keyframes_of(cell: Cell, x_rad: np.ndarray) -> Motion:
@@ -148,9 +154,7 @@ START_RULES = ("hold", "line")
 
 def score(cell: Cell, keyframes: Motion) -> Scored:
     """The search's robust acceptance of the motion, scored (locomo.search.optimiser.score)."""
-    scored = optimiser.score(cell.acceptance, keyframes)
-    assert scored is not None  # no replay limit: the nominal replay always runs
-    return scored
+    return optimiser.score(cell.acceptance, keyframes)
 
 
 @dataclass(frozen=True)
@@ -209,9 +213,8 @@ def cem(cell: Cell, iterations: int, population: int, elites: int, sigma_deg: fl
 
 
 def space_of(cell: Cell) -> optimiser.KeyframeSpace:
-    """The cell's motions as the optimiser's keyframe space."""
-    return optimiser.KeyframeSpace(cell.start_q, cell.target_q, cell.legs, cell.lower_rad,
-                                   cell.upper_rad, cell.times_s, cell.duration_s)
+    """The cell's motions as the optimiser's keyframe space (stages.search.optimiser_space)."""
+    return cell.space
 
 
 def episode(cell: Cell, keyframes: Motion) -> StandupTask:

@@ -19,7 +19,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 import map_feasibility  # noqa: E402  (the probe's cell set-up)
 
-from locomo.search.optimiser import KeyframeSpace, cem  # noqa: E402
+from locomo.search.optimiser import cem  # noqa: E402
 
 USAGE = "usage: optimiser_same_as_probe.py CHAIR_HEIGHT_MM SLOPE_DEG BEST_JSON"
 
@@ -31,10 +31,8 @@ def main(height_mm: float, slope_deg: float, best_json: Path) -> None:
             or float(args["sigma_deg"]) != 20.0:
         raise SystemExit(f"{best_json}: not a run at the optimiser's settings ({args})")
     cell = map_feasibility.cell_for(height_mm, slope_deg)
-    space = KeyframeSpace(cell.start_q, cell.target_q, cell.legs, cell.lower_rad,
-                          cell.upper_rad, cell.times_s, cell.duration_s)
-    found = cem(space, cell.acceptance, int(args["max_replays"]), int(args["seed"]),
-                iterations=int(args["iterations"]))
+    found = cem(map_feasibility.space_of(cell), cell.acceptance, int(args["max_replays"]),
+                int(args["seed"]), iterations=int(args["iterations"]))
     same_x = np.array_equal(found.best_x, np.array(probe["best_x_rad"]))
     print(json.dumps({"cell": cell.name, "seed": int(args["seed"]),
                       "probe": {"accepted": probe["accepted"], "replays": probe["replays"]},

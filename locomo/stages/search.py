@@ -138,10 +138,7 @@ def run_optimiser(task: SearchTask) -> SearchResult:
     search.optimiser_replays replays (each a node), seeded by the run's seed."""
     started, started_cpu = time.perf_counter(), time.thread_time()
     problem = search_problem(task)
-    levels_ms = library_levels_ms(task.settings, task.library)
-    space = KeyframeSpace(problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
-                          problem.upper_rad, np.array(levels_ms[:-1]) / 1000,
-                          levels_ms[-1] / 1000)
+    space = optimiser_space(problem, library_levels_ms(task.settings, task.library))
     found = cem(space, problem.acceptance, task.settings.optimiser_replays, task.seed)
     keyframes = space.keyframes(found.best_x) if found.accepted else []
     cost = {"cpu_s": round(time.thread_time() - started_cpu, 3), "replays": found.replays,
@@ -151,6 +148,15 @@ def run_optimiser(task: SearchTask) -> SearchResult:
                         [(t, q) for t, q in keyframes],
                         budget_exhausted=not found.accepted,
                         acceptance_s=problem.acceptance.spent_s, cost=cost)
+
+
+def optimiser_space(problem: SearchProblem, levels_ms: list[int]) -> KeyframeSpace:
+    """The problem's motions as the optimiser searches them: free leg pitch keyframes at every
+    level time but the last, the standing target at the last (also the probe's,
+    docs/scripts/map_feasibility.py, and the optimiser's tests)."""
+    return KeyframeSpace(problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
+                         problem.upper_rad, np.array(levels_ms[:-1]) / 1000,
+                         levels_ms[-1] / 1000)
 
 
 @dataclass(frozen=True)
@@ -387,6 +393,8 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                        strict=True))
     order = fallback_order(dfs)
     pick = chosen(results, order)
+    # The guided searches' outcome and cost, fixed before the optimiser can take the pick: an
+    # optimiser motion is no guided success (the report tells them apart by search run).
     guided = guided_nodes(results, order, pick)
     guided_success = results[pick].success
     budgets = {k: dfs.node_budget for k in runs}
@@ -492,6 +500,18 @@ def check_late_rise_share(cfg: DictConfig) -> None:
                           f"search.node_budget={budget}: use 0 or at least {1 / budget:g}")
 
 
+def check_optimiser_replays(cfg: DictConfig) -> None:
+    """An optimiser budget too small for one whole acceptance (the nominal replay and every
+    acceptance world's) can accept nothing yet changes the dataset ids: refused."""
+    replays = OmegaConf.select(cfg, "search.optimiser_replays", default=0) or 0
+    robust = OmegaConf.select(cfg, "search.robust_acceptance", default=True)
+    worlds = len(OmegaConf.select(cfg, "perturbations.acceptance", default=None) or {}) \
+        if robust else 0
+    if 0 < replays < 1 + worlds:
+        raise ConfigError(f"search.optimiser_replays={replays} must be 0 or at least 1 + the "
+                          f"acceptance set's size ({1 + worlds}): one whole acceptance")
+
+
 def check_levels_on_ticks(cfg: DictConfig) -> None:
     """Every level time of a search with library moves is a control tick: the library's moves
     are looked up in the recorded ticks there (_hints), and a level between two ticks would
@@ -530,5 +550,5 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
               checks=(check_ablation, check_levels_on_ticks, check_reachable_speed,
-                      check_late_rise_share),
+                      check_late_rise_share, check_optimiser_replays),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
