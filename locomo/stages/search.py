@@ -3,8 +3,10 @@
 Runs the search with all guideposts (mistracking recovery on), with each guidepost subset of the
 ablation, the library-unguided baseline (no guideposts; library moves and training envelope) and
 the blind baseline (no guideposts, no library, no envelope: paper 1's search in joint space), all
-with the same success test, limits, pruning and robust acceptance. Uses the learned guideposts as
-they are: no re-learning per environment.
+with the same success test, limits, pruning and robust acceptance; with search.optimiser_replays
+> 0, where every guided search fails, the optimiser fallback (locomo.search.optimiser) over the
+same keyframes and acceptance. Uses the learned guideposts as they are: no re-learning per
+environment.
 Outputs: `searches` table (one row per run), `keyframes` table (every successful run's keyframes,
 by `label`), `motion` table (keyframes of the chosen motion), `search.json` (the chosen run's
 summary, the guided node count and the blind budget).
@@ -49,6 +51,7 @@ from locomo.search.dfs import (
     search,
 )
 from locomo.search.keyframes import keyframes_frame, keyframes_schema
+from locomo.search.optimiser import KeyframeSpace, cem
 from locomo.search.simulator import FootPlantedCom, KinematicSegments, WorldSegments
 from locomo.search.stage_config import search_reads
 from locomo.sim.config import EnvConfig
@@ -58,6 +61,7 @@ from locomo.standup_library import final_posture, library_keyframe_times_ms, lib
 
 UNGUIDED = "unguided"  # the library-unguided baseline (metric keys keep this name)
 BLIND = "blind"
+OPTIMISER = "optimiser"  # the optimiser fallback (search.optimiser_replays)
 
 
 def acceptance_set(cfg: DictConfig) -> tuple[Perturbation, ...]:
@@ -125,6 +129,34 @@ def run_search(task: SearchTask) -> SearchResult:
                     task.hints, servo)
     cost = {"cpu_s": round(time.thread_time() - started, 3), **physics.cost.as_dict()}
     return replace(result, acceptance_s=sim.acceptance.spent_s, cost=cost)
+
+
+def run_optimiser(task: SearchTask) -> SearchResult:
+    """The optimiser fallback (locomo.search.optimiser): a cross-entropy search over the leg
+    keyframes at the level times of a search with library moves, from the task's seated start
+    to its standing target, judged by the task's robust acceptance, within
+    search.optimiser_replays replays (each a node), seeded by the run's seed."""
+    started, started_cpu = time.perf_counter(), time.thread_time()
+    problem = search_problem(task)
+    space = optimiser_space(problem, library_levels_ms(task.settings, task.library))
+    found = cem(space, problem.acceptance, task.settings.optimiser_replays, task.seed)
+    keyframes = space.keyframes(found.best_x) if found.accepted else []
+    cost = {"cpu_s": round(time.thread_time() - started_cpu, 3), "replays": found.replays,
+            "replay_cpu_s": round(problem.acceptance.spent_cpu_s, 3)}
+    return SearchResult(found.accepted, found.replays, len(keyframes) - 1 if keyframes else 0,
+                        time.perf_counter() - started,
+                        [(t, q) for t, q in keyframes],
+                        budget_exhausted=not found.accepted,
+                        acceptance_s=problem.acceptance.spent_s, cost=cost)
+
+
+def optimiser_space(problem: SearchProblem, levels_ms: list[int]) -> KeyframeSpace:
+    """The problem's motions as the optimiser searches them: free leg pitch keyframes at every
+    level time but the last, the standing target at the last (also the probe's,
+    docs/scripts/map_feasibility.py, and the optimiser's tests)."""
+    return KeyframeSpace(problem.start_q, problem.target_q, problem.joints, problem.lower_rad,
+                         problem.upper_rad, np.array(levels_ms[:-1]) / 1000,
+                         levels_ms[-1] / 1000)
 
 
 @dataclass(frozen=True)
@@ -361,10 +393,19 @@ def build(ctx: StageContext, out: DatasetWriter) -> None:
                        strict=True))
     order = fallback_order(dfs)
     pick = chosen(results, order)
+    # The guided searches' outcome and cost, fixed before the optimiser can take the pick: an
+    # optimiser motion is no guided success (the report tells them apart by search run).
     guided = guided_nodes(results, order, pick)
+    guided_success = results[pick].success
     budgets = {k: dfs.node_budget for k in runs}
+    if dfs.optimiser_replays and not guided_success:
+        budgets[OPTIMISER] = dfs.optimiser_replays
+        results[OPTIMISER] = parallel_map(run_optimiser, [replace(tasks[0], label=OPTIMISER)],
+                                          ctx.workers, desc=f"optimiser {ctx.environment}")[0]
+        if results[OPTIMISER].success:
+            pick = OPTIMISER
     if dfs.run_blind:
-        budgets[BLIND] = blind_budget(dfs, guided, results[pick].success)
+        budgets[BLIND] = blind_budget(dfs, guided, guided_success)
         blind = blind_settings(dfs, budgets[BLIND])
         # To the run's workers (with the other environments' searches), or here if none.
         results[BLIND] = parallel_map(run_search, [replace(
@@ -459,6 +500,18 @@ def check_late_rise_share(cfg: DictConfig) -> None:
                           f"search.node_budget={budget}: use 0 or at least {1 / budget:g}")
 
 
+def check_optimiser_replays(cfg: DictConfig) -> None:
+    """An optimiser budget too small for one whole acceptance (the nominal replay and every
+    acceptance world's) can accept nothing yet changes the dataset ids: refused."""
+    replays = OmegaConf.select(cfg, "search.optimiser_replays", default=0) or 0
+    robust = OmegaConf.select(cfg, "search.robust_acceptance", default=True)
+    worlds = len(OmegaConf.select(cfg, "perturbations.acceptance", default=None) or {}) \
+        if robust else 0
+    if 0 < replays < 1 + worlds:
+        raise ConfigError(f"search.optimiser_replays={replays} must be 0 or at least 1 + the "
+                          f"acceptance set's size ({1 + worlds}): one whole acceptance")
+
+
 def check_levels_on_ticks(cfg: DictConfig) -> None:
     """Every level time of a search with library moves is a control tick: the library's moves
     are looked up in the recorded ticks there (_hints), and a level between two ticks would
@@ -492,8 +545,10 @@ def check_levels_on_ticks(cfg: DictConfig) -> None:
 #  locomo.reads.ADDED_AT_DEFAULT; servo gives datasets of their own ids.)
 # (12, unchanged: search.late_rise_share, added at 0, is left out of the reads there, likewise;
 #  any other share gives datasets of their own ids, and timing.json a `late_pass` per run.)
+# (12, unchanged: search.optimiser_replays, added at 0, likewise; above 0 an environment whose
+#  guided searches all fail gets an `optimiser` row, keyframes and, if it found one, motion.)
 STAGE = Stage(name="search", schema_version=12, inputs=("generate", "learn"),
               reads=search_reads, build=build, per_environment=True,
               checks=(check_ablation, check_levels_on_ticks, check_reachable_speed,
-                      check_late_rise_share),
+                      check_late_rise_share, check_optimiser_replays),
               catalogue_keys=(*WORLD_KEYS, "search.node_budget"))
