@@ -23,6 +23,7 @@ from locomo.motions.recovery import (
     fall_state,
     fb_accel_reading,
 )
+from locomo.robots.darwin_op import sphere_hands_overrides
 from locomo.robots.spec import load_robot_spec
 from locomo.sim.config import load_env_config
 from locomo.sim.world import World
@@ -135,10 +136,12 @@ def test_without_recover_a_fallen_robot_stays_down(capsys: pytest.CaptureFixture
 @pytest.mark.slow
 def test_stock_f_up_with_robotis_recovery_stands_at_90pct_torque(
         capsys: pytest.CaptureFixture[str]) -> None:
-    """The single-shot miss (test_stock_motion_file's strict xfail) stands when, as on the real
-    robot, the demo's StatusCheck plays `f up` again on the fall flag."""
+    """A real fall the loop recovers: on the sphere hands (before issue 15 item 3) `f up` tips
+    over face down at 90 % torque (test_stock_motion_file's negative control), and, as on the
+    real robot, the demo's StatusCheck plays it again on the fall flag. (On the forearm-end
+    hands it stands in one shot there: run runs/2026-12-18/handstand_paper2.)"""
     code = main([str(STOCK), "--page", "f up", "--from", "prone", "--perturbation",
-                 "torque_90pct", "--recover", "--json"])
+                 "torque_90pct", *sphere_hands_overrides(), "--recover", "--json"])
     result = json.loads(capsys.readouterr().out)
     assert code == 0 and result["ended_standing"] is True
     # The first rise stood and tipped over face down: ended standing, but not without a fall

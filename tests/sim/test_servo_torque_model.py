@@ -292,16 +292,16 @@ def test_the_default_servo_model_stays_out_of_the_dataset_ids() -> None:
 
 
 def test_the_ids_of_the_paper_2_run_stay_and_the_torque_model_has_its_own() -> None:
-    """The locomote dataset of +experiment=paper2 (paper2_s9b's config at schema 8: issue 15's
-    fall rule and the stock runs) with the default, with the model named explicitly, and with
+    """The locomote dataset of +experiment=paper2 (schema 9: the forearm-end hands and the hand
+    balance of issue 15 item 3) with the default, with the model named explicitly, and with
     the torque model."""
     stage = get_stage("locomote")
     ids = {model: dataset_id(stage.name, stage.schema_version, stage.reads(compose_config(
         ["+experiment=paper2", "workers=2", *extra])), {})
         for model, extra in (("default", []), ("velocity", ["robot.servo_model=velocity"]),
                              ("torque", ["robot.servo_model=torque"]))}
-    assert ids == {"default": "7e8957dcc0dbdd88f62a", "velocity": "7e8957dcc0dbdd88f62a",
-                   "torque": "9be2458aab00c20f3a13"}
+    assert ids == {"default": "a2942ddafef6716fd251", "velocity": "a2942ddafef6716fd251",
+                   "torque": "c5ee08d7662bf8474d7b"}
 
 
 def test_the_default_left_out_of_the_ids_is_the_specs_default() -> None:
