@@ -71,10 +71,14 @@ def test_flat_floor_has_no_chair_to_sit_on() -> None:
 
 def test_hands_are_told_apart_from_other_links() -> None:
     """DARwIn-OP's hands hang below the seat: with the arms straight down (instead of its 20 deg
-    seated abduction) they land on the chair's sides."""
+    seated abduction) they land on the chair. The forearm-end hands (issue 15 item 3) hang 7.5 mm
+    further out than the old spheres and pass beside the default 140 mm seat, so the seat here
+    is 200 mm wide."""
     model = get_robot("darwin_op")
     arms_down = replace(model.postures, seated=replace(model.postures.seated, joints_deg={}))
-    with World(model.spec, load_env_config("chair"), postures=arms_down) as world:
+    env = load_env_config("chair")
+    wide_seat = replace(env, chair=replace(env.chair, width_mm=200.0))
+    with World(model.spec, wide_seat, postures=arms_down) as world:
         values = world.reset("seated")
     assert values.contact_l_hand and values.contact_r_hand
     assert not (values.floor_l_hand or values.floor_r_hand)
