@@ -211,10 +211,7 @@ def play_pages(world: RunWorld, manager: MotionManager, pages: Sequence[str], tr
             if targets is None:
                 break
             q_cmd = targets
-            sent = q_cmd
-            if balance is not None and manager.library[name].balance == "hands":
-                corrections = balance.correction(world.last, world.joint_positions())
-                sent = {**q_cmd, **{j: q_cmd[j] + u for j, u in corrections.items()}}
+            sent = balanced_targets(world, manager.library[name], q_cmd, balance)
             values, inside, _ = _tick(world, trace, sent, name, step, cycle)
     for _ in range(round(hold_s / world.control_dt_s)):
         _tick(world, trace, q_cmd, "hold", 0, -1)
@@ -264,6 +261,16 @@ def run_pages(world: Any, library: PageLibrary, run: PageRunConfig, trace: Trace
     play_pages(world, manager, run.pages, trace, run.cycle_page, run.hold_s,
                balance=balance_for(world, library, hand_balance))
     return trace
+
+
+def balanced_targets(world: Any, page: Page, q_cmd: dict[str, float],
+                     balance: HandBalance | None) -> dict[str, float]:
+    """The targets sent while `page` plays: `q_cmd`, plus the balance's correction on a page
+    marked `balance: hands` (the manager's own targets stay the page's)."""
+    if balance is None or page.balance != "hands":
+        return q_cmd
+    corrections = balance.correction(world.last, world.joint_positions())
+    return {**q_cmd, **{j: q_cmd[j] + u for j, u in corrections.items()}}
 
 
 def balance_for(world: Any, library: PageLibrary, hand_balance: HandBalanceConfig | None

@@ -30,10 +30,17 @@ import yaml
 from omegaconf import OmegaConf
 
 from locomo.config import compose_config
+from locomo.motions.hand_balance import HandBalance
 from locomo.motions.locomotion import LocomotionConfig, page_library, with_cycles
 from locomo.motions.mode_metrics import IMPACTS_KEY, mode_summary
 from locomo.motions.pages import MotionManager, PageLibrary
-from locomo.motions.runner import Trace, balance_for, inside_flag, play_pages
+from locomo.motions.runner import (
+    Trace,
+    balance_for,
+    balanced_targets,
+    inside_flag,
+    play_pages,
+)
 from locomo.motions.runs import weight_n
 from locomo.parallel import parallel_map, worker_pool
 from locomo.robots.roles import hop_knees
@@ -190,7 +197,8 @@ def bench(tuning: TuningConfig, ref: str | None = None, world_name: str = NOMINA
         standing_com_z_m = world.reset("standing").com_z_m
         library = page_library(motion, robot.joint_names)
         world.reset(run.start_posture)
-        q_cmd = _play_until(world, library, run.pages, tuning.tune.page)
+        q_cmd = _play_until(world, library, run.pages, tuning.tune.page,
+                            balance_for(world, library, motion.hand_balance))
         _BENCHES[key] = Bench(world, world.save_state(), q_cmd, motion, library,
                               standing_com_z_m, weight_n(robot, env))
     return _BENCHES[key]
@@ -205,19 +213,22 @@ def run_of(tuning: TuningConfig, motion: LocomotionConfig, ref: str | None = Non
     return runs[name]
 
 
-def _play_until(world: World, library: PageLibrary, pages: list[str], stop_page: str
-                ) -> dict[str, float]:
+def _play_until(world: World, library: PageLibrary, pages: list[str], stop_page: str,
+                balance: HandBalance | None) -> dict[str, float]:
+    """Play `pages` up to the start of `stop_page`, balanced pages with `balance` as the
+    locomote stage plays them (the state the tuned page starts from)."""
     names = world.robot.joint_names
     q_cmd = dict(zip(names, world.joint_positions().tolist(), strict=True))
     manager = MotionManager(library, world.control_dt_s)
     for page in pages:
         manager.start(page)
         while manager.page != stop_page:
+            playing = library[manager.page]  # the page these targets come from
             targets = manager.tick(q_cmd)
             if targets is None:
                 break
             q_cmd = targets
-            world.set_joint_targets(q_cmd)
+            world.set_joint_targets(balanced_targets(world, playing, q_cmd, balance))
             world.step()
         if manager.page == stop_page:
             return q_cmd

@@ -157,6 +157,26 @@ def test_play_pages_adds_the_balance_only_while_a_balanced_page_plays() -> None:
     assert np.allclose(sent[plain], 0.2)
 
 
+
+def test_the_tuners_start_up_plays_balanced_pages_with_the_balance() -> None:
+    """locomo.tuning.pages plays the pages before the tuned one as locomote does: a balanced
+    page with its correction (it played them without, so a page tuned after the press started
+    from another state)."""
+    from locomo.tuning.pages import _play_until
+
+    names = tuple(DARWIN_OP.joint_names)
+    pages = {"held": Page("held", (Step({"l_shoulder_pitch": 0.2}, 0.04),), next="plain",
+                          balance="hands"),
+             "plain": Page("plain", (Step({"r_shoulder_pitch": 0.1}, 0.04),))}
+    library = PageLibrary(pages, names)
+    cfg = compose_config(("+experiment=paper2",))
+    with World(OmegaConf.to_object(cfg.robot), OmegaConf.to_object(cfg.env)) as world:
+        world.reset("standing")
+        balance = ConstantBalance("l_shoulder_pitch", 0.05)
+        q_cmd = _play_until(world, library, ["held"], "plain", balance)
+    assert balance.ticks == 5
+    assert q_cmd["l_shoulder_pitch"] == pytest.approx(0.2)  # the page's own target
+
 def handstand_summary(*overrides: str, balanced: bool = True) -> dict:
     """The handstand mode of +experiment=paper2 (with `overrides`), nominal, as locomote runs
     it; balanced=False: the same pages with their `balance` removed."""
